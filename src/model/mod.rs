@@ -1,2 +1,25 @@
 //! The physics of `MODEL.md`: parameters, vehicle, track, contact, wheel defects, the coupled
 //! system, its split into two subsystems, the static initial state and the integrator.
+//!
+//! Data flows one way: `params` → the subsystem equations (`vehicle`, `track`, `contact`,
+//! `defects`) → a runner (`system::Monolithic`, or `split::{VehicleSubsystem, TrackSubsystem}`)
+//! that owns the state and steps it with `integrator` → `outputs`.
+
+pub mod contact;
+pub mod defects;
+pub mod error;
+pub mod integrator;
+pub mod outputs;
+pub mod params;
+pub mod scenarios;
+pub mod system;
+pub mod track;
+pub mod vehicle;
+
+pub use error::ModelError;
+pub use integrator::InputSignal;
+pub use outputs::{BodyOutputs, Outputs, WheelOutputs};
+pub use params::{Flat, ParameterError, Parameters};
+pub use scenarios::Scenario;
+pub use system::Monolithic;
+pub use track::{SleeperProbe, SleeperResponse};

@@ -1,0 +1,151 @@
+//! Time integration: the classical fourth-order Runge–Kutta scheme behind a small interface,
+//! and the sub-stepping that never exceeds `max_step` and lands exactly on the requested time.
+
+/// A first-order system `ẏ = f(t, y)`. `&mut self` lets a system keep work space and caches.
+pub trait OdeSystem {
+    fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]);
+}
+
+/// One explicit step of a one-step scheme.
+pub trait Stepper {
+    fn step<S: OdeSystem>(&mut self, system: &mut S, time: f64, state: &mut [f64], step: f64);
+}
+
+/// Classical RK4 with its stage storage.
+#[derive(Debug, Clone, Default)]
+pub struct Rk4 {
+    stage_rate: Vec<f64>,
+    stage_state: Vec<f64>,
+    increment: Vec<f64>,
+}
+
+impl Rk4 {
+    pub fn new(len: usize) -> Self {
+        Rk4 {
+            stage_rate: vec![0.0; len],
+            stage_state: vec![0.0; len],
+            increment: vec![0.0; len],
+        }
+    }
+}
+
+impl Stepper for Rk4 {
+    fn step<S: OdeSystem>(&mut self, system: &mut S, time: f64, state: &mut [f64], step: f64) {
+        let len = state.len();
+        if self.stage_rate.len() != len {
+            *self = Rk4::new(len);
+        }
+        let half = 0.5 * step;
+        let Rk4 {
+            stage_rate: k,
+            stage_state: y,
+            increment: sum,
+        } = self;
+        // k1
+        system.derivative(time, state, k);
+        for i in 0..len {
+            sum[i] = k[i];
+            y[i] = state[i] + half * k[i];
+        }
+        // k2
+        system.derivative(time + half, y, k);
+        for i in 0..len {
+            sum[i] += 2.0 * k[i];
+            y[i] = state[i] + half * k[i];
+        }
+        // k3
+        system.derivative(time + half, y, k);
+        for i in 0..len {
+            sum[i] += 2.0 * k[i];
+            y[i] = state[i] + step * k[i];
+        }
+        // k4
+        system.derivative(time + step, y, k);
+        let sixth = step / 6.0;
+        for i in 0..len {
+            state[i] += sixth * (sum[i] + k[i]);
+        }
+    }
+}
+
+/// Relative slack below which a remaining interval counts as zero, and above `max_step` by
+/// which a last step may still be taken whole (round-off of `t + h` sums).
+const TIME_SLACK: f64 = 1e-9;
+
+/// Advances `state` from `*time` to exactly `end` in steps of at most `max_step` (the last one
+/// shortened), calling `check` after every step; stops at the first error.
+pub fn integrate<S, T, E>(
+    stepper: &mut T,
+    system: &mut S,
+    time: &mut f64,
+    state: &mut [f64],
+    end: f64,
+    max_step: f64,
+    mut check: impl FnMut(f64, &[f64]) -> Result<(), E>,
+) -> Result<(), E>
+where
+    S: OdeSystem,
+    T: Stepper,
+{
+    loop {
+        let remaining = end - *time;
+        if remaining <= TIME_SLACK * max_step {
+            *time = end;
+            return Ok(());
+        }
+        let last = remaining <= max_step * (1.0 + TIME_SLACK);
+        let step = if last { remaining } else { max_step };
+        stepper.step(system, *time, state, step);
+        *time = if last { end } else { *time + step };
+        check(*time, state)?;
+        if last {
+            return Ok(());
+        }
+    }
+}
+
+/// An input over one step, as the Taylor polynomial `value + first·τ + second·τ²/2` in the time
+/// `τ` since the start of the step (held: both derivatives 0; linear: `second` = 0).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct InputSignal {
+    pub value: f64,
+    pub first: f64,
+    pub second: f64,
+}
+
+impl InputSignal {
+    pub fn held(value: f64) -> Self {
+        InputSignal {
+            value,
+            first: 0.0,
+            second: 0.0,
+        }
+    }
+
+    pub fn linear(value: f64, rate: f64) -> Self {
+        InputSignal {
+            value,
+            first: rate,
+            second: 0.0,
+        }
+    }
+
+    /// Value at `tau` after the start of the step.
+    pub fn at(&self, tau: f64) -> f64 {
+        self.value + tau * (self.first + 0.5 * tau * self.second)
+    }
+
+    /// Rate at `tau`.
+    pub fn rate_at(&self, tau: f64) -> f64 {
+        self.first + tau * self.second
+    }
+
+    /// `∫₀^τ` of the signal.
+    pub fn integral(&self, tau: f64) -> f64 {
+        tau * (self.value + tau * (0.5 * self.first + tau * self.second / 6.0))
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.value.is_finite() && self.first.is_finite() && self.second.is_finite()
+    }
+}

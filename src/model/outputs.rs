@@ -1,0 +1,36 @@
+//! What the model reports at an instant (MODEL.md "the quantities of interest").
+
+/// One wheel's quantities.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelOutputs {
+    /// Wheel–rail contact force `P_j` (N, ≥ 0).
+    pub contact_force: f64,
+    /// Primary suspension ("bearing") force `F_1` or `F_r` (N, compression positive).
+    pub bearing_force: f64,
+    /// Wheel centre displacement `w_wj` (m, downward).
+    pub displacement: f64,
+    /// Rail displacement under the wheel `w_r(x_j)` (m, downward).
+    pub rail_displacement: f64,
+    /// Defect depth at the contact point `r_j(s)` (m).
+    pub flat_depth: f64,
+    /// Position along the rail `x_j` (m).
+    pub position: f64,
+}
+
+/// The vehicle body quantities.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BodyOutputs {
+    /// `w_c` (m).
+    pub car_body_displacement: f64,
+    /// `w_t` (m).
+    pub bogie_displacement: f64,
+    /// `ψ` (rad, positive lowers the front).
+    pub bogie_pitch: f64,
+}
+
+/// Every wheel and body quantity at one instant; index 0 is the front (leading) wheel.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    pub wheels: [WheelOutputs; 2],
+    pub body: BodyOutputs,
+}

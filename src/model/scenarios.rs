@@ -1,0 +1,113 @@
+//! The scenarios of MODEL.md ("Scenarios"): parameters and run length.
+
+use super::params::{
+    ContactParams, Flat, Parameters, SolverParams, TrackParams, VehicleParams, GRAVITY,
+};
+use serde::{Deserialize, Serialize};
+
+/// A named scenario of MODEL.md.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Scenario {
+    /// Table 1, 70 km/h, rear flat 0.4 mm × 52 mm centred above sleeper 22.
+    S1,
+    /// S1 with a static wheel load of 82 kN.
+    S2,
+    /// S1 with a static wheel load of 63 kN.
+    S3,
+    /// Table 1, 27 km/h, front flat 1 mm × 52.8 mm at s₀ = 0.5 m, 0.25 s.
+    S4,
+}
+
+/// Car body mass giving a static wheel load `load` (MODEL.md Table 1 note):
+/// `M_c = 2(W/g − M_w) − M_t`.
+pub fn car_body_mass_for_wheel_load(load: f64, wheel_mass: f64, bogie_mass: f64) -> f64 {
+    2.0 * (load / GRAVITY - wheel_mass) - bogie_mass
+}
+
+const KMH: f64 = 1.0 / 3.6;
+
+impl Scenario {
+    pub const ALL: [Scenario; 4] = [Scenario::S1, Scenario::S2, Scenario::S3, Scenario::S4];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scenario::S1 => "S1",
+            Scenario::S2 => "S2",
+            Scenario::S3 => "S3",
+            Scenario::S4 => "S4",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Scenario> {
+        Scenario::ALL
+            .into_iter()
+            .find(|s| s.name().eq_ignore_ascii_case(name))
+    }
+
+    pub fn parameters(self) -> Parameters {
+        let mut vehicle = VehicleParams::default();
+        let track = TrackParams::default();
+        match self {
+            Scenario::S1 | Scenario::S2 | Scenario::S3 => {
+                if let Some(load) = match self {
+                    Scenario::S2 => Some(82e3),
+                    Scenario::S3 => Some(63e3),
+                    _ => None,
+                } {
+                    vehicle.car_body_mass =
+                        car_body_mass_for_wheel_load(load, vehicle.wheel_mass, vehicle.bogie_mass);
+                }
+                let length = 0.052;
+                let sleeper_22 = 22.0 * track.sleeper_spacing;
+                let rear_start = vehicle.initial_position - vehicle.wheelbase();
+                // The flat's centre meets the rail above sleeper 22.
+                let position = (sleeper_22 - rear_start - length / 2.0)
+                    .rem_euclid(vehicle.wheel_circumference());
+                Parameters {
+                    vehicle,
+                    track,
+                    contact: ContactParams::default(),
+                    wheel_flats: [
+                        vec![],
+                        vec![Flat {
+                            depth: 0.4e-3,
+                            length,
+                            position,
+                        }],
+                    ],
+                    speed: 70.0 * KMH,
+                    solver: SolverParams::default(),
+                }
+            }
+            Scenario::S4 => Parameters {
+                vehicle,
+                track,
+                contact: ContactParams::default(),
+                wheel_flats: [
+                    vec![Flat {
+                        depth: 1e-3,
+                        length: 0.0528,
+                        position: 0.5,
+                    }],
+                    vec![],
+                ],
+                speed: 27.0 * KMH,
+                solver: SolverParams::default(),
+            },
+        }
+    }
+
+    /// Simulated time of the scenario (s).
+    pub fn duration(self) -> f64 {
+        match self {
+            Scenario::S4 => 0.25,
+            _ => {
+                let p = self.parameters();
+                // Until the rear wheel is 1.5 m past sleeper 22.
+                let rear_end = 22.0 * p.track.sleeper_spacing + 1.5;
+                let rear_start = p.vehicle.initial_position - p.vehicle.wheelbase();
+                (rear_end - rear_start) / p.speed
+            }
+        }
+    }
+}

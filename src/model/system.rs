@@ -1,0 +1,386 @@
+//! The monolithic model: vehicle, track and contact in one right-hand side (the reference).
+//!
+//! State layout: rolled distance `s`, the 10 vehicle states, then the track state.
+
+use super::contact::{hertz_compression, hertz_force};
+use super::defects::WheelProfile;
+use super::error::ModelError;
+use super::integrator::{integrate, InputSignal, OdeSystem, Rk4};
+use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
+use super::params::Parameters;
+use super::track::{PointLoad, SleeperProbe, SleeperResponse, Track};
+use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, RATES, VEHICLE_STATES, WHEEL};
+
+pub(crate) const ROLLED: usize = 0;
+pub(crate) const VEHICLE: usize = 1;
+pub(crate) const TRACK: usize = VEHICLE + VEHICLE_STATES;
+
+/// Largest wheel displacement taken as physical (m): beyond it the run has diverged.
+pub const ABSURD_DISPLACEMENT: f64 = 1.0;
+
+/// Step used for the central difference of the quasi-static moving start (m).
+const MOVING_START_STEP: f64 = 1e-4;
+
+/// Mode shapes at the last two positions of one wheel: RK4 evaluates each position twice
+/// (stages 2 and 3) and the end of one step is the start of the next.
+#[derive(Debug, Clone)]
+pub(crate) struct ModeShapeCache {
+    positions: [f64; 2],
+    shapes: [Vec<f64>; 2],
+    newest: usize,
+}
+
+impl ModeShapeCache {
+    pub(crate) fn new(modes: usize) -> Self {
+        ModeShapeCache {
+            positions: [f64::NAN; 2],
+            shapes: [vec![0.0; modes], vec![0.0; modes]],
+            newest: 0,
+        }
+    }
+
+    /// Index of the slot holding the shape at `x`, computing it if needed.
+    pub(crate) fn slot(&mut self, track: &Track, x: f64) -> usize {
+        for slot in 0..2 {
+            if self.positions[slot].to_bits() == x.to_bits() {
+                return slot;
+            }
+        }
+        let slot = 1 - self.newest;
+        track.mode_shape(x, &mut self.shapes[slot]);
+        self.positions[slot] = x;
+        self.newest = slot;
+        slot
+    }
+
+    pub(crate) fn shape(&self, slot: usize) -> &[f64] {
+        &self.shapes[slot]
+    }
+}
+
+/// The coupled right-hand side.
+#[derive(Debug, Clone)]
+struct CoupledSystem {
+    vehicle: Vehicle,
+    track: Track,
+    hertz_coefficient: f64,
+    profiles: [WheelProfile; 2],
+    initial_position: f64,
+    wheelbase: f64,
+    /// Speed over the current step and the step's start time.
+    speed: InputSignal,
+    step_start: f64,
+    shapes: [ModeShapeCache; 2],
+}
+
+impl CoupledSystem {
+    fn positions(&self, rolled: f64) -> [f64; 2] {
+        let front = self.initial_position + rolled;
+        [front, front - self.wheelbase]
+    }
+
+    /// Static state with the front wheel at `front` after rolling `rolled` (MODEL.md "Initial
+    /// state"): the wheel loads follow from the vehicle's statics, the track is linear, and the
+    /// Hertz law is inverted exactly, so the equilibrium holds to round-off.
+    fn static_state(&self, front: f64, rolled: f64) -> Vec<f64> {
+        let loads = self.vehicle.static_wheel_loads();
+        let positions = [front, front - self.wheelbase];
+        let track_state = self
+            .track
+            .static_state(&[(positions[0], loads[0]), (positions[1], loads[1])]);
+        let mut centres = [0.0; 2];
+        for j in 0..2 {
+            let shape = self.track.mode_shape_at(positions[j]);
+            centres[j] = self.track.rail_displacement(&track_state, &shape)
+                + self.profiles[j].depth(rolled)
+                + hertz_compression(self.hertz_coefficient, loads[j]);
+        }
+        let mut state = Vec::with_capacity(TRACK + track_state.len());
+        state.push(rolled);
+        state.extend_from_slice(&self.vehicle.static_state(centres));
+        state.extend_from_slice(&track_state);
+        state
+    }
+}
+
+impl OdeSystem for CoupledSystem {
+    fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
+        let rolled = state[ROLLED];
+        let positions = self.positions(rolled);
+        let (vehicle_state, track_state) = state[VEHICLE..].split_at(VEHICLE_STATES);
+        let slots = [
+            self.shapes[0].slot(&self.track, positions[0]),
+            self.shapes[1].slot(&self.track, positions[1]),
+        ];
+        let mut forces = [0.0; 2];
+        for j in 0..2 {
+            let shape = self.shapes[j].shape(slots[j]);
+            let compression = vehicle_state[WHEEL[j]]
+                - self.track.rail_displacement(track_state, shape)
+                - self.profiles[j].depth(rolled);
+            forces[j] = hertz_force(self.hertz_coefficient, compression);
+        }
+        rate[ROLLED] = self.speed.at(time - self.step_start);
+        let (vehicle_rate, track_rate) = rate[VEHICLE..].split_at_mut(VEHICLE_STATES);
+        self.vehicle.derivative(vehicle_state, forces, vehicle_rate);
+        let loads = [
+            PointLoad {
+                force: forces[0],
+                shape: self.shapes[0].shape(slots[0]),
+            },
+            PointLoad {
+                force: forces[1],
+                shape: self.shapes[1].shape(slots[1]),
+            },
+        ];
+        self.track.derivative(track_state, &loads, track_rate);
+    }
+}
+
+/// The monolithic model with its state and clock.
+#[derive(Debug, Clone)]
+pub struct Monolithic {
+    system: CoupledSystem,
+    state: Vec<f64>,
+    time: f64,
+    stepper: Rk4,
+    max_step: f64,
+    speed: f64,
+}
+
+impl Monolithic {
+    /// Validates `params` and sets up the initial state of MODEL.md: static equilibrium at
+    /// `x_0` with the rates of the quasi-static moving start at `params.speed`.
+    pub fn new(params: &Parameters) -> Result<Self, ModelError> {
+        params.validate()?;
+        let track = Track::new(&params.track);
+        let modes = track.mode_count();
+        let system = CoupledSystem {
+            vehicle: Vehicle::new(&params.vehicle),
+            hertz_coefficient: params.contact.hertz_coefficient,
+            profiles: [
+                WheelProfile::new(&params.wheel_flats[0], params.vehicle.wheel_radius),
+                WheelProfile::new(&params.wheel_flats[1], params.vehicle.wheel_radius),
+            ],
+            initial_position: params.vehicle.initial_position,
+            wheelbase: params.vehicle.wheelbase(),
+            speed: InputSignal::held(params.speed),
+            step_start: 0.0,
+            shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
+            track,
+        };
+        let state = moving_start(&system, params.speed);
+        let len = state.len();
+        Ok(Monolithic {
+            system,
+            state,
+            time: 0.0,
+            stepper: Rk4::new(len),
+            max_step: params.solver.max_step,
+            speed: params.speed,
+        })
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    pub fn track(&self) -> &Track {
+        &self.system.track
+    }
+
+    /// Current speed (m/s): the speed signal at the end of the last step.
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
+    pub fn max_step(&self) -> f64 {
+        self.max_step
+    }
+
+    /// Right-hand side at the current state (accelerations etc.), for checks.
+    pub fn derivative(&mut self) -> Vec<f64> {
+        let mut rate = vec![0.0; self.state.len()];
+        self.system.step_start = self.time;
+        self.system.speed = InputSignal::held(self.speed);
+        self.system.derivative(self.time, &self.state, &mut rate);
+        rate
+    }
+
+    /// Advances to `end` with the speed `speed` (a polynomial in the time since now), in RK4
+    /// steps of at most `max_step`. On error the state is that of the last good step, except
+    /// for a wheel that would leave the track, which is refused before anything moves.
+    pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<(), ModelError> {
+        let span = end - self.time;
+        if !(end.is_finite() && span >= 0.0) {
+            return Err(ModelError::Input(format!(
+                "cannot advance from t = {} s to t = {end} s",
+                self.time
+            )));
+        }
+        check_speed(&speed, span)?;
+        let rail_length = self.system.track.rail_length();
+        let end_positions = self
+            .system
+            .positions(self.state[ROLLED] + speed.integral(span));
+        check_on_track(end, end_positions, rail_length)?;
+        self.system.speed = speed;
+        self.system.step_start = self.time;
+        let (mut time, max_step) = (self.time, self.max_step);
+        let result = integrate(
+            &mut self.stepper,
+            &mut self.system,
+            &mut time,
+            &mut self.state,
+            end,
+            max_step,
+            |t, state| check_finite(t, state, VEHICLE + WHEEL[0], VEHICLE + WHEEL[1]),
+        );
+        self.time = time;
+        self.speed = speed.at(span);
+        result
+    }
+
+    /// Every wheel and body quantity at the current instant.
+    pub fn outputs(&self) -> Outputs {
+        let sys = &self.system;
+        let rolled = self.state[ROLLED];
+        let positions = sys.positions(rolled);
+        let (vehicle_state, track_state) = self.state[VEHICLE..].split_at(VEHICLE_STATES);
+        let bearing = sys.vehicle.suspension_forces(vehicle_state).bearing;
+        let mut wheels = [WheelOutputs::default(); 2];
+        for j in 0..2 {
+            let shape = sys.track.mode_shape_at(positions[j]);
+            let rail = sys.track.rail_displacement(track_state, &shape);
+            let flat_depth = sys.profiles[j].depth(rolled);
+            wheels[j] = WheelOutputs {
+                contact_force: hertz_force(
+                    sys.hertz_coefficient,
+                    vehicle_state[WHEEL[j]] - rail - flat_depth,
+                ),
+                bearing_force: bearing[j],
+                displacement: vehicle_state[WHEEL[j]],
+                rail_displacement: rail,
+                flat_depth,
+                position: positions[j],
+            };
+        }
+        Outputs {
+            wheels,
+            body: body_outputs(vehicle_state),
+        }
+    }
+
+    /// A probe for sleeper `sleeper` (1-based).
+    pub fn sleeper_probe(&self, sleeper: usize) -> Result<SleeperProbe, ModelError> {
+        self.system.track.sleeper_probe(sleeper).ok_or_else(|| {
+            ModelError::Input(format!(
+                "sleeper {sleeper} does not exist (the track has sleepers 1 to {})",
+                self.system.track.sleeper_count()
+            ))
+        })
+    }
+
+    /// Pad and ballast forces and displacements at the probed sleeper.
+    pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
+        self.system
+            .track
+            .sleeper_response(&self.state[TRACK..], probe)
+    }
+}
+
+pub(crate) fn body_outputs(vehicle_state: &[f64]) -> BodyOutputs {
+    BodyOutputs {
+        car_body_displacement: vehicle_state[CAR_BODY],
+        bogie_displacement: vehicle_state[BOGIE],
+        bogie_pitch: vehicle_state[PITCH],
+    }
+}
+
+/// MODEL.md "Initial state": `y(0)` static, `ẏ(0) = v·∂y_static/∂x_0` by a central difference
+/// of two static solves (the flat rolls along with the shift: `s = ±ε`).
+fn moving_start(system: &CoupledSystem, speed: f64) -> Vec<f64> {
+    let x0 = system.initial_position;
+    let mut state = system.static_state(x0, 0.0);
+    if speed == 0.0 {
+        return state;
+    }
+    let margin = (x0 - system.wheelbase).min(system.track.rail_length() - x0);
+    let eps = MOVING_START_STEP.min(0.5 * margin);
+    let ahead = system.static_state(x0 + eps, eps);
+    let behind = system.static_state(x0 - eps, -eps);
+    let vehicle_rates = VEHICLE + RATES;
+    for i in 0..RATES {
+        state[vehicle_rates + i] = speed * (ahead[VEHICLE + i] - behind[VEHICLE + i]) / (2.0 * eps);
+    }
+    let positions = (state.len() - TRACK) / 2;
+    for i in 0..positions {
+        state[TRACK + positions + i] =
+            speed * (ahead[TRACK + i] - behind[TRACK + i]) / (2.0 * eps);
+    }
+    state
+}
+
+pub(crate) fn check_speed(speed: &InputSignal, span: f64) -> Result<(), ModelError> {
+    if !speed.is_finite() {
+        return Err(ModelError::Input(format!(
+            "speed must be finite, got {} m/s (rate {}, {})",
+            speed.value, speed.first, speed.second
+        )));
+    }
+    let end_speed = speed.at(span);
+    if speed.value < 0.0 || end_speed < 0.0 {
+        return Err(ModelError::Input(format!(
+            "speed must not be negative (the vehicle runs towards +x), got {} m/s at the start \
+             and {end_speed} m/s at the end of the step",
+            speed.value
+        )));
+    }
+    Ok(())
+}
+
+pub(crate) fn check_on_track(
+    time: f64,
+    positions: [f64; 2],
+    rail_length: f64,
+) -> Result<(), ModelError> {
+    for (j, &x) in positions.iter().enumerate() {
+        if !(x > 0.0 && x < rail_length) {
+            return Err(ModelError::LeftTrack {
+                time,
+                wheel: j + 1,
+                position: x,
+                rail_length,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Every state value finite and the wheel displacements physical.
+pub(crate) fn check_finite(
+    time: f64,
+    state: &[f64],
+    front_wheel: usize,
+    rear_wheel: usize,
+) -> Result<(), ModelError> {
+    if !state.iter().all(|v| v.is_finite()) {
+        return Err(ModelError::Diverged {
+            time,
+            what: "a state became NaN or infinite".into(),
+        });
+    }
+    for index in [front_wheel, rear_wheel] {
+        if state[index].abs() > ABSURD_DISPLACEMENT {
+            return Err(ModelError::Diverged {
+                time,
+                what: format!("a wheel moved {:.3} m", state[index]),
+            });
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,436 @@
+//! The ballasted track: an Euler–Bernoulli rail in `K` sine modes on `N` discrete rail pads,
+//! sleepers, ballast blocks with shear coupling and subgrade (MODEL.md "Track").
+//!
+//! # Coordinates
+//! The rail is held in its modal coordinates `q_k` (MODEL.md). The sleeper and ballast
+//! displacements are held in the discrete-sine (DST-I) basis of the sleepers,
+//! `w_s,i = Σ_m S_im a_m`, `w_b,i = Σ_m S_im b_m` with `S_im = sin(mπi/(N+1))`
+//! (MODEL.md "Structure worth knowing"). In that basis
+//! - the rail displacement at the sleepers is `Σ_m S_im Q_m`, where `Q_m = Σ_k σ_k q_k` over
+//!   the rail modes `k` that alias onto sleeper mode `m` (`k ≡ ±m mod 2(N+1)`, sign `σ_k`);
+//! - the pad forces are `F_p,i = Σ_m S_im f_m` with `f_m = K_p(Q_m − a_m) + C_p(Q̇_m − ȧ_m)`;
+//! - `Σ_i F_p,i sin(kπx_i/l) = σ_k (N+1)/2 · f_m(k)` because `Σ_i S_im S_in = (N+1)/2 δ_mn`;
+//! - the shear operator is diagonal: `S_i = Σ_m S_im λ_m (K_w b_m + C_w ḃ_m)`,
+//!   `λ_m = 2 − 2cos(mπ/(N+1))`.
+//!
+//! So the linear track splits into independent blocks (sleeper mode `m`, ballast mode `m` and
+//! the rail modes aliasing onto `m`), coupled only by the moving contact forces, and one
+//! right-hand side costs O(N + K) instead of the O(N·K) of the plain sums. This is the same
+//! model as MODEL.md's equations for every `K ≥ 1` and `N ≥ 1`, not an approximation.
+//!
+//! State layout (`2(K + 2N)` values): `q (K), a (N), b (N)`, then their rates in the same order.
+
+use super::params::TrackParams;
+use std::f64::consts::PI;
+
+/// Where rail mode `k` lands on the sleepers: `sin(kπx_i/l) = sign · S_i,m` for all `i`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Alias {
+    /// 0-based sleeper mode, or `None` when `k` is a multiple of `N + 1` (a mode with nodes at
+    /// every sleeper, which the pads do not feel).
+    sleeper_mode: Option<usize>,
+    sign: f64,
+}
+
+/// A contact force acting on the rail at a point whose mode shape `sin(kπx/l)` is `shape`.
+#[derive(Debug, Clone, Copy)]
+pub struct PointLoad<'a> {
+    pub force: f64,
+    pub shape: &'a [f64],
+}
+
+/// Response at one sleeper (MODEL.md eq. 7 and eq. 10).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SleeperResponse {
+    /// Rail pad force `F_p,i` (N, compression positive).
+    pub pad_force: f64,
+    /// Ballast force `F_sb,i = F_b,i + S_i` (MODEL.md eq. 10).
+    pub ballast_force: f64,
+    /// Rail displacement above the sleeper `w_r(x_i)` (m).
+    pub rail_displacement: f64,
+    /// `w_s,i` (m).
+    pub sleeper_displacement: f64,
+    /// `w_b,i` (m).
+    pub ballast_displacement: f64,
+}
+
+/// What is needed to evaluate one sleeper's response quickly at every output instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SleeperProbe {
+    /// 1-based sleeper index.
+    pub sleeper: usize,
+    /// `sin(kπx_i/l)`, k = 1..K.
+    rail_shape: Vec<f64>,
+    /// `S_im = sin(mπi/(N+1))`, m = 1..N.
+    sleeper_row: Vec<f64>,
+}
+
+/// Track displacements and rates in physical coordinates (sleepers and ballast per sleeper).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhysicalTrackState {
+    pub rail_modes: Vec<f64>,
+    pub sleepers: Vec<f64>,
+    pub ballast: Vec<f64>,
+    pub rail_mode_rates: Vec<f64>,
+    pub sleeper_rates: Vec<f64>,
+    pub ballast_rates: Vec<f64>,
+}
+
+/// The track's equations of motion in the block-diagonal basis (see the module docs).
+#[derive(Debug, Clone)]
+pub struct Track {
+    params: TrackParams,
+    modes: usize,
+    sleepers: usize,
+    rail_length: f64,
+    /// `(EI/m_r)(kπ/l)⁴`.
+    rail_stiffness_per_mass: Vec<f64>,
+    alias: Vec<Alias>,
+    /// `K ≤ N`: mode `k` is sleeper mode `k` with sign +1 and the pad coupling is diagonal.
+    aliasing_is_identity: bool,
+    /// `λ_m`, eigenvalues of the ballast shear operator.
+    shear_eigenvalue: Vec<f64>,
+    /// `K_f + λ_m K_w` and `C_f + λ_m C_w`: what holds ballast mode `m` down.
+    ballast_support_stiffness: Vec<f64>,
+    ballast_support_damping: Vec<f64>,
+    /// `2/(m_r l)`, the modal force factor of MODEL.md's rail equation.
+    modal_force_factor: f64,
+    // Work space of `derivative`, kept to avoid allocation on the hot path.
+    rail_at_sleepers: Vec<f64>,
+    rail_rate_at_sleepers: Vec<f64>,
+    pad_force_modal: Vec<f64>,
+}
+
+impl Track {
+    /// Builds the track. `params` must have passed `TrackParams::validate`.
+    pub fn new(params: &TrackParams) -> Self {
+        let modes = params.mode_count;
+        let sleepers = params.sleeper_count;
+        let rail_length = params.rail_length();
+        let period = 2 * (sleepers + 1);
+        let alias: Vec<Alias> = (1..=modes)
+            .map(|k| {
+                let r = k % period;
+                if r == 0 || r == sleepers + 1 {
+                    Alias {
+                        sleeper_mode: None,
+                        sign: 0.0,
+                    }
+                } else if r <= sleepers {
+                    Alias {
+                        sleeper_mode: Some(r - 1),
+                        sign: 1.0,
+                    }
+                } else {
+                    Alias {
+                        sleeper_mode: Some(period - r - 1),
+                        sign: -1.0,
+                    }
+                }
+            })
+            .collect();
+        let shear_eigenvalue: Vec<f64> = (1..=sleepers)
+            .map(|m| 2.0 - 2.0 * (m as f64 * PI / (sleepers as f64 + 1.0)).cos())
+            .collect();
+        Track {
+            modes,
+            sleepers,
+            rail_length,
+            rail_stiffness_per_mass: (1..=modes)
+                .map(|k| params.rail_mode_frequency(k).powi(2))
+                .collect(),
+            aliasing_is_identity: modes <= sleepers,
+            alias,
+            ballast_support_stiffness: shear_eigenvalue
+                .iter()
+                .map(|l| params.subgrade_stiffness + l * params.ballast_shear_stiffness)
+                .collect(),
+            ballast_support_damping: shear_eigenvalue
+                .iter()
+                .map(|l| params.subgrade_damping + l * params.ballast_shear_damping)
+                .collect(),
+            shear_eigenvalue,
+            modal_force_factor: 2.0 / (params.rail_mass_per_length * rail_length),
+            rail_at_sleepers: vec![0.0; sleepers],
+            rail_rate_at_sleepers: vec![0.0; sleepers],
+            pad_force_modal: vec![0.0; sleepers],
+            params: params.clone(),
+        }
+    }
+
+    pub fn params(&self) -> &TrackParams {
+        &self.params
+    }
+
+    pub fn mode_count(&self) -> usize {
+        self.modes
+    }
+
+    pub fn sleeper_count(&self) -> usize {
+        self.sleepers
+    }
+
+    pub fn rail_length(&self) -> f64 {
+        self.rail_length
+    }
+
+    /// Number of state values: `2(K + 2N)`.
+    pub fn state_len(&self) -> usize {
+        2 * (self.modes + 2 * self.sleepers)
+    }
+
+    fn positions_len(&self) -> usize {
+        self.modes + 2 * self.sleepers
+    }
+
+    /// `sin(kπx/l)` for k = 1..K into `shape`, by repeated rotation (one `sin_cos` per call;
+    /// the rounding error grows only linearly in `k`).
+    pub fn mode_shape(&self, x: f64, shape: &mut [f64]) {
+        let (sin, cos) = (PI * x / self.rail_length).sin_cos();
+        let (mut s, mut c) = (sin, cos);
+        for value in shape.iter_mut().take(self.modes) {
+            *value = s;
+            (s, c) = (s * cos + c * sin, c * cos - s * sin);
+        }
+    }
+
+    /// `∂/∂x sin(kπx/l) = (kπ/l) cos(kπx/l)` for k = 1..K into `slope`.
+    pub fn mode_slope(&self, x: f64, slope: &mut [f64]) {
+        let (sin, cos) = (PI * x / self.rail_length).sin_cos();
+        let (mut s, mut c) = (sin, cos);
+        let wavenumber = PI / self.rail_length;
+        for (k, value) in slope.iter_mut().take(self.modes).enumerate() {
+            *value = (k as f64 + 1.0) * wavenumber * c;
+            (s, c) = (s * cos + c * sin, c * cos - s * sin);
+        }
+    }
+
+    /// A fresh mode-shape vector at `x`.
+    pub fn mode_shape_at(&self, x: f64) -> Vec<f64> {
+        let mut shape = vec![0.0; self.modes];
+        self.mode_shape(x, &mut shape);
+        shape
+    }
+
+    /// `w_r(x) = Σ_k sin(kπx/l) q_k` for the mode shape of `x`.
+    pub fn rail_displacement(&self, state: &[f64], shape: &[f64]) -> f64 {
+        dot(&state[..self.modes], shape)
+    }
+
+    /// `∂w_r/∂t` at a fixed point of mode shape `shape`.
+    pub fn rail_velocity(&self, state: &[f64], shape: &[f64]) -> f64 {
+        let rates = self.positions_len();
+        dot(&state[rates..rates + self.modes], shape)
+    }
+
+    /// Time derivative of the track state under the point loads (MODEL.md "Track": the rail
+    /// modal equation, eq. 7, the sleeper and the ballast equations), in the block basis.
+    pub fn derivative(&mut self, state: &[f64], loads: &[PointLoad], rate: &mut [f64]) {
+        let (k_modes, n) = (self.modes, self.sleepers);
+        let p = &self.params;
+        let (positions, rates) = state.split_at(self.positions_len());
+        let (q, rest) = positions.split_at(k_modes);
+        let (a, b) = rest.split_at(n);
+        let (q_rate, rest) = rates.split_at(k_modes);
+        let (a_rate, b_rate) = rest.split_at(n);
+        let (d_positions, d_rates) = rate.split_at_mut(self.positions_len());
+        d_positions.copy_from_slice(rates);
+        let (q_acc, rest) = d_rates.split_at_mut(k_modes);
+        let (a_acc, b_acc) = rest.split_at_mut(n);
+
+        // Rail displacement seen by the sleepers, per sleeper mode: Q_m, Q̇_m.
+        if self.aliasing_is_identity {
+            self.rail_at_sleepers[..k_modes].copy_from_slice(q);
+            self.rail_at_sleepers[k_modes..].fill(0.0);
+            self.rail_rate_at_sleepers[..k_modes].copy_from_slice(q_rate);
+            self.rail_rate_at_sleepers[k_modes..].fill(0.0);
+        } else {
+            self.rail_at_sleepers.fill(0.0);
+            self.rail_rate_at_sleepers.fill(0.0);
+            for ((alias, qk), qk_rate) in self.alias.iter().zip(q).zip(q_rate) {
+                if let Some(m) = alias.sleeper_mode {
+                    self.rail_at_sleepers[m] += alias.sign * qk;
+                    self.rail_rate_at_sleepers[m] += alias.sign * qk_rate;
+                }
+            }
+        }
+
+        // Sleeper and ballast modes (the sleeper and ballast-block equations, diagonalised).
+        let (inv_ms, inv_mb) = (1.0 / p.sleeper_mass, 1.0 / p.ballast_mass);
+        for m in 0..n {
+            let pad = p.pad_stiffness * (self.rail_at_sleepers[m] - a[m])
+                + p.pad_damping * (self.rail_rate_at_sleepers[m] - a_rate[m]);
+            let ballast =
+                p.ballast_stiffness * (a[m] - b[m]) + p.ballast_damping * (a_rate[m] - b_rate[m]);
+            a_acc[m] = (pad - ballast) * inv_ms;
+            b_acc[m] = (ballast
+                - self.ballast_support_stiffness[m] * b[m]
+                - self.ballast_support_damping[m] * b_rate[m])
+                * inv_mb;
+            self.pad_force_modal[m] = pad;
+        }
+
+        // Rail modes: q̈_k = −ω_k² q_k + 2/(m_r l)·[Σ_j P_j sin(kπx_j/l) − Σ_i F_p,i sin(kπx_i/l)].
+        let pad_projection = 0.5 * (n as f64 + 1.0);
+        let factor = self.modal_force_factor;
+        for k in 0..k_modes {
+            let mut generalized = 0.0;
+            for load in loads {
+                generalized += load.force * load.shape[k];
+            }
+            let pad = if self.aliasing_is_identity {
+                self.pad_force_modal[k]
+            } else {
+                let alias = self.alias[k];
+                alias
+                    .sleeper_mode
+                    .map_or(0.0, |m| alias.sign * self.pad_force_modal[m])
+            };
+            q_acc[k] = -self.rail_stiffness_per_mass[k] * q[k]
+                + factor * (generalized - pad_projection * pad);
+        }
+    }
+
+    /// Static deflection under point loads `(x, P)`: all rates zero, solved block by block in
+    /// closed form (each block is a chain of springs under its modal loads).
+    pub fn static_state(&self, loads: &[(f64, f64)]) -> Vec<f64> {
+        let (k_modes, n) = (self.modes, self.sleepers);
+        let p = &self.params;
+        let mut generalized = vec![0.0; k_modes];
+        let mut shape = vec![0.0; k_modes];
+        for &(x, force) in loads {
+            self.mode_shape(x, &mut shape);
+            for (g, s) in generalized.iter_mut().zip(&shape) {
+                *g += self.modal_force_factor * force * s;
+            }
+        }
+        // Rail equation at rest: ω_k² q_k + β σ_k f_m = g_k, β = 2/(m_r l)·(N+1)/2.
+        let beta = self.modal_force_factor * 0.5 * (n as f64 + 1.0);
+        let mut free_rail = vec![0.0; n]; // Σ σ_k g_k/ω_k² over the modes of block m
+        let mut rail_flexibility = vec![0.0; n]; // Σ 1/ω_k²
+        for (k, alias) in self.alias.iter().enumerate() {
+            if let Some(m) = alias.sleeper_mode {
+                free_rail[m] += alias.sign * generalized[k] / self.rail_stiffness_per_mass[k];
+                rail_flexibility[m] += 1.0 / self.rail_stiffness_per_mass[k];
+            }
+        }
+        // Pad, ballast and support in series: Q_m = c_m f_m.
+        let mut pad_force = vec![0.0; n];
+        let mut state = vec![0.0; self.state_len()];
+        for m in 0..n {
+            let compliance = 1.0 / p.pad_stiffness
+                + 1.0 / p.ballast_stiffness
+                + 1.0 / self.ballast_support_stiffness[m];
+            let rail = free_rail[m] / (1.0 + beta * rail_flexibility[m] / compliance);
+            let force = rail / compliance;
+            pad_force[m] = force;
+            let ballast = force / self.ballast_support_stiffness[m];
+            state[k_modes + m] = ballast + force / p.ballast_stiffness;
+            state[k_modes + n + m] = ballast;
+        }
+        for (k, alias) in self.alias.iter().enumerate() {
+            let pad = alias.sleeper_mode.map_or(0.0, |m| alias.sign * pad_force[m]);
+            state[k] = (generalized[k] - beta * pad) / self.rail_stiffness_per_mass[k];
+        }
+        state
+    }
+
+    /// A probe for sleeper `sleeper` (1-based, `1 ≤ sleeper ≤ N`).
+    pub fn sleeper_probe(&self, sleeper: usize) -> Option<SleeperProbe> {
+        if sleeper == 0 || sleeper > self.sleepers {
+            return None;
+        }
+        let x = sleeper as f64 * self.params.sleeper_spacing;
+        let n1 = self.sleepers as f64 + 1.0;
+        Some(SleeperProbe {
+            sleeper,
+            rail_shape: self.mode_shape_at(x),
+            sleeper_row: (1..=self.sleepers)
+                .map(|m| (PI * (m * sleeper) as f64 / n1).sin())
+                .collect(),
+        })
+    }
+
+    /// Pad force, ballast force (eq. 10) and displacements at the probed sleeper.
+    pub fn sleeper_response(&self, state: &[f64], probe: &SleeperProbe) -> SleeperResponse {
+        let (k_modes, n) = (self.modes, self.sleepers);
+        let p = &self.params;
+        let rates = self.positions_len();
+        let row = &probe.sleeper_row;
+        let rail = dot(&state[..k_modes], &probe.rail_shape);
+        let rail_rate = dot(&state[rates..rates + k_modes], &probe.rail_shape);
+        let a = &state[k_modes..k_modes + n];
+        let b = &state[k_modes + n..rates];
+        let a_rate = &state[rates + k_modes..rates + k_modes + n];
+        let b_rate = &state[rates + k_modes + n..];
+        let sleeper = dot(a, row);
+        let sleeper_rate = dot(a_rate, row);
+        let ballast = dot(b, row);
+        let ballast_rate = dot(b_rate, row);
+        let mut shear = 0.0;
+        for m in 0..n {
+            shear += row[m]
+                * self.shear_eigenvalue[m]
+                * (p.ballast_shear_stiffness * b[m] + p.ballast_shear_damping * b_rate[m]);
+        }
+        let ballast_spring =
+            p.ballast_stiffness * (sleeper - ballast) + p.ballast_damping * (sleeper_rate - ballast_rate);
+        SleeperResponse {
+            pad_force: p.pad_stiffness * (rail - sleeper) + p.pad_damping * (rail_rate - sleeper_rate),
+            ballast_force: ballast_spring + shear,
+            rail_displacement: rail,
+            sleeper_displacement: sleeper,
+            ballast_displacement: ballast,
+        }
+    }
+
+    /// The state in physical coordinates (O(N²); for checks and exports, not the hot path).
+    pub fn physical_state(&self, state: &[f64]) -> PhysicalTrackState {
+        let (k_modes, n) = (self.modes, self.sleepers);
+        let rates = self.positions_len();
+        let synth = |modal: &[f64]| -> Vec<f64> {
+            (1..=n)
+                .map(|i| {
+                    (1..=n)
+                        .map(|m| modal[m - 1] * (PI * (m * i) as f64 / (n as f64 + 1.0)).sin())
+                        .sum()
+                })
+                .collect()
+        };
+        PhysicalTrackState {
+            rail_modes: state[..k_modes].to_vec(),
+            sleepers: synth(&state[k_modes..k_modes + n]),
+            ballast: synth(&state[k_modes + n..rates]),
+            rail_mode_rates: state[rates..rates + k_modes].to_vec(),
+            sleeper_rates: synth(&state[rates + k_modes..rates + k_modes + n]),
+            ballast_rates: synth(&state[rates + k_modes + n..]),
+        }
+    }
+
+    /// Inverse of `physical_state`: `a = 2/(N+1)·S w` (S is its own inverse up to that factor).
+    pub fn from_physical(&self, physical: &PhysicalTrackState) -> Vec<f64> {
+        let n = self.sleepers;
+        let analyse = |values: &[f64]| -> Vec<f64> {
+            (1..=n)
+                .map(|m| {
+                    2.0 / (n as f64 + 1.0)
+                        * (1..=n)
+                            .map(|i| values[i - 1] * (PI * (m * i) as f64 / (n as f64 + 1.0)).sin())
+                            .sum::<f64>()
+                })
+                .collect()
+        };
+        let mut state = Vec::with_capacity(self.state_len());
+        state.extend_from_slice(&physical.rail_modes);
+        state.extend(analyse(&physical.sleepers));
+        state.extend(analyse(&physical.ballast));
+        state.extend_from_slice(&physical.rail_mode_rates);
+        state.extend(analyse(&physical.sleeper_rates));
+        state.extend(analyse(&physical.ballast_rates));
+        state
+    }
+}
+
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
