@@ -1,0 +1,675 @@
+//! The C entry points of FMI 2.0 Co-Simulation (§2.1 common functions, §4.2 co-simulation
+//! functions), exported with their plain names. One binary serves every FMU of the registry:
+//! `fmi2Instantiate` picks the adapter by GUID.
+//!
+//! Every function catches panics (no unwinding into C), checks every pointer and the state
+//! table of §4.2.4, and logs why it refused. The safety contract of each function is the one
+//! the FMI 2.0 standard places on the importer: pointers are either NULL or valid for the
+//! stated number of elements, and one instance is not used from two threads at once.
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use std::any::Any;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+use super::types::{
+    fmi2Boolean, fmi2Byte, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status,
+    fmi2String, fmi2ValueReference,
+};
+
+use super::instance::{allowed, Instance, State, StatusKind};
+use super::logging::{send, CallbackFunctions, LogCategory, Logger};
+use super::uri::file_uri_to_path;
+
+/// `fmi2CoSimulation` in `fmi2Type`; taken as a plain C int so that any value is legal.
+const FMI2_CO_SIMULATION: i32 = 1;
+
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    if let Some(text) = payload.downcast_ref::<&str>() {
+        (*text).to_owned()
+    } else if let Some(text) = payload.downcast_ref::<String>() {
+        text.clone()
+    } else {
+        "unknown panic".to_owned()
+    }
+}
+
+/// Runs `body` on the instance behind `c` after the state check, turning `Err` into a logged
+/// `fmi2Error` and a panic into a logged `fmi2Error` with the instance in the error state.
+fn call<F>(c: fmi2Component, function: &str, mask: u16, body: F) -> fmi2Status
+where
+    F: FnOnce(&mut Instance) -> Result<fmi2Status, String>,
+{
+    let instance_ptr = c.cast::<Instance>();
+    // SAFETY: `c` is NULL or a pointer returned by fmi2Instantiate and not yet freed.
+    match unsafe { instance_ptr.as_ref() } {
+        Some(instance) if instance.is_valid() => {}
+        _ => return fmi2Status::Error,
+    }
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: checked above; the importer does not share one instance between threads.
+        let instance = unsafe { &mut *instance_ptr };
+        instance.check_state(function, mask)?;
+        body(instance)
+    }));
+    // SAFETY: as above; the closure's borrow has ended.
+    let instance = unsafe { &mut *instance_ptr };
+    match outcome {
+        Ok(Ok(status)) => status,
+        Ok(Err(message)) => {
+            instance.logger.error(&format!("{function}: {message}"));
+            fmi2Status::Error
+        }
+        Err(payload) => {
+            instance.set_state(State::Error);
+            let message = format!("{function}: internal error: {}", panic_message(&*payload));
+            let _ = catch_unwind(AssertUnwindSafe(|| instance.logger.error(&message)));
+            fmi2Status::Error
+        }
+    }
+}
+
+/// A C array of `count` elements as a slice; NULL is fine only when `count` is 0.
+unsafe fn input_slice<'a, T>(
+    pointer: *const T,
+    count: usize,
+    what: &str,
+) -> Result<&'a [T], String> {
+    if count == 0 {
+        return Ok(&[]);
+    }
+    if pointer.is_null() {
+        return Err(format!("{what} is NULL but nvr = {count}"));
+    }
+    if count > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(format!("nvr = {count} is too large"));
+    }
+    // SAFETY: the importer guarantees `count` valid elements (see the module doc).
+    Ok(unsafe { std::slice::from_raw_parts(pointer, count) })
+}
+
+unsafe fn output_slice<'a, T>(
+    pointer: *mut T,
+    count: usize,
+    what: &str,
+) -> Result<&'a mut [T], String> {
+    if count == 0 {
+        return Ok(&mut []);
+    }
+    if pointer.is_null() {
+        return Err(format!("{what} is NULL but nvr = {count}"));
+    }
+    if count > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(format!("nvr = {count} is too large"));
+    }
+    // SAFETY: as for `input_slice`.
+    Ok(unsafe { std::slice::from_raw_parts_mut(pointer, count) })
+}
+
+unsafe fn c_text(text: *const c_char) -> Option<String> {
+    // SAFETY: NULL or a NUL-terminated string (FMI 2.0 §2.1.2).
+    unsafe { text.as_ref() }.map(|_| {
+        unsafe { CStr::from_ptr(text) }
+            .to_string_lossy()
+            .into_owned()
+    })
+}
+
+// ---- §2.1.4 inquire platform and version -----------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetDebugLogging",
+        allowed::SET_DEBUG_LOGGING,
+        |instance| {
+            let pointers = unsafe { input_slice(categories, nCategories, "categories") }?;
+            let mut names = Vec::with_capacity(pointers.len());
+            for (position, pointer) in pointers.iter().enumerate() {
+                let name = unsafe { c_text(*pointer) }
+                    .ok_or_else(|| format!("categories[{position}] is NULL"))?;
+                names.push(name);
+            }
+            instance.logger.set_debug_logging(loggingOn != 0, &names)?;
+            Ok(fmi2Status::Ok)
+        },
+    )
+}
+
+// ---- §2.1.5 creation and destruction --------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: i32,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    catch_unwind(AssertUnwindSafe(|| unsafe {
+        instantiate(
+            instanceName,
+            fmuType,
+            fmuGUID,
+            fmuResourceLocation,
+            functions,
+            loggingOn,
+        )
+    }))
+    .unwrap_or(ptr::null_mut())
+}
+
+unsafe fn instantiate(
+    instance_name: fmi2String,
+    fmu_type: i32,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const CallbackFunctions,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: NULL or valid during this call; the members are copied (§2.1.5).
+    let Some(functions) = (unsafe { functions.as_ref() }) else {
+        return ptr::null_mut();
+    };
+    let (callback, environment) = (functions.logger, functions.component_environment);
+    let name = unsafe { c_text(instance_name) }.unwrap_or_default();
+    let refuse = |message: &str| {
+        let c_name = super::logging::to_c_string(&name);
+        send(
+            callback,
+            environment,
+            &c_name,
+            fmi2Status::Error,
+            LogCategory::StatusError,
+            &format!("fmi2Instantiate: {message}"),
+        );
+        ptr::null_mut()
+    };
+    if name.is_empty() {
+        return refuse("instanceName is NULL or empty");
+    }
+    if fmu_type != FMI2_CO_SIMULATION {
+        return refuse(&format!(
+            "fmuType {fmu_type} is not fmi2CoSimulation: these FMUs support co-simulation only"
+        ));
+    }
+    let Some(guid) = (unsafe { c_text(guid) }) else {
+        return refuse("fmuGUID is NULL");
+    };
+    let Some(adapter) = crate::fmus::instantiable_adapters()
+        .iter()
+        .copied()
+        .find(|adapter| adapter.description().guid() == guid)
+    else {
+        return refuse(&format!(
+            "fmuGUID {guid} matches no model of this binary: modelDescription.xml and the binary do not belong together"
+        ));
+    };
+    let logger = Logger::new(callback, environment, &name, logging_on != 0);
+    let resource_dir = match unsafe { c_text(resource_location) } {
+        None => {
+            logger.event("fmi2Instantiate: no fmuResourceLocation given");
+            None
+        }
+        Some(uri) => match file_uri_to_path(&uri) {
+            Ok(path) => Some(path),
+            Err(message) => {
+                logger.warning(&format!(
+                    "fmi2Instantiate: fmuResourceLocation ignored: {message}"
+                ));
+                None
+            }
+        },
+    };
+    let instance = Instance::new(adapter, logger, resource_dir);
+    instance.logger.event(&format!(
+        "fmi2Instantiate: instance of {} created",
+        instance.model_name()
+    ));
+    Box::into_raw(Box::new(instance)).cast()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    let instance_ptr = c.cast::<Instance>();
+    // SAFETY: NULL or an instance from fmi2Instantiate not freed yet.
+    match unsafe { instance_ptr.as_ref() } {
+        Some(instance) if instance.is_valid() => {}
+        _ => return,
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: created by Box::into_raw in fmi2Instantiate.
+        let mut instance = unsafe { Box::from_raw(instance_ptr) };
+        instance.logger.event("fmi2FreeInstance");
+        instance.invalidate();
+        drop(instance);
+    }));
+}
+
+// ---- §2.1.6 initialization, termination, resetting ------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _toleranceDefined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetupExperiment",
+        allowed::SETUP_EXPERIMENT,
+        |instance| instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime)),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2EnterInitializationMode",
+        allowed::ENTER_INITIALIZATION_MODE,
+        |instance| instance.enter_initialization_mode(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2ExitInitializationMode",
+        allowed::EXIT_INITIALIZATION_MODE,
+        |instance| instance.exit_initialization_mode(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Terminate", allowed::TERMINATE, |instance| {
+        instance.terminate()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Reset", allowed::RESET, |instance| instance.reset())
+}
+
+// ---- §2.1.7 getting and setting variable values ---------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetReal", allowed::GET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        let out = unsafe { output_slice(value, nvr, "value") }?;
+        instance.get_real(vrs, out)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, "fmi2GetInteger", allowed::GET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        let out = unsafe { output_slice(value, nvr, "value") }?;
+        instance.get_integer(vrs, out)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2GetBoolean", allowed::GET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        unsafe { output_slice(value, nvr, "value") }?;
+        instance.check_no_such_variables(vrs, "Boolean")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2GetString", allowed::GET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        unsafe { output_slice(value, nvr, "value") }?;
+        instance.check_no_such_variables(vrs, "String")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2SetReal", allowed::SET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        let values = unsafe { input_slice(value, nvr, "value") }?;
+        instance.set_real(vrs, values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    call(c, "fmi2SetInteger", allowed::SET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        let values = unsafe { input_slice(value, nvr, "value") }?;
+        instance.set_integer(vrs, values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2SetBoolean", allowed::SET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        unsafe { input_slice(value, nvr, "value") }?;
+        instance.check_no_such_variables(vrs, "Boolean")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2SetString", allowed::SET_VALUES, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        unsafe { input_slice(value, nvr, "value") }?;
+        instance.check_no_such_variables(vrs, "String")
+    })
+}
+
+// ---- §2.1.8 FMU state, §2.1.9 directional derivatives: not provided ------------------------
+
+fn not_supported(instance: &Instance, capability: &str) -> Result<fmi2Status, String> {
+    Err(format!(
+        "not supported by {} ({capability}=\"false\")",
+        instance.model_name()
+    ))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    _FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2GetFMUstate", allowed::FMU_STATE, |instance| {
+        not_supported(instance, "canGetAndSetFMUstate")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate) -> fmi2Status {
+    call(c, "fmi2SetFMUstate", allowed::FMU_STATE, |instance| {
+        not_supported(instance, "canGetAndSetFMUstate")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    _FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2FreeFMUstate", allowed::FMU_STATE, |instance| {
+        not_supported(instance, "canGetAndSetFMUstate")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    _FMUstate: fmi2FMUstate,
+    _size: *mut usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SerializedFMUstateSize",
+        allowed::FMU_STATE,
+        |instance| not_supported(instance, "canSerializeFMUstate"),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    _FMUstate: fmi2FMUstate,
+    _serializedState: *mut fmi2Byte,
+    _size: usize,
+) -> fmi2Status {
+    call(c, "fmi2SerializeFMUstate", allowed::FMU_STATE, |instance| {
+        not_supported(instance, "canSerializeFMUstate")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    _serializedState: *const fmi2Byte,
+    _size: usize,
+    _FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2DeSerializeFMUstate",
+        allowed::FMU_STATE,
+        |instance| not_supported(instance, "canSerializeFMUstate"),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetDirectionalDerivative",
+        allowed::DIRECTIONAL_DERIVATIVE,
+        |instance| not_supported(instance, "providesDirectionalDerivative"),
+    )
+}
+
+// ---- §4.2.1 transfer of input/output values and parameters ----------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetRealInputDerivatives",
+        allowed::SET_REAL_INPUT_DERIVATIVES,
+        |instance| {
+            let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+            let orders = unsafe { input_slice(order, nvr, "order") }?;
+            let values = unsafe { input_slice(value, nvr, "value") }?;
+            instance.set_real_input_derivatives(vrs, orders, values)
+        },
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        allowed::GET_REAL_OUTPUT_DERIVATIVES,
+        |instance| {
+            let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+            let orders = unsafe { input_slice(order, nvr, "order") }?;
+            let out = unsafe { output_slice(value, nvr, "value") }?;
+            instance.get_real_output_derivatives(vrs, orders, out)
+        },
+    )
+}
+
+// ---- §4.2.2 computation ---------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2DoStep", allowed::DO_STEP, |instance| {
+        instance.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2CancelStep", allowed::ANY, |instance| {
+        Err(format!(
+            "not supported by {}: fmi2DoStep is synchronous, there is never a step to cancel",
+            instance.model_name()
+        ))
+    })
+}
+
+// ---- §4.2.3 retrieving the slave status -----------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: i32,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    call(c, "fmi2GetStatus", allowed::GET_STATUS, |instance| {
+        let kind = StatusKind::from_c(s)?;
+        unsafe { output_slice(value, 1, "value") }?;
+        instance.get_status(kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: i32,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetRealStatus", allowed::GET_STATUS, |instance| {
+        let kind = StatusKind::from_c(s)?;
+        let out = unsafe { output_slice(value, 1, "value") }?;
+        let mut result = 0.0;
+        let status = instance.get_real_status(kind, &mut result)?;
+        if status == fmi2Status::Ok {
+            if let Some(slot) = out.first_mut() {
+                *slot = result;
+            }
+        }
+        Ok(status)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: i32,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, "fmi2GetIntegerStatus", allowed::GET_STATUS, |instance| {
+        let kind = StatusKind::from_c(s)?;
+        unsafe { output_slice(value, 1, "value") }?;
+        instance.get_integer_status(kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: i32,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2GetBooleanStatus", allowed::GET_STATUS, |instance| {
+        let kind = StatusKind::from_c(s)?;
+        let out = unsafe { output_slice(value, 1, "value") }?;
+        let mut result = 0;
+        let status = instance.get_boolean_status(kind, &mut result)?;
+        if status == fmi2Status::Ok {
+            if let Some(slot) = out.first_mut() {
+                *slot = result;
+            }
+        }
+        Ok(status)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: i32,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2GetStringStatus", allowed::GET_STATUS, |instance| {
+        let kind = StatusKind::from_c(s)?;
+        unsafe { output_slice(value, 1, "value") }?;
+        instance.get_string_status(kind)
+    })
+}

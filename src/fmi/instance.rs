@@ -1,0 +1,632 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine (§4.2.4), argument checks and
+//! the value store. Everything here is safe Rust; the C boundary is in `exports`.
+
+use std::path::PathBuf;
+
+use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2ValueReference};
+
+use super::description::FmuDescription;
+use super::logging::Logger;
+use super::values::{Inputs, Values};
+use super::variables::{Causality, Variability, Variable, VariableKind};
+use super::{FmuAdapter, Simulation};
+
+/// The states of FMI 2.0 §4.2.4. `StepInProgress` is never entered: `fmi2DoStep` is
+/// synchronous, so it never returns `fmi2Pending`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    pub fn bit(self) -> u16 {
+        1 << (self as u16)
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "instantiated",
+            State::InitializationMode => "initializationMode",
+            State::StepComplete => "stepComplete",
+            State::StepInProgress => "stepInProgress",
+            State::StepFailed => "stepFailed",
+            State::StepCanceled => "stepCanceled",
+            State::Terminated => "terminated",
+            State::Error => "error",
+            State::Fatal => "fatal",
+        }
+    }
+}
+
+/// The table of allowed calls per state, FMI 2.0 §4.2.4 (one bit per `State`).
+pub mod allowed {
+    use super::State::*;
+
+    const fn set(states: &[super::State]) -> u16 {
+        let mut mask = 0;
+        let mut i = 0;
+        while i < states.len() {
+            mask |= 1 << (states[i] as u16);
+            i += 1;
+        }
+        mask
+    }
+
+    pub const ANY: u16 = u16::MAX;
+    pub const SET_DEBUG_LOGGING: u16 = set(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepInProgress,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    pub const SETUP_EXPERIMENT: u16 = set(&[Instantiated]);
+    pub const ENTER_INITIALIZATION_MODE: u16 = set(&[Instantiated]);
+    pub const EXIT_INITIALIZATION_MODE: u16 = set(&[InitializationMode]);
+    pub const TERMINATE: u16 = set(&[StepComplete, StepFailed, StepCanceled]);
+    pub const RESET: u16 = set(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    pub const GET_VALUES: u16 = set(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    pub const SET_VALUES: u16 = set(&[Instantiated, InitializationMode, StepComplete]);
+    pub const FMU_STATE: u16 = RESET;
+    pub const DIRECTIONAL_DERIVATIVE: u16 = GET_VALUES;
+    pub const SET_REAL_INPUT_DERIVATIVES: u16 = SET_VALUES;
+    pub const GET_REAL_OUTPUT_DERIVATIVES: u16 =
+        set(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    pub const DO_STEP: u16 = set(&[StepComplete]);
+    pub const CANCEL_STEP: u16 = set(&[StepInProgress]);
+    pub const GET_STATUS: u16 = set(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+}
+
+/// A value written in `<CoSimulation>`-free form: what `fmi2GetStatus` & co. ask about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+}
+
+impl StatusKind {
+    pub fn from_c(kind: i32) -> Result<StatusKind, String> {
+        match kind {
+            0 => Ok(StatusKind::DoStepStatus),
+            1 => Ok(StatusKind::PendingStatus),
+            2 => Ok(StatusKind::LastSuccessfulTime),
+            3 => Ok(StatusKind::Terminated),
+            other => Err(format!("unknown fmi2StatusKind {other}")),
+        }
+    }
+}
+
+const INSTANCE_MAGIC: u64 = 0x7261_696c_7674_6931;
+
+pub struct Instance {
+    magic: u64,
+    description: &'static FmuDescription,
+    adapter: &'static dyn FmuAdapter,
+    pub logger: Logger,
+    state: State,
+    values: Values,
+    start_values: Values,
+    /// 1st and 2nd derivative of each Real input, indexed like the variable table.
+    input_derivatives: Vec<[f64; 2]>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    simulation: Option<Box<dyn Simulation>>,
+}
+
+fn time_tolerance(time: f64) -> f64 {
+    1e-9 * time.abs().max(1.0)
+}
+
+impl Instance {
+    pub fn new(
+        adapter: &'static dyn FmuAdapter,
+        logger: Logger,
+        resource_dir: Option<PathBuf>,
+    ) -> Instance {
+        let description = adapter.description();
+        let mut start_values = Values::new(description);
+        start_values.set_resource_dir(resource_dir);
+        Instance {
+            magic: INSTANCE_MAGIC,
+            description,
+            adapter,
+            logger,
+            state: State::Instantiated,
+            values: start_values.clone(),
+            input_derivatives: vec![[0.0; 2]; start_values.len()],
+            start_values,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            simulation: None,
+        }
+    }
+
+    /// Whether this looks like a live instance (guards against stale or foreign handles).
+    pub fn is_valid(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    pub fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn set_state(&mut self, state: State) {
+        self.state = state;
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn model_name(&self) -> &str {
+        &self.description.model_name
+    }
+
+    pub fn check_state(&self, function: &str, mask: u16) -> Result<(), String> {
+        if mask & self.state.bit() != 0 {
+            Ok(())
+        } else {
+            Err(format!(
+                "{function} is not allowed in state {}",
+                self.state.name()
+            ))
+        }
+    }
+
+    fn variable(&self, vr: fmi2ValueReference) -> Result<(usize, &'static Variable), String> {
+        let index = vr as usize;
+        self.description
+            .variables
+            .get(index)
+            .map(|variable| (index, variable))
+            .ok_or_else(|| format!("unknown value reference {vr}"))
+    }
+
+    fn typed_variable(
+        &self,
+        vr: fmi2ValueReference,
+        type_name: &str,
+    ) -> Result<(usize, &'static Variable), String> {
+        match self.variable(vr) {
+            Ok((index, variable)) if variable.kind.type_name() == type_name => {
+                Ok((index, variable))
+            }
+            Ok((_, variable)) => Err(format!(
+                "value reference {vr} ({}) is a {}, not a {type_name}",
+                variable.name,
+                variable.kind.type_name()
+            )),
+            // No Boolean or String variables exist, so those calls only see this branch.
+            Err(_) => Err(format!("unknown {type_name} value reference {vr}")),
+        }
+    }
+
+    /// FMI 2.0 §4.2.4 conditions (1), (3), (6) on which variables may be set in which state.
+    fn check_settable(&self, vr: fmi2ValueReference, variable: &Variable) -> Result<(), String> {
+        let state = self.state;
+        let allowed = match variable.causality {
+            Causality::Output | Causality::CalculatedParameter => {
+                return Err(format!(
+                    "{} (value reference {vr}) is a {} and cannot be set",
+                    variable.name,
+                    variable.causality.as_str()
+                ))
+            }
+            Causality::Parameter => match variable.variability {
+                Variability::Tunable => matches!(
+                    state,
+                    State::Instantiated | State::InitializationMode | State::StepComplete
+                ),
+                _ => matches!(state, State::Instantiated | State::InitializationMode),
+            },
+            Causality::Input => matches!(
+                state,
+                State::Instantiated | State::InitializationMode | State::StepComplete
+            ),
+        };
+        if allowed {
+            Ok(())
+        } else {
+            Err(format!(
+                "{} (value reference {vr}, {} {}) cannot be set in state {}",
+                variable.name,
+                variable.variability.as_str(),
+                variable.causality.as_str(),
+                state.name()
+            ))
+        }
+    }
+
+    // ---- §2.1.6 SetupExperiment, initialization, termination, reset -----------------------
+
+    pub fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<fmi2Status, String> {
+        if !start_time.is_finite() {
+            return Err(format!("startTime {start_time} is not finite"));
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() || stop < start_time {
+                return Err(format!(
+                    "stopTime {stop} must be finite and not before startTime {start_time}"
+                ));
+            }
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        Ok(fmi2Status::Ok)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<fmi2Status, String> {
+        self.state = State::InitializationMode;
+        self.logger.event("entered initialization mode");
+        Ok(fmi2Status::Ok)
+    }
+
+    /// Builds the simulation from every value and publishes its outputs and calculated
+    /// parameters, so that they are readable right after this call. Before it (in
+    /// initializationMode) outputs read as their start value, 0 where none is declared.
+    pub fn exit_initialization_mode(&mut self) -> Result<fmi2Status, String> {
+        match self.adapter.initialize(&self.values, self.start_time) {
+            Ok(simulation) => {
+                simulation.write_outputs(&mut self.values);
+                self.simulation = Some(simulation);
+                self.time = self.start_time;
+                self.state = State::StepComplete;
+                self.logger
+                    .event(&format!("initialized at t = {}", self.start_time));
+                Ok(fmi2Status::Ok)
+            }
+            Err(message) => {
+                self.state = State::Error;
+                Err(format!("initialization failed: {message}"))
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> Result<fmi2Status, String> {
+        self.state = State::Terminated;
+        self.logger
+            .event(&format!("terminated at t = {}", self.time));
+        Ok(fmi2Status::Ok)
+    }
+
+    /// §2.1.6 fmi2Reset: back to instantiated with the start values (logging settings kept).
+    pub fn reset(&mut self) -> Result<fmi2Status, String> {
+        self.values = self.start_values.clone();
+        self.input_derivatives
+            .iter_mut()
+            .for_each(|d| *d = [0.0; 2]);
+        self.simulation = None;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.state = State::Instantiated;
+        self.logger.event("reset");
+        Ok(fmi2Status::Ok)
+    }
+
+    // ---- §2.1.7 Get/Set ------------------------------------------------------------------
+
+    pub fn get_real(
+        &self,
+        vrs: &[fmi2ValueReference],
+        out: &mut [f64],
+    ) -> Result<fmi2Status, String> {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let (index, _) = self.typed_variable(*vr, "Real")?;
+            *slot = self.values.real_at(index)?;
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    pub fn get_integer(
+        &self,
+        vrs: &[fmi2ValueReference],
+        out: &mut [i32],
+    ) -> Result<fmi2Status, String> {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let (index, _) = self.typed_variable(*vr, "Integer")?;
+            *slot = self.values.integer_at(index)?;
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    /// There are no Boolean or String variables: every value reference is unknown.
+    pub fn check_no_such_variables(
+        &self,
+        vrs: &[fmi2ValueReference],
+        type_name: &str,
+    ) -> Result<fmi2Status, String> {
+        match vrs.first() {
+            Some(vr) => self.typed_variable(*vr, type_name).map(|_| fmi2Status::Ok),
+            None => Ok(fmi2Status::Ok),
+        }
+    }
+
+    /// All values are checked before any is stored, so a refused call changes nothing.
+    pub fn set_real(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        values: &[f64],
+    ) -> Result<fmi2Status, String> {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let (index, variable) = self.typed_variable(*vr, "Real")?;
+            self.check_settable(*vr, variable)?;
+            if !value.is_finite() {
+                return Err(format!(
+                    "{} (value reference {vr}): {value} is not a finite number",
+                    variable.name
+                ));
+            }
+            if let VariableKind::Real { min, max, .. } = variable.kind {
+                if min.is_some_and(|lower| *value < lower)
+                    || max.is_some_and(|upper| *value > upper)
+                {
+                    return Err(format!(
+                        "{} (value reference {vr}): {value} is outside [{}, {}]",
+                        variable.name,
+                        min.map_or("-inf".to_owned(), |v| v.to_string()),
+                        max.map_or("inf".to_owned(), |v| v.to_string())
+                    ));
+                }
+            }
+            checked.push((index, *value));
+        }
+        for (index, value) in checked {
+            self.values.set_real_at(index, value)?;
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    pub fn set_integer(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        values: &[i32],
+    ) -> Result<fmi2Status, String> {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let (index, variable) = self.typed_variable(*vr, "Integer")?;
+            self.check_settable(*vr, variable)?;
+            if let VariableKind::Integer { min, max, .. } = variable.kind {
+                if min.is_some_and(|lower| *value < lower)
+                    || max.is_some_and(|upper| *value > upper)
+                {
+                    return Err(format!(
+                        "{} (value reference {vr}): {value} is outside [{}, {}]",
+                        variable.name,
+                        min.map_or("-inf".to_owned(), |v| v.to_string()),
+                        max.map_or("inf".to_owned(), |v| v.to_string())
+                    ));
+                }
+            }
+            checked.push((index, *value));
+        }
+        for (index, value) in checked {
+            self.values.set_integer_at(index, value)?;
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    // ---- §4.2.1 input and output derivatives -----------------------------------------------
+
+    /// Stored for the next communication step only: they describe the input around the
+    /// current communication point, and are cleared once that step is done.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<fmi2Status, String> {
+        if !self.description.can_interpolate_inputs {
+            return Err(format!(
+                "not supported by {} (canInterpolateInputs=\"false\")",
+                self.description.model_name
+            ));
+        }
+        let mut checked = Vec::with_capacity(vrs.len());
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let (index, variable) = self.typed_variable(*vr, "Real")?;
+            if variable.causality != Causality::Input {
+                return Err(format!(
+                    "{} (value reference {vr}) is not an input",
+                    variable.name
+                ));
+            }
+            if !(1..=2).contains(order) {
+                return Err(format!(
+                    "{} (value reference {vr}): derivative order {order} is not 1 or 2",
+                    variable.name
+                ));
+            }
+            if !value.is_finite() {
+                return Err(format!(
+                    "{} (value reference {vr}): derivative {value} is not finite",
+                    variable.name
+                ));
+            }
+            checked.push((index, *order, *value));
+        }
+        for (index, order, value) in checked {
+            let slot = usize::try_from(order - 1).unwrap_or(0);
+            if let Some(slot) = self
+                .input_derivatives
+                .get_mut(index)
+                .and_then(|d| d.get_mut(slot))
+            {
+                *slot = value;
+            }
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    pub fn get_real_output_derivatives(
+        &self,
+        vrs: &[fmi2ValueReference],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<fmi2Status, String> {
+        let max_order = self.description.max_output_derivative_order;
+        if max_order == 0 {
+            return Err(format!(
+                "not supported by {} (maxOutputDerivativeOrder=\"0\")",
+                self.description.model_name
+            ));
+        }
+        let simulation = self
+            .simulation
+            .as_ref()
+            .ok_or_else(|| "no simulation has been initialized".to_owned())?;
+        for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let (index, variable) = self.typed_variable(*vr, "Real")?;
+            if variable.causality != Causality::Output {
+                return Err(format!(
+                    "{} (value reference {vr}) is not an output",
+                    variable.name
+                ));
+            }
+            if *order < 1 || u32::try_from(*order).map_or(true, |o| o > max_order) {
+                return Err(format!(
+                    "{} (value reference {vr}): derivative order {order} is not in 1..={max_order}",
+                    variable.name
+                ));
+            }
+            *slot = simulation
+                .output_derivative(index, *order)
+                .map_err(|message| format!("{}: {message}", variable.name))?;
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    // ---- §4.2.2 DoStep ----------------------------------------------------------------------
+
+    pub fn do_step(&mut self, current: f64, step: f64) -> Result<fmi2Status, String> {
+        if !(step.is_finite() && step > 0.0) {
+            return Err(format!(
+                "communicationStepSize {step} must be finite and > 0"
+            ));
+        }
+        if !current.is_finite() || (current - self.time).abs() > time_tolerance(self.time) {
+            return Err(format!(
+                "currentCommunicationPoint {current} differs from the FMU's time {}",
+                self.time
+            ));
+        }
+        let end = current + step;
+        if let Some(stop) = self.stop_time {
+            if end > stop + time_tolerance(stop) {
+                return Err(format!(
+                    "a step from {current} by {step} ends at {end}, past the stop time {stop}"
+                ));
+            }
+        }
+        let Some(simulation) = self.simulation.as_mut() else {
+            return Err("no simulation has been initialized".to_owned());
+        };
+        let inputs = Inputs::new(&self.values, &self.input_derivatives);
+        match simulation.do_step(&inputs, current, step) {
+            Ok(()) => {
+                simulation.write_outputs(&mut self.values);
+                self.time = end;
+                self.input_derivatives
+                    .iter_mut()
+                    .for_each(|d| *d = [0.0; 2]);
+                Ok(fmi2Status::Ok)
+            }
+            Err(message) => {
+                self.state = State::Error;
+                Err(format!(
+                    "the step from t = {current} by {step} failed: {message}"
+                ))
+            }
+        }
+    }
+
+    // ---- §4.2.3 status ----------------------------------------------------------------------
+
+    fn discard(&self, function: &str, kind: StatusKind) -> Result<fmi2Status, String> {
+        self.logger.log(
+            fmi2Status::Discard,
+            super::logging::LogCategory::StatusWarning,
+            &format!(
+                "{function}: status kind {kind:?} is not available (fmi2DoStep is synchronous)"
+            ),
+        );
+        Ok(fmi2Status::Discard)
+    }
+
+    pub fn get_status(&self, kind: StatusKind) -> Result<fmi2Status, String> {
+        self.discard("fmi2GetStatus", kind)
+    }
+
+    pub fn get_real_status(&self, kind: StatusKind, out: &mut f64) -> Result<fmi2Status, String> {
+        match kind {
+            StatusKind::LastSuccessfulTime => {
+                *out = self.time;
+                Ok(fmi2Status::Ok)
+            }
+            other => self.discard("fmi2GetRealStatus", other),
+        }
+    }
+
+    pub fn get_integer_status(&self, kind: StatusKind) -> Result<fmi2Status, String> {
+        self.discard("fmi2GetIntegerStatus", kind)
+    }
+
+    pub fn get_boolean_status(
+        &self,
+        kind: StatusKind,
+        out: &mut fmi2Boolean,
+    ) -> Result<fmi2Status, String> {
+        match kind {
+            // The FMU never asks the master to stop the simulation.
+            StatusKind::Terminated => {
+                *out = fmi2False;
+                Ok(fmi2Status::Ok)
+            }
+            other => self.discard("fmi2GetBooleanStatus", other),
+        }
+    }
+
+    pub fn get_string_status(&self, kind: StatusKind) -> Result<fmi2Status, String> {
+        self.discard("fmi2GetStringStatus", kind)
+    }
+}

@@ -1,0 +1,50 @@
+//! A generic FMI 2.0 Co-Simulation layer in the style of the Modelica Reference FMUs: this
+//! layer owns the C interface, the state machine, the argument checks and the logging; each
+//! FMU is a thin `FmuAdapter` that declares its variables and builds a `Simulation`.
+//!
+//! Value references are the 0-based positions in `FmuDescription::variables`.
+
+pub mod description;
+pub mod exports;
+pub mod instance;
+pub mod logging;
+pub mod types;
+pub mod uri;
+pub mod values;
+pub mod variables;
+
+pub use description::{DefaultExperiment, FmuDescription};
+pub use values::{Inputs, Value, Values};
+pub use variables::{
+    standard_units, BaseUnit, Causality, DisplayUnit, Initial, UnitDefinition, Variability,
+    Variable, VariableKind,
+};
+
+/// One FMU = one adapter.
+pub trait FmuAdapter: Send + Sync + 'static {
+    /// The interface, built once (e.g. in a `std::sync::OnceLock` inside the adapter).
+    fn description(&self) -> &FmuDescription;
+
+    /// Called in `fmi2ExitInitializationMode` with the value of every variable (parameters set
+    /// by the host, inputs, start values). `Err(message)` → `fmi2Error`; the message, which
+    /// names the offending variable, is logged and the instance goes to the error state.
+    fn initialize(&self, values: &Values, start_time: f64) -> Result<Box<dyn Simulation>, String>;
+}
+
+/// The running model of one instance.
+pub trait Simulation: Send {
+    /// Advance from `time` to `time + step`. `inputs` gives the current input values (and
+    /// tunable parameters) and, when the host set them with `fmi2SetRealInputDerivatives`,
+    /// their 1st/2nd derivatives at `time` (0 otherwise). `Err` → `fmi2Error`, error state.
+    fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String>;
+
+    /// Write the current outputs and calculated parameters into `values`.
+    fn write_outputs(&self, values: &mut Values);
+
+    /// `fmi2GetRealOutputDerivatives` for the output at `index` (value reference) and
+    /// `order` (1..=maxOutputDerivativeOrder, checked by the caller).
+    fn output_derivative(&self, index: usize, order: i32) -> Result<f64, String> {
+        let _ = (index, order);
+        Err("output derivatives are not supported".to_owned())
+    }
+}

@@ -1,0 +1,319 @@
+//! The variable table of an FMU (FMI 2.0 §2.2.7 `<ModelVariables>`) and the unit definitions
+//! (§2.2.2 `<UnitDefinitions>`).
+//!
+//! The value reference of a variable is its 0-based position in the table and its
+//! `<ModelStructure>` index the 1-based position: both are derived from the order of the
+//! table, never typed by hand, so the XML and the code cannot drift apart.
+
+/// `causality` (FMI 2.0 §2.2.7). `local` and `independent` are not exposed by these FMUs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+/// `variability` (FMI 2.0 §2.2.7). `constant` is not used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// `initial` (FMI 2.0 §2.2.7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+    Approx,
+}
+
+impl Initial {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+            Initial::Approx => "approx",
+        }
+    }
+}
+
+/// The type element of a `<ScalarVariable>` with its attributes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum VariableKind {
+    Real {
+        start: Option<f64>,
+        unit: Option<&'static str>,
+        display_unit: Option<&'static str>,
+        min: Option<f64>,
+        max: Option<f64>,
+    },
+    Integer {
+        start: Option<i32>,
+        min: Option<i32>,
+        max: Option<i32>,
+    },
+}
+
+impl VariableKind {
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            VariableKind::Real { .. } => "Real",
+            VariableKind::Integer { .. } => "Integer",
+        }
+    }
+}
+
+/// One `<ScalarVariable>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub description: String,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` = the default of FMI 2.0 Table 2.2.7 for this causality/variability.
+    pub initial: Option<Initial>,
+    pub kind: VariableKind,
+    /// Outputs only: names of the inputs this output depends on directly (empty = none).
+    pub dependencies: Vec<String>,
+}
+
+impl Variable {
+    /// A Real variable without start, unit or bounds; refine it with the builder methods.
+    pub fn real(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        Variable {
+            name: name.into(),
+            description: description.into(),
+            causality,
+            variability,
+            initial: None,
+            kind: VariableKind::Real {
+                start: None,
+                unit: None,
+                display_unit: None,
+                min: None,
+                max: None,
+            },
+            dependencies: Vec::new(),
+        }
+    }
+
+    /// An Integer variable without start or bounds.
+    pub fn integer(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        Variable {
+            name: name.into(),
+            description: description.into(),
+            causality,
+            variability,
+            initial: None,
+            kind: VariableKind::Integer {
+                start: None,
+                min: None,
+                max: None,
+            },
+            dependencies: Vec::new(),
+        }
+    }
+
+    /// Start value of a Real variable (ignored on an Integer).
+    pub fn start(mut self, value: f64) -> Variable {
+        if let VariableKind::Real { start, .. } = &mut self.kind {
+            *start = Some(value);
+        }
+        self
+    }
+
+    /// Start value of an Integer variable (ignored on a Real).
+    pub fn start_integer(mut self, value: i32) -> Variable {
+        if let VariableKind::Integer { start, .. } = &mut self.kind {
+            *start = Some(value);
+        }
+        self
+    }
+
+    /// Unit and display unit of a Real variable (ignored on an Integer).
+    pub fn unit(mut self, name: &'static str, display: Option<&'static str>) -> Variable {
+        if let VariableKind::Real {
+            unit, display_unit, ..
+        } = &mut self.kind
+        {
+            *unit = Some(name);
+            *display_unit = display;
+        }
+        self
+    }
+
+    /// Bounds of a Real variable (ignored on an Integer).
+    pub fn bounds(mut self, lower: Option<f64>, upper: Option<f64>) -> Variable {
+        if let VariableKind::Real { min, max, .. } = &mut self.kind {
+            *min = lower;
+            *max = upper;
+        }
+        self
+    }
+
+    /// Bounds of an Integer variable (ignored on a Real).
+    pub fn integer_bounds(mut self, lower: Option<i32>, upper: Option<i32>) -> Variable {
+        if let VariableKind::Integer { min, max, .. } = &mut self.kind {
+            *min = lower;
+            *max = upper;
+        }
+        self
+    }
+
+    pub fn initial(mut self, initial: Initial) -> Variable {
+        self.initial = Some(initial);
+        self
+    }
+
+    /// Outputs: the inputs this output reacts to within the same communication point.
+    pub fn depends_on(mut self, inputs: &[&str]) -> Variable {
+        self.dependencies = inputs.iter().map(|name| (*name).to_owned()).collect();
+        self
+    }
+
+    /// The `initial` in force: the declared one or the default of FMI 2.0 §2.2.7
+    /// (parameter → exact, calculatedParameter and output → calculated, input → none).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        match self.causality {
+            Causality::Input => None,
+            Causality::Parameter => Some(self.initial.unwrap_or(Initial::Exact)),
+            Causality::CalculatedParameter | Causality::Output => {
+                Some(self.initial.unwrap_or(Initial::Calculated))
+            }
+        }
+    }
+
+    /// Whether a `start` attribute may and must be written (FMI 2.0 §2.2.7: required for
+    /// inputs and for initial exact/approx, forbidden for initial calculated).
+    pub fn needs_start(&self) -> bool {
+        match self.effective_initial() {
+            None => true,
+            Some(Initial::Exact) | Some(Initial::Approx) => true,
+            Some(Initial::Calculated) => false,
+        }
+    }
+
+    pub fn is_real(&self) -> bool {
+        matches!(self.kind, VariableKind::Real { .. })
+    }
+}
+
+/// A display unit: `display = factor · value + offset` (FMI 2.0 §2.2.2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// SI base-unit exponents of a unit (FMI 2.0 `<BaseUnit>`). Only integer exponents exist in
+/// the schema, so a unit such as N/m^1.5 has none.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BaseUnit {
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub a: i32,
+    pub k: i32,
+    pub mol: i32,
+    pub cd: i32,
+    pub rad: i32,
+}
+
+/// One `<Unit>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnitDefinition {
+    pub name: &'static str,
+    pub base: Option<BaseUnit>,
+    pub display_units: Vec<DisplayUnit>,
+}
+
+fn unit(
+    name: &'static str,
+    base: Option<BaseUnit>,
+    display: &[(&'static str, f64)],
+) -> UnitDefinition {
+    UnitDefinition {
+        name,
+        base,
+        display_units: display
+            .iter()
+            .map(|&(name, factor)| DisplayUnit {
+                name,
+                factor,
+                offset: 0.0,
+            })
+            .collect(),
+    }
+}
+
+/// The units of the railvti FMUs, SI inside, with the display units engineers read.
+pub fn standard_units() -> Vec<UnitDefinition> {
+    let b = |kg: i32, m: i32, s: i32| {
+        Some(BaseUnit {
+            kg,
+            m,
+            s,
+            ..BaseUnit::default()
+        })
+    };
+    vec![
+        unit("N", b(1, 1, -2), &[("kN", 1e-3)]),
+        unit("m", b(0, 1, 0), &[("mm", 1e3)]),
+        unit("m/s", b(0, 1, -1), &[("km/h", 3.6)]),
+        unit("m/s2", b(0, 1, -2), &[]),
+        unit("kg", b(1, 0, 0), &[]),
+        unit("kg.m2", b(1, 2, 0), &[]),
+        unit("N/m", b(1, 0, -2), &[("MN/m", 1e-6)]),
+        unit("N.s/m", b(1, 0, -1), &[("kN.s/m", 1e-3)]),
+        // kg·m^-0.5·s^-2: not expressible with the integer exponents of <BaseUnit>.
+        unit("N/m1.5", None, &[]),
+        unit("kg/m", b(1, -1, 0), &[]),
+        unit("N.m2", b(1, 3, -2), &[]),
+        unit(
+            "rad",
+            Some(BaseUnit {
+                rad: 1,
+                ..BaseUnit::default()
+            }),
+            &[],
+        ),
+        unit("s", b(0, 0, 1), &[]),
+    ]
+}
