@@ -48,3 +48,6 @@ pub trait Simulation: Send {
         Err("output derivatives are not supported".to_owned())
     }
 }
+
+#[cfg(test)]
+mod tests;
