@@ -31,9 +31,8 @@ impl Rk4 {
 
 impl Stepper for Rk4 {
     fn step<S: OdeSystem>(&mut self, system: &mut S, time: f64, state: &mut [f64], step: f64) {
-        let len = state.len();
-        if self.stage_rate.len() != len {
-            *self = Rk4::new(len);
+        if self.stage_rate.len() != state.len() {
+            *self = Rk4::new(state.len());
         }
         let half = 0.5 * step;
         let Rk4 {
@@ -43,27 +42,27 @@ impl Stepper for Rk4 {
         } = self;
         // k1
         system.derivative(time, state, k);
-        for i in 0..len {
-            sum[i] = k[i];
-            y[i] = state[i] + half * k[i];
+        for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
+            *sum = *k;
+            *y = y0 + half * k;
         }
         // k2
         system.derivative(time + half, y, k);
-        for i in 0..len {
-            sum[i] += 2.0 * k[i];
-            y[i] = state[i] + half * k[i];
+        for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
+            *sum += 2.0 * k;
+            *y = y0 + half * k;
         }
         // k3
         system.derivative(time + half, y, k);
-        for i in 0..len {
-            sum[i] += 2.0 * k[i];
-            y[i] = state[i] + step * k[i];
+        for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
+            *sum += 2.0 * k;
+            *y = y0 + step * k;
         }
         // k4
         system.derivative(time + step, y, k);
         let sixth = step / 6.0;
-        for i in 0..len {
-            state[i] += sixth * (sum[i] + k[i]);
+        for ((y0, sum), k) in state.iter_mut().zip(sum.iter()).zip(k.iter()) {
+            *y0 += sixth * (sum + k);
         }
     }
 }

@@ -12,6 +12,7 @@ pub mod integrator;
 pub mod outputs;
 pub mod params;
 pub mod scenarios;
+pub mod split;
 pub mod system;
 pub mod track;
 pub mod vehicle;

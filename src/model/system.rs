@@ -1,6 +1,9 @@
 //! The monolithic model: vehicle, track and contact in one right-hand side (the reference).
 //!
-//! State layout: rolled distance `s`, the 10 vehicle states, then the track state.
+//! State layout: the 10 vehicle states, then the track state. The rolled distance `s` is not
+//! integrated: within a call of `advance` it is the exact integral of the speed polynomial,
+//! so every RK4 stage at the same instant sees bit-identical wheel positions (and reuses the
+//! mode shapes computed there).
 
 use super::contact::{hertz_compression, hertz_force};
 use super::defects::WheelProfile;
@@ -11,8 +14,7 @@ use super::params::Parameters;
 use super::track::{PointLoad, SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, RATES, VEHICLE_STATES, WHEEL};
 
-pub(crate) const ROLLED: usize = 0;
-pub(crate) const VEHICLE: usize = 1;
+pub(crate) const VEHICLE: usize = 0;
 pub(crate) const TRACK: usize = VEHICLE + VEHICLE_STATES;
 
 /// Largest wheel displacement taken as physical (m): beyond it the run has diverged.
@@ -53,6 +55,13 @@ impl ModeShapeCache {
         slot
     }
 
+    /// The shape at `x` if it is cached.
+    pub(crate) fn find(&self, x: f64) -> Option<&[f64]> {
+        (0..2)
+            .find(|&slot| self.positions[slot].to_bits() == x.to_bits())
+            .map(|slot| self.shapes[slot].as_slice())
+    }
+
     pub(crate) fn shape(&self, slot: usize) -> &[f64] {
         &self.shapes[slot]
     }
@@ -67,13 +76,19 @@ struct CoupledSystem {
     profiles: [WheelProfile; 2],
     initial_position: f64,
     wheelbase: f64,
-    /// Speed over the current step and the step's start time.
+    /// Speed over the current call of `advance`, its start time and the distance rolled then.
     speed: InputSignal,
     step_start: f64,
+    rolled_start: f64,
     shapes: [ModeShapeCache; 2],
 }
 
 impl CoupledSystem {
+    /// `s(t) = s(t₀) + ∫ v dt` (MODEL.md "Wheel–rail contact").
+    fn rolled_at(&self, time: f64) -> f64 {
+        self.rolled_start + self.speed.integral(time - self.step_start)
+    }
+
     fn positions(&self, rolled: f64) -> [f64; 2] {
         let front = self.initial_position + rolled;
         [front, front - self.wheelbase]
@@ -96,7 +111,6 @@ impl CoupledSystem {
                 + hertz_compression(self.hertz_coefficient, loads[j]);
         }
         let mut state = Vec::with_capacity(TRACK + track_state.len());
-        state.push(rolled);
         state.extend_from_slice(&self.vehicle.static_state(centres));
         state.extend_from_slice(&track_state);
         state
@@ -105,9 +119,9 @@ impl CoupledSystem {
 
 impl OdeSystem for CoupledSystem {
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
-        let rolled = state[ROLLED];
+        let rolled = self.rolled_at(time);
         let positions = self.positions(rolled);
-        let (vehicle_state, track_state) = state[VEHICLE..].split_at(VEHICLE_STATES);
+        let (vehicle_state, track_state) = state.split_at(VEHICLE_STATES);
         let slots = [
             self.shapes[0].slot(&self.track, positions[0]),
             self.shapes[1].slot(&self.track, positions[1]),
@@ -120,8 +134,7 @@ impl OdeSystem for CoupledSystem {
                 - self.profiles[j].depth(rolled);
             forces[j] = hertz_force(self.hertz_coefficient, compression);
         }
-        rate[ROLLED] = self.speed.at(time - self.step_start);
-        let (vehicle_rate, track_rate) = rate[VEHICLE..].split_at_mut(VEHICLE_STATES);
+        let (vehicle_rate, track_rate) = rate.split_at_mut(VEHICLE_STATES);
         self.vehicle.derivative(vehicle_state, forces, vehicle_rate);
         let loads = [
             PointLoad {
@@ -166,6 +179,7 @@ impl Monolithic {
             wheelbase: params.vehicle.wheelbase(),
             speed: InputSignal::held(params.speed),
             step_start: 0.0,
+            rolled_start: 0.0,
             shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
             track,
         };
@@ -202,11 +216,22 @@ impl Monolithic {
         self.max_step
     }
 
+    /// Replaces the state (same layout and length as `state()`), e.g. to start off equilibrium.
+    pub fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError> {
+        if state.len() != self.state.len() || !all_finite(state) {
+            return Err(ModelError::Input(format!(
+                "a state must hold {} finite values, got {}",
+                self.state.len(),
+                state.len()
+            )));
+        }
+        self.state.copy_from_slice(state);
+        Ok(())
+    }
+
     /// Right-hand side at the current state (accelerations etc.), for checks.
     pub fn derivative(&mut self) -> Vec<f64> {
         let mut rate = vec![0.0; self.state.len()];
-        self.system.step_start = self.time;
-        self.system.speed = InputSignal::held(self.speed);
         self.system.derivative(self.time, &self.state, &mut rate);
         rate
     }
@@ -226,10 +251,9 @@ impl Monolithic {
         let rail_length = self.system.track.rail_length();
         let end_positions = self
             .system
-            .positions(self.state[ROLLED] + speed.integral(span));
+            .positions(self.system.rolled_start + speed.integral(span));
         check_on_track(end, end_positions, rail_length)?;
         self.system.speed = speed;
-        self.system.step_start = self.time;
         let (mut time, max_step) = (self.time, self.max_step);
         let result = integrate(
             &mut self.stepper,
@@ -240,22 +264,31 @@ impl Monolithic {
             max_step,
             |t, state| check_finite(t, state, VEHICLE + WHEEL[0], VEHICLE + WHEEL[1]),
         );
+        // The distance rolled up to where the integration stopped (the end, or the last good
+        // step on error), so outputs and the next call start from there.
+        self.system.rolled_start = self.system.rolled_at(time);
+        self.system.step_start = time;
+        self.speed = speed.at(time - self.time);
+        self.system.speed = InputSignal::held(self.speed);
         self.time = time;
-        self.speed = speed.at(span);
         result
     }
 
     /// Every wheel and body quantity at the current instant.
     pub fn outputs(&self) -> Outputs {
         let sys = &self.system;
-        let rolled = self.state[ROLLED];
+        let rolled = sys.rolled_start;
         let positions = sys.positions(rolled);
-        let (vehicle_state, track_state) = self.state[VEHICLE..].split_at(VEHICLE_STATES);
+        let (vehicle_state, track_state) = self.state.split_at(VEHICLE_STATES);
         let bearing = sys.vehicle.suspension_forces(vehicle_state).bearing;
         let mut wheels = [WheelOutputs::default(); 2];
         for j in 0..2 {
-            let shape = sys.track.mode_shape_at(positions[j]);
-            let rail = sys.track.rail_displacement(track_state, &shape);
+            let rail = match sys.shapes[j].find(positions[j]) {
+                Some(shape) => sys.track.rail_displacement(track_state, shape),
+                None => sys
+                    .track
+                    .rail_displacement(track_state, &sys.track.mode_shape_at(positions[j])),
+            };
             let flat_depth = sys.profiles[j].depth(rolled);
             wheels[j] = WheelOutputs {
                 contact_force: hertz_force(
@@ -368,7 +401,7 @@ pub(crate) fn check_finite(
     front_wheel: usize,
     rear_wheel: usize,
 ) -> Result<(), ModelError> {
-    if !state.iter().all(|v| v.is_finite()) {
+    if !all_finite(state) {
         return Err(ModelError::Diverged {
             time,
             what: "a state became NaN or infinite".into(),
@@ -383,4 +416,19 @@ pub(crate) fn check_finite(
         }
     }
     Ok(())
+}
+
+/// `v − v` is 0 for a finite `v` and NaN otherwise; summed in independent lanes this checks a
+/// whole state at vector speed.
+pub(crate) fn all_finite(values: &[f64]) -> bool {
+    const LANES: usize = 8;
+    let mut lanes = [0.0; LANES];
+    let mut chunks = values.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        for lane in 0..LANES {
+            lanes[lane] += chunk[lane] - chunk[lane];
+        }
+    }
+    let tail: f64 = chunks.remainder().iter().map(|v| v - v).sum();
+    (lanes.iter().sum::<f64>() + tail) == 0.0
 }

@@ -183,14 +183,40 @@ impl Track {
         self.modes + 2 * self.sleepers
     }
 
-    /// `sin(kπx/l)` for k = 1..K into `shape`, by repeated rotation (one `sin_cos` per call;
-    /// the rounding error grows only linearly in `k`).
+    /// `sin(kπx/l)` for k = 1..K into `shape`, by rotation: four interleaved chains
+    /// `sin((k+4)θ) = sin(kθ)cos 4θ + cos(kθ)sin 4θ` (independent, so they pipeline), seeded
+    /// with exact values; the rounding error grows only linearly along a chain.
     pub fn mode_shape(&self, x: f64, shape: &mut [f64]) {
-        let (sin, cos) = (PI * x / self.rail_length).sin_cos();
-        let (mut s, mut c) = (sin, cos);
-        for value in shape.iter_mut().take(self.modes) {
+        const LANES: usize = 4;
+        let theta = PI * x / self.rail_length;
+        let (sin_1, cos_1) = theta.sin_cos();
+        let (sin_2, cos_2) = (2.0 * sin_1 * cos_1, cos_1 * cos_1 - sin_1 * sin_1);
+        let mut sin = [
+            sin_1,
+            sin_2,
+            sin_2 * cos_1 + cos_2 * sin_1,
+            2.0 * sin_2 * cos_2,
+        ];
+        let mut cos = [
+            cos_1,
+            cos_2,
+            cos_2 * cos_1 - sin_2 * sin_1,
+            cos_2 * cos_2 - sin_2 * sin_2,
+        ];
+        let (step_sin, step_cos) = (sin[3], cos[3]);
+        let shape = &mut shape[..self.modes];
+        let mut chunks = shape.chunks_exact_mut(LANES);
+        for chunk in &mut chunks {
+            for lane in 0..LANES {
+                chunk[lane] = sin[lane];
+                (sin[lane], cos[lane]) = (
+                    sin[lane] * step_cos + cos[lane] * step_sin,
+                    cos[lane] * step_cos - sin[lane] * step_sin,
+                );
+            }
+        }
+        for (value, s) in chunks.into_remainder().iter_mut().zip(sin) {
             *value = s;
-            (s, c) = (s * cos + c * sin, c * cos - s * sin);
         }
     }
 
@@ -238,12 +264,10 @@ impl Track {
         let (q_acc, rest) = d_rates.split_at_mut(k_modes);
         let (a_acc, b_acc) = rest.split_at_mut(n);
 
-        // Rail displacement seen by the sleepers, per sleeper mode: Q_m, Q̇_m.
-        if self.aliasing_is_identity {
-            self.rail_at_sleepers[..k_modes].copy_from_slice(q);
-            self.rail_at_sleepers[k_modes..].fill(0.0);
-            self.rail_rate_at_sleepers[..k_modes].copy_from_slice(q_rate);
-            self.rail_rate_at_sleepers[k_modes..].fill(0.0);
+        // Rail displacement seen by the sleepers, per sleeper mode: Q_m, Q̇_m (for K = N these
+        // are the rail modes themselves).
+        let (rail_at_sleepers, rail_rate_at_sleepers): (&[f64], &[f64]) = if k_modes == n {
+            (q, q_rate)
         } else {
             self.rail_at_sleepers.fill(0.0);
             self.rail_rate_at_sleepers.fill(0.0);
@@ -253,41 +277,67 @@ impl Track {
                     self.rail_rate_at_sleepers[m] += alias.sign * qk_rate;
                 }
             }
-        }
+            (&self.rail_at_sleepers, &self.rail_rate_at_sleepers)
+        };
 
         // Sleeper and ballast modes (the sleeper and ballast-block equations, diagonalised).
         let (inv_ms, inv_mb) = (1.0 / p.sleeper_mass, 1.0 / p.ballast_mass);
-        for m in 0..n {
-            let pad = p.pad_stiffness * (self.rail_at_sleepers[m] - a[m])
-                + p.pad_damping * (self.rail_rate_at_sleepers[m] - a_rate[m]);
-            let ballast =
-                p.ballast_stiffness * (a[m] - b[m]) + p.ballast_damping * (a_rate[m] - b_rate[m]);
-            a_acc[m] = (pad - ballast) * inv_ms;
-            b_acc[m] = (ballast
-                - self.ballast_support_stiffness[m] * b[m]
-                - self.ballast_support_damping[m] * b_rate[m])
-                * inv_mb;
-            self.pad_force_modal[m] = pad;
+        let (kp, cp, kb, cb) = (
+            p.pad_stiffness,
+            p.pad_damping,
+            p.ballast_stiffness,
+            p.ballast_damping,
+        );
+        let blocks = a_acc
+            .iter_mut()
+            .zip(b_acc.iter_mut())
+            .zip(self.pad_force_modal.iter_mut())
+            .zip(a.iter().zip(a_rate))
+            .zip(b.iter().zip(b_rate))
+            .zip(rail_at_sleepers.iter().zip(rail_rate_at_sleepers))
+            .zip(
+                self.ballast_support_stiffness
+                    .iter()
+                    .zip(&self.ballast_support_damping),
+            );
+        for ((((((a_acc, b_acc), pad_out), (a, a_rate)), (b, b_rate)), (rail, rail_rate)), (ks, cs)) in
+            blocks
+        {
+            let pad = kp * (rail - a) + cp * (rail_rate - a_rate);
+            let ballast = kb * (a - b) + cb * (a_rate - b_rate);
+            *a_acc = (pad - ballast) * inv_ms;
+            *b_acc = (ballast - ks * b - cs * b_rate) * inv_mb;
+            *pad_out = pad;
         }
 
         // Rail modes: q̈_k = −ω_k² q_k + 2/(m_r l)·[Σ_j P_j sin(kπx_j/l) − Σ_i F_p,i sin(kπx_i/l)].
         let pad_projection = 0.5 * (n as f64 + 1.0);
         let factor = self.modal_force_factor;
-        for k in 0..k_modes {
-            let mut generalized = 0.0;
-            for load in loads {
-                generalized += load.force * load.shape[k];
+        let modal = q_acc
+            .iter_mut()
+            .zip(q)
+            .zip(&self.rail_stiffness_per_mass);
+        match loads {
+            [front, rear] if self.aliasing_is_identity => {
+                let (front_shape, rear_shape) = (&front.shape[..k_modes], &rear.shape[..k_modes]);
+                for ((((acc, qk), omega_sq), (fs, rs)), pad) in modal
+                    .zip(front_shape.iter().zip(rear_shape))
+                    .zip(&self.pad_force_modal)
+                {
+                    let generalized = front.force * fs + rear.force * rs;
+                    *acc = -omega_sq * qk + factor * (generalized - pad_projection * pad);
+                }
             }
-            let pad = if self.aliasing_is_identity {
-                self.pad_force_modal[k]
-            } else {
-                let alias = self.alias[k];
-                alias
-                    .sleeper_mode
-                    .map_or(0.0, |m| alias.sign * self.pad_force_modal[m])
-            };
-            q_acc[k] = -self.rail_stiffness_per_mass[k] * q[k]
-                + factor * (generalized - pad_projection * pad);
+            _ => {
+                for (k, ((acc, qk), omega_sq)) in modal.enumerate() {
+                    let generalized: f64 = loads.iter().map(|l| l.force * l.shape[k]).sum();
+                    let alias = self.alias[k];
+                    let pad = alias
+                        .sleeper_mode
+                        .map_or(0.0, |m| alias.sign * self.pad_force_modal[m]);
+                    *acc = -omega_sq * qk + factor * (generalized - pad_projection * pad);
+                }
+            }
         }
     }
 
@@ -431,6 +481,24 @@ impl Track {
     }
 }
 
+/// `Σ a_i b_i` with independent partial sums, so it vectorises.
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    const LANES: usize = 8;
+    let len = a.len().min(b.len());
+    let (a, b) = (&a[..len], &b[..len]);
+    let mut partial = [0.0; LANES];
+    let mut a_chunks = a.chunks_exact(LANES);
+    let mut b_chunks = b.chunks_exact(LANES);
+    for (x, y) in (&mut a_chunks).zip(&mut b_chunks) {
+        for lane in 0..LANES {
+            partial[lane] += x[lane] * y[lane];
+        }
+    }
+    let tail: f64 = a_chunks
+        .remainder()
+        .iter()
+        .zip(b_chunks.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    partial.iter().sum::<f64>() + tail
 }

@@ -1,0 +1,542 @@
+//! The model split into two subsystems that each own their state and step on their own
+//! (the basis of Vehicle.fmu and Track.fmu).
+//!
+//! - `VehicleSubsystem` takes the two contact forces and the speed, and gives the wheel tread
+//!   displacements `w_wj − r_j(s)` (wheel centre minus defect depth at the contact point) and the
+//!   wheel positions.
+//! - `TrackSubsystem` takes the tread displacements and the wheel positions, and gives the
+//!   contact forces `P_j = C_H·max(0, u_j − w_r(x_j))^{3/2}`.
+//!
+//! Over a step every input is the polynomial of an `InputSignal`: held, linear, or quadratic.
+
+use super::contact::{hertz_compression, hertz_force, hertz_stiffness};
+use super::defects::WheelProfile;
+use super::error::ModelError;
+use super::integrator::{integrate, InputSignal, OdeSystem, Rk4};
+use super::outputs::BodyOutputs;
+use super::params::{positive, ContactParams, Flat, TrackParams, VehicleParams};
+use super::system::{body_outputs, check_finite, check_on_track, check_speed, ModeShapeCache};
+use super::track::{PointLoad, SleeperProbe, SleeperResponse, Track};
+use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
+
+// ---------------------------------------------------------------------------------------------
+// Vehicle
+
+#[derive(Debug, Clone)]
+struct VehicleEquations {
+    vehicle: Vehicle,
+    contact: [InputSignal; 2],
+    step_start: f64,
+}
+
+impl OdeSystem for VehicleEquations {
+    fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
+        let tau = time - self.step_start;
+        let forces = [self.contact[0].at(tau), self.contact[1].at(tau)];
+        self.vehicle.derivative(state, forces, rate);
+    }
+}
+
+/// The vehicle on its own: state, clock and rolled distance.
+#[derive(Debug, Clone)]
+pub struct VehicleSubsystem {
+    equations: VehicleEquations,
+    profiles: [WheelProfile; 2],
+    initial_position: f64,
+    state: Vec<f64>,
+    time: f64,
+    rolled: f64,
+    speed: f64,
+    stepper: Rk4,
+    max_step: f64,
+}
+
+impl VehicleSubsystem {
+    /// The vehicle in static equilibrium under its static wheel loads, with its wheel centres at
+    /// `wheel_centres` (m, absolute) moving at `wheel_rates` (m/s), at `speed`.
+    pub fn new(
+        params: &VehicleParams,
+        flats: &[Vec<Flat>; 2],
+        speed: f64,
+        max_step: f64,
+        wheel_centres: [f64; 2],
+        wheel_rates: [f64; 2],
+    ) -> Result<Self, ModelError> {
+        params.validate()?;
+        let circumference = params.wheel_circumference();
+        for (index, wheel_flats) in flats.iter().enumerate() {
+            super::params::validate_flats(index + 1, wheel_flats, circumference)?;
+        }
+        positive("solver.maxStep", max_step)?;
+        check_speed(&InputSignal::held(speed), 0.0)?;
+        if !(wheel_centres.iter().chain(&wheel_rates).all(|v| v.is_finite())) {
+            return Err(ModelError::Input(
+                "the initial wheel centres and rates must be finite".into(),
+            ));
+        }
+        let vehicle = Vehicle::new(params);
+        let mut state = vehicle.static_state(wheel_centres).to_vec();
+        for j in 0..2 {
+            state[RATES + WHEEL[j]] = wheel_rates[j];
+        }
+        // The bogie follows its wheels rigidly in a quasi-static start.
+        let (lf, lr) = (params.front_wheel_distance, params.rear_wheel_distance);
+        let pitch_rate = (wheel_rates[0] - wheel_rates[1]) / (lf + lr);
+        state[RATES + super::vehicle::PITCH] = pitch_rate;
+        state[RATES + super::vehicle::BOGIE] = wheel_rates[0] - lf * pitch_rate;
+        state[RATES + super::vehicle::CAR_BODY] = state[RATES + super::vehicle::BOGIE];
+        let loads = vehicle.static_wheel_loads();
+        Ok(VehicleSubsystem {
+            equations: VehicleEquations {
+                vehicle,
+                contact: [InputSignal::held(loads[0]), InputSignal::held(loads[1])],
+                step_start: 0.0,
+            },
+            profiles: [
+                WheelProfile::new(&flats[0], params.wheel_radius),
+                WheelProfile::new(&flats[1], params.wheel_radius),
+            ],
+            initial_position: params.initial_position,
+            stepper: Rk4::new(state.len()),
+            state,
+            time: 0.0,
+            rolled: 0.0,
+            speed,
+            max_step,
+        })
+    }
+
+    pub fn static_wheel_loads(&self) -> [f64; 2] {
+        self.equations.vehicle.static_wheel_loads()
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    pub fn rolled(&self) -> f64 {
+        self.rolled
+    }
+
+    /// Advances to `end` under the given contact forces and speed.
+    pub fn advance(
+        &mut self,
+        end: f64,
+        contact: [InputSignal; 2],
+        speed: InputSignal,
+    ) -> Result<(), ModelError> {
+        let span = end - self.time;
+        if !(end.is_finite() && span >= 0.0) {
+            return Err(ModelError::Input(format!(
+                "cannot advance from t = {} s to t = {end} s",
+                self.time
+            )));
+        }
+        check_speed(&speed, span)?;
+        for (j, force) in contact.iter().enumerate() {
+            if !force.is_finite() {
+                return Err(ModelError::Input(format!(
+                    "wheel[{}].contactForce must be finite, got {} N",
+                    j + 1,
+                    force.value
+                )));
+            }
+        }
+        self.equations.contact = contact;
+        self.equations.step_start = self.time;
+        let (start, mut time) = (self.time, self.time);
+        let result = integrate(
+            &mut self.stepper,
+            &mut self.equations,
+            &mut time,
+            &mut self.state,
+            end,
+            self.max_step,
+            |t, state| check_finite(t, state, WHEEL[0], WHEEL[1]),
+        );
+        self.rolled += speed.integral(time - start);
+        self.speed = speed.at(time - start);
+        self.time = time;
+        result
+    }
+
+    /// Wheel positions `x_1 = x_0 + s`, `x_2 = x_1 − (l_f + l_r)`.
+    pub fn wheel_positions(&self) -> [f64; 2] {
+        let front = self.initial_position + self.rolled;
+        [front, front - self.equations.vehicle.params.wheelbase()]
+    }
+
+    /// Defect depth at each wheel's contact point `r_j(s)`.
+    pub fn flat_depths(&self) -> [f64; 2] {
+        [
+            self.profiles[0].depth(self.rolled),
+            self.profiles[1].depth(self.rolled),
+        ]
+    }
+
+    pub fn wheel_displacements(&self) -> [f64; 2] {
+        [self.state[WHEEL[0]], self.state[WHEEL[1]]]
+    }
+
+    /// Tread displacement `w_wj − r_j(s)` (absolute, as the wheel centres).
+    pub fn tread_displacements(&self) -> [f64; 2] {
+        let depth = self.flat_depths();
+        [
+            self.state[WHEEL[0]] - depth[0],
+            self.state[WHEEL[1]] - depth[1],
+        ]
+    }
+
+    /// Tread velocity `ẇ_wj − v·dr_j/ds`.
+    pub fn tread_velocities(&self) -> [f64; 2] {
+        let mut rates = [0.0; 2];
+        for j in 0..2 {
+            rates[j] = self.state[RATES + WHEEL[j]]
+                - self.speed * self.profiles[j].slope(self.rolled);
+        }
+        rates
+    }
+
+    /// Primary suspension (bearing) forces.
+    pub fn bearing_forces(&self) -> [f64; 2] {
+        self.equations.vehicle.suspension_forces(&self.state).bearing
+    }
+
+    pub fn body(&self) -> BodyOutputs {
+        body_outputs(&self.state[..VEHICLE_STATES])
+    }
+
+    /// The speed at the current instant.
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Track
+
+#[derive(Debug, Clone)]
+struct TrackEquations {
+    track: Track,
+    hertz_coefficient: f64,
+    tread: [InputSignal; 2],
+    positions: [InputSignal; 2],
+    /// Added to the tread inputs to make them absolute (see `TrackSubsystem::new`).
+    tread_offset: [f64; 2],
+    step_start: f64,
+    shapes: [ModeShapeCache; 2],
+}
+
+impl OdeSystem for TrackEquations {
+    fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
+        let tau = time - self.step_start;
+        let mut forces = [0.0; 2];
+        let mut slots = [0; 2];
+        for j in 0..2 {
+            slots[j] = self.shapes[j].slot(&self.track, self.positions[j].at(tau));
+            let rail = self
+                .track
+                .rail_displacement(state, self.shapes[j].shape(slots[j]));
+            forces[j] = hertz_force(
+                self.hertz_coefficient,
+                self.tread[j].at(tau) + self.tread_offset[j] - rail,
+            );
+        }
+        let loads = [
+            PointLoad {
+                force: forces[0],
+                shape: self.shapes[0].shape(slots[0]),
+            },
+            PointLoad {
+                force: forces[1],
+                shape: self.shapes[1].shape(slots[1]),
+            },
+        ];
+        self.track.derivative(state, &loads, rate);
+    }
+}
+
+/// The track (with the contact springs) on its own.
+#[derive(Debug, Clone)]
+pub struct TrackSubsystem {
+    equations: TrackEquations,
+    state: Vec<f64>,
+    time: f64,
+    stepper: Rk4,
+    max_step: f64,
+    /// Inputs at the current instant.
+    tread_now: [f64; 2],
+    positions_now: [f64; 2],
+}
+
+/// Step of the central difference of the quasi-static moving start (m).
+const MOVING_START_STEP: f64 = 1e-4;
+
+impl TrackSubsystem {
+    /// The track in static equilibrium under `static_loads` at `positions` (front, rear), with
+    /// the quasi-static moving start at `speed` (MODEL.md "Initial state"). `tread_datum` are the
+    /// tread displacement inputs at that instant: they become the equilibrium datum, i.e. the
+    /// track adds the constant offset that makes them sit exactly on the static rail plus the
+    /// static Hertz compression (`None`: the inputs are absolute).
+    pub fn new(
+        track_params: &TrackParams,
+        contact: &ContactParams,
+        max_step: f64,
+        static_loads: [f64; 2],
+        positions: [f64; 2],
+        speed: f64,
+        tread_datum: Option<[f64; 2]>,
+    ) -> Result<Self, ModelError> {
+        track_params.validate()?;
+        positive("contact.hertzCoefficient", contact.hertz_coefficient)?;
+        positive("solver.maxStep", max_step)?;
+        track_params.validate_step(max_step)?;
+        for (j, load) in static_loads.iter().enumerate() {
+            if !(load.is_finite() && *load > 0.0) {
+                return Err(ModelError::Parameter(super::params::ParameterError {
+                    parameter: format!("wheel[{}].staticLoad", j + 1),
+                    message: format!("must be positive, got {load}"),
+                }));
+            }
+        }
+        check_speed(&InputSignal::held(speed), 0.0)?;
+        let track = Track::new(track_params);
+        check_on_track(0.0, positions, track.rail_length())?;
+        let static_at = |shift: f64| {
+            track.static_state(&[
+                (positions[0] + shift, static_loads[0]),
+                (positions[1] + shift, static_loads[1]),
+            ])
+        };
+        let mut state = static_at(0.0);
+        if speed != 0.0 {
+            let margin = positions[1].min(track.rail_length() - positions[0]);
+            let eps = MOVING_START_STEP.min(0.5 * margin);
+            let (ahead, behind) = (static_at(eps), static_at(-eps));
+            let half = state.len() / 2;
+            for i in 0..half {
+                state[half + i] = speed * (ahead[i] - behind[i]) / (2.0 * eps);
+            }
+        }
+        let mut tread_offset = [0.0; 2];
+        let mut tread_now = [0.0; 2];
+        for j in 0..2 {
+            let absolute = track.rail_displacement(&state, &track.mode_shape_at(positions[j]))
+                + hertz_compression(contact.hertz_coefficient, static_loads[j]);
+            match tread_datum {
+                Some(datum) => {
+                    tread_offset[j] = absolute - datum[j];
+                    tread_now[j] = datum[j];
+                }
+                None => tread_now[j] = absolute,
+            }
+        }
+        let modes = track.mode_count();
+        Ok(TrackSubsystem {
+            stepper: Rk4::new(state.len()),
+            equations: TrackEquations {
+                track,
+                hertz_coefficient: contact.hertz_coefficient,
+                tread: [InputSignal::held(tread_now[0]), InputSignal::held(tread_now[1])],
+                positions: [InputSignal::held(positions[0]), InputSignal::held(positions[1])],
+                tread_offset,
+                step_start: 0.0,
+                shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
+            },
+            state,
+            time: 0.0,
+            max_step,
+            tread_now,
+            positions_now: positions,
+        })
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    pub fn track(&self) -> &Track {
+        &self.equations.track
+    }
+
+    /// The absolute tread displacement of the static equilibrium at the start, per wheel, and
+    /// its rate in the moving start: what a vehicle model coupled in absolute coordinates
+    /// should start from.
+    pub fn static_tread(&self) -> [f64; 2] {
+        [
+            self.tread_now[0] + self.equations.tread_offset[0],
+            self.tread_now[1] + self.equations.tread_offset[1],
+        ]
+    }
+
+    /// Rate of the tread displacement that keeps the static contact compression at `speed`:
+    /// `d/dt w_r(x_j(t)) = ∂w_r/∂t + v·∂w_r/∂x` (the wheel rates of a quasi-static start).
+    pub fn static_tread_rates(&self, speed: f64) -> [f64; 2] {
+        let track = &self.equations.track;
+        let slope = self.rail_slopes();
+        let mut rates = [0.0; 2];
+        for j in 0..2 {
+            let shape = track.mode_shape_at(self.positions_now[j]);
+            rates[j] = track.rail_velocity(&self.state, &shape) + speed * slope[j];
+        }
+        rates
+    }
+
+    /// Advances to `end` with the tread displacements and wheel positions given as signals.
+    pub fn advance(
+        &mut self,
+        end: f64,
+        tread: [InputSignal; 2],
+        positions: [InputSignal; 2],
+    ) -> Result<(), ModelError> {
+        let span = end - self.time;
+        if !(end.is_finite() && span >= 0.0) {
+            return Err(ModelError::Input(format!(
+                "cannot advance from t = {} s to t = {end} s",
+                self.time
+            )));
+        }
+        for j in 0..2 {
+            if !tread[j].is_finite() {
+                return Err(ModelError::Input(format!(
+                    "wheel[{}].treadDisplacement must be finite, got {} m",
+                    j + 1,
+                    tread[j].value
+                )));
+            }
+            if !positions[j].is_finite() {
+                return Err(ModelError::Input(format!(
+                    "wheel[{}].position must be finite, got {} m",
+                    j + 1,
+                    positions[j].value
+                )));
+            }
+        }
+        let rail_length = self.equations.track.rail_length();
+        check_on_track(self.time, [positions[0].value, positions[1].value], rail_length)?;
+        check_on_track(end, [positions[0].at(span), positions[1].at(span)], rail_length)?;
+        self.equations.tread = tread;
+        self.equations.positions = positions;
+        self.equations.step_start = self.time;
+        let (start, mut time) = (self.time, self.time);
+        let result = integrate(
+            &mut self.stepper,
+            &mut self.equations,
+            &mut time,
+            &mut self.state,
+            end,
+            self.max_step,
+            |t, state| check_finite(t, state, 0, 0),
+        );
+        let tau = time - start;
+        self.tread_now = [tread[0].at(tau), tread[1].at(tau)];
+        self.positions_now = [positions[0].at(tau), positions[1].at(tau)];
+        self.time = time;
+        result
+    }
+
+    /// Sets the inputs of the current instant (the contact forces react to them at once).
+    pub fn set_inputs(&mut self, tread: [f64; 2], positions: [f64; 2]) {
+        self.tread_now = tread;
+        self.positions_now = positions;
+    }
+
+    pub fn positions(&self) -> [f64; 2] {
+        self.positions_now
+    }
+
+    /// Rail displacement under each wheel `w_r(x_j)`.
+    pub fn rail_displacements(&self) -> [f64; 2] {
+        let eq = &self.equations;
+        let mut rail = [0.0; 2];
+        for j in 0..2 {
+            let x = self.positions_now[j];
+            rail[j] = match eq.shapes[j].find(x) {
+                Some(shape) => eq.track.rail_displacement(&self.state, shape),
+                None => eq
+                    .track
+                    .rail_displacement(&self.state, &eq.track.mode_shape_at(x)),
+            };
+        }
+        rail
+    }
+
+    fn compressions(&self) -> [f64; 2] {
+        let rail = self.rail_displacements();
+        let offset = self.equations.tread_offset;
+        [
+            self.tread_now[0] + offset[0] - rail[0],
+            self.tread_now[1] + offset[1] - rail[1],
+        ]
+    }
+
+    /// Contact forces at the current state and inputs.
+    pub fn contact_forces(&self) -> [f64; 2] {
+        let c = self.compressions();
+        let ch = self.equations.hertz_coefficient;
+        [hertz_force(ch, c[0]), hertz_force(ch, c[1])]
+    }
+
+    /// `∂P_j/∂u_j`: the contact stiffness (the only direct dependence of a contact force on
+    /// the tread inputs).
+    pub fn contact_stiffness(&self) -> [f64; 2] {
+        let c = self.compressions();
+        let ch = self.equations.hertz_coefficient;
+        [hertz_stiffness(ch, c[0]), hertz_stiffness(ch, c[1])]
+    }
+
+    /// `∂P_j/∂x_j = −k_H·∂w_r/∂x` at the current state.
+    pub fn contact_position_sensitivity(&self) -> [f64; 2] {
+        let k = self.contact_stiffness();
+        let slope = self.rail_slopes();
+        [-k[0] * slope[0], -k[1] * slope[1]]
+    }
+
+    /// `∂w_r/∂x` under each wheel.
+    pub fn rail_slopes(&self) -> [f64; 2] {
+        let track = &self.equations.track;
+        let mut slope_shape = vec![0.0; track.mode_count()];
+        let mut slopes = [0.0; 2];
+        for j in 0..2 {
+            track.mode_slope(self.positions_now[j], &mut slope_shape);
+            slopes[j] = track.rail_displacement(&self.state, &slope_shape);
+        }
+        slopes
+    }
+
+    /// `dP_j/dt = k_H·(u̇_j − ∂w_r/∂t − v·∂w_r/∂x)` for given tread and wheel velocities.
+    pub fn contact_force_rates(&self, tread_rates: [f64; 2], speed: f64) -> [f64; 2] {
+        let k = self.contact_stiffness();
+        let slope = self.rail_slopes();
+        let track = &self.equations.track;
+        let mut rates = [0.0; 2];
+        for j in 0..2 {
+            let shape = track.mode_shape_at(self.positions_now[j]);
+            let rail_rate = track.rail_velocity(&self.state, &shape);
+            rates[j] = k[j] * (tread_rates[j] - rail_rate - speed * slope[j]);
+        }
+        rates
+    }
+
+    pub fn sleeper_probe(&self, sleeper: usize) -> Result<SleeperProbe, ModelError> {
+        let track = &self.equations.track;
+        track.sleeper_probe(sleeper).ok_or_else(|| {
+            ModelError::Input(format!(
+                "sleeper {sleeper} does not exist (the track has sleepers 1 to {})",
+                track.sleeper_count()
+            ))
+        })
+    }
+
+    pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
+        self.equations.track.sleeper_response(&self.state, probe)
+    }
+}
