@@ -1,0 +1,291 @@
+//! Generating `modelDescription.xml`, building the binary and writing the `.fmu` archives
+//! (FMI 2.0 §2.3: `modelDescription.xml` at the root, `binaries/linux64/<id>.so`,
+//! `documentation/index.html`, `resources/`; deflate, forward slashes).
+
+use std::fmt::Write as _;
+use std::fs;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use railvti::fmi::description::{escape_xml, format_real};
+use railvti::fmi::{FmuAdapter, FmuDescription, VariableKind};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipArchive, ZipWriter};
+
+/// The workspace root (the directory of railvti's Cargo.toml).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// `fmu-build xml`: writes `modelDescription/<ModelIdentifier>.xml` for every adapter.
+pub fn write_model_descriptions(
+    adapters: &[&dyn FmuAdapter],
+    directory: &Path,
+) -> Result<Vec<PathBuf>, String> {
+    fs::create_dir_all(directory).map_err(|e| format!("{}: {e}", directory.display()))?;
+    let mut written = Vec::new();
+    for adapter in adapters {
+        let description = adapter.description();
+        check_description(description)?;
+        let path = directory.join(format!("{}.xml", description.model_identifier));
+        fs::write(&path, description.model_description_xml())
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+/// The table's own consistency checks, then fmi-rs's validation of the written XML.
+pub fn check_description(description: &FmuDescription) -> Result<(), String> {
+    let mut problems = description.problems();
+    problems.extend(validate_xml(&description.model_description_xml()));
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}: {} problem(s):\n  {}",
+            description.model_identifier,
+            problems.len(),
+            problems.join("\n  ")
+        ))
+    }
+}
+
+/// fmi-rs `validate()` of a modelDescription text; a parse failure is one problem.
+pub fn validate_xml(xml: &str) -> Vec<String> {
+    match fmi_rs::model_description::fmi2::ModelDescription::from_string(xml) {
+        Ok(parsed) => parsed.validate().into_iter().map(|p| p.message).collect(),
+        Err(error) => vec![format!("modelDescription.xml does not parse: {error}")],
+    }
+}
+
+/// Runs `cargo build --lib -p railvti` and returns the path of the cdylib.
+pub fn build_library(
+    release: bool,
+    features: &[&str],
+    target_dir: Option<&Path>,
+) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let root = workspace_root();
+    let mut command = Command::new(&cargo);
+    command
+        .current_dir(&root)
+        .args(["build", "--lib", "-p", "railvti"]);
+    if release {
+        command.arg("--release");
+    }
+    if !features.is_empty() {
+        command.args(["--features", &features.join(",")]);
+    }
+    let target_dir = target_dir.map_or_else(|| root.join("target"), Path::to_path_buf);
+    command.arg("--target-dir").arg(&target_dir);
+    let status = command
+        .status()
+        .map_err(|e| format!("cannot run {cargo}: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build of railvti failed ({status})"));
+    }
+    let library = target_dir
+        .join(if release { "release" } else { "debug" })
+        .join("librailvti.so");
+    if library.is_file() {
+        Ok(library)
+    } else {
+        Err(format!("{} was not built", library.display()))
+    }
+}
+
+/// `documentation/index.html`: title, description, the adapter's own prose (the
+/// `documentation_html` hook) and a table of every variable.
+pub fn documentation_html(description: &FmuDescription) -> String {
+    let mut html = String::new();
+    let title = escape_xml(&description.model_name);
+    let _ = writeln!(
+        html,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>"
+    );
+    let _ = writeln!(
+        html,
+        "<style>body{{font-family:sans-serif;max-width:80em;margin:auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #999;padding:2px 6px;text-align:left;vertical-align:top}}</style>\n</head>\n<body>"
+    );
+    let _ = writeln!(html, "<h1>{title}</h1>");
+    let _ = writeln!(html, "<p>{}</p>", escape_xml(&description.description));
+    let _ = writeln!(
+        html,
+        "<p>FMI 2.0 co-simulation FMU <code>{}</code>, GUID <code>{}</code>. Default experiment: \
+         {} s to {} s, communication step {} s.</p>",
+        escape_xml(description.model_identifier),
+        escape_xml(&description.guid()),
+        format_real(description.default_experiment.start_time),
+        format_real(description.default_experiment.stop_time),
+        format_real(description.default_experiment.step_size)
+    );
+    // Per-FMU prose: conventions, equations (FmuDescription::documentation_html).
+    let _ = writeln!(html, "<!-- BEGIN model documentation -->");
+    if let Some(prose) = &description.documentation_html {
+        let _ = writeln!(html, "<section id=\"model\">\n{prose}\n</section>");
+    }
+    let _ = writeln!(html, "<!-- END model documentation -->");
+    let _ = writeln!(html, "<h2>Variables</h2>\n<table>");
+    let _ = writeln!(
+        html,
+        "<tr><th>Name</th><th>Value reference</th><th>Causality</th><th>Variability</th><th>Type</th>\
+         <th>Unit (display unit)</th><th>Start</th><th>Min</th><th>Max</th><th>Description</th></tr>"
+    );
+    for (index, variable) in description.variables.iter().enumerate() {
+        let (unit, start, min, max) = match &variable.kind {
+            VariableKind::Real {
+                start,
+                unit,
+                display_unit,
+                min,
+                max,
+            } => (
+                match (unit, display_unit) {
+                    (Some(unit), Some(display)) => format!("{unit} ({display})"),
+                    (Some(unit), None) => (*unit).to_owned(),
+                    _ => String::new(),
+                },
+                start.filter(|_| variable.needs_start()).map(format_real),
+                min.map(format_real),
+                max.map(format_real),
+            ),
+            VariableKind::Integer { start, min, max } => (
+                String::new(),
+                start
+                    .filter(|_| variable.needs_start())
+                    .map(|v| v.to_string()),
+                min.map(|v| v.to_string()),
+                max.map(|v| v.to_string()),
+            ),
+        };
+        let _ = writeln!(
+            html,
+            "<tr><td><code>{}</code></td><td>{index}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            escape_xml(&variable.name),
+            variable.causality.as_str(),
+            variable.variability.as_str(),
+            variable.kind.type_name(),
+            escape_xml(&unit),
+            start.unwrap_or_default(),
+            min.unwrap_or_default(),
+            max.unwrap_or_default(),
+            escape_xml(&variable.description)
+        );
+    }
+    let _ = writeln!(html, "</table>\n</body>\n</html>");
+    html
+}
+
+const RESOURCES_README: &str =
+    "This directory is the FMU's resources folder (FMI 2.0 section 2.3); the model needs no files.\n";
+
+/// Writes `<out_dir>/<ModelIdentifier>.fmu` with `library` as its binary.
+pub fn write_fmu(
+    description: &FmuDescription,
+    library: &Path,
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
+    check_description(description)?;
+    let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+    fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let path = out_dir.join(format!("{}.fmu", description.model_identifier));
+    let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut archive = ZipWriter::new(file);
+    // Fixed timestamps: the same sources give the same archive.
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    let entries: [(String, Vec<u8>, u32); 4] = [
+        (
+            "modelDescription.xml".to_owned(),
+            description.model_description_xml().into_bytes(),
+            0o644,
+        ),
+        (
+            format!("binaries/linux64/{}.so", description.model_identifier),
+            binary,
+            0o755,
+        ),
+        (
+            "documentation/index.html".to_owned(),
+            documentation_html(description).into_bytes(),
+            0o644,
+        ),
+        (
+            "resources/README.txt".to_owned(),
+            RESOURCES_README.as_bytes().to_vec(),
+            0o644,
+        ),
+    ];
+    let zip_error = |e: zip::result::ZipError| format!("{}: {e}", path.display());
+    for directory in [
+        "binaries/",
+        "binaries/linux64/",
+        "documentation/",
+        "resources/",
+    ] {
+        archive
+            .add_directory(directory, options.unix_permissions(0o755))
+            .map_err(zip_error)?;
+    }
+    for (name, bytes, mode) in entries {
+        archive
+            .start_file(name, options.unix_permissions(mode))
+            .map_err(zip_error)?;
+        archive
+            .write_all(&bytes)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    archive.finish().map_err(zip_error)?;
+    Ok(path)
+}
+
+/// Reads an archive's `modelDescription.xml` and returns fmi-rs's validation problems.
+pub fn validate_fmu(path: &Path) -> Result<Vec<String>, String> {
+    let file = fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut archive = ZipArchive::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut xml = String::new();
+    archive
+        .by_name("modelDescription.xml")
+        .map_err(|e| format!("{}: modelDescription.xml: {e}", path.display()))?
+        .read_to_string(&mut xml)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut problems = validate_xml(&xml);
+    if let Ok(parsed) = fmi_rs::model_description::fmi2::ModelDescription::from_string(&xml) {
+        if let Some(cs) = &parsed.coSimulation {
+            let binary = format!("binaries/linux64/{}.so", cs.modelIdentifier);
+            if archive.by_name(&binary).is_err() {
+                problems.push(format!("{binary} is missing"));
+            }
+        }
+    }
+    Ok(problems)
+}
+
+/// `fmu-build package`: release build, then one validated archive per adapter in `out_dir`.
+pub fn package(adapters: &[&dyn FmuAdapter], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let library = build_library(true, &[], None)?;
+    let mut archives = Vec::new();
+    let mut failures = Vec::new();
+    for adapter in adapters {
+        let path = write_fmu(adapter.description(), &library, out_dir)?;
+        let problems = validate_fmu(&path)?;
+        if problems.is_empty() {
+            archives.push(path);
+        } else {
+            failures.push(format!("{}:\n  {}", path.display(), problems.join("\n  ")));
+        }
+    }
+    if failures.is_empty() {
+        Ok(archives)
+    } else {
+        Err(failures.join("\n"))
+    }
+}
