@@ -4,12 +4,15 @@
 
 use crate::fmi::FmuAdapter;
 
+mod documentation;
+mod parameters;
 #[cfg(any(test, feature = "toy-fmu"))]
 pub mod toy;
+pub mod vehicle_track;
 
 /// The FMUs that are packaged and shipped.
 pub fn adapters() -> &'static [&'static dyn FmuAdapter] {
-    &[]
+    &[&vehicle_track::VehicleTrack]
 }
 
 /// What `fmi2Instantiate` may instantiate: the shipped FMUs plus, in test builds or with the

@@ -1,0 +1,56 @@
+//! The prose of each FMU's `documentation/index.html`: conventions and equations (the variable
+//! table itself is generated from the variables).
+
+const CONVENTIONS: &str = r#"
+<h2>Conventions</h2>
+<ul>
+<li><code>x</code> runs along the rail from its left support; the vehicle moves towards +x.
+Sleeper <code>i</code> sits at <code>x = i l_s</code>, i = 1..N; the rail is <code>(N+1) l_s</code> long, simply supported at both ends.</li>
+<li>Every vertical displacement is positive <b>downward</b>, absolute, measured from the unloaded, undeformed configuration. Gravity (9.81 m/s²) acts on the vehicle masses; the track's own weight is neglected.</li>
+<li>Spring and damper forces are positive in <b>compression</b>. A contact force is never negative.</li>
+<li>SI units for every value exchanged; display units (kN, mm, km/h) are declared for tools.</li>
+<li>Wheel 1 is the front (leading) wheel, wheel 2 the rear one.</li>
+</ul>
+"#;
+
+const EQUATIONS: &str = r#"
+<h2>Equations</h2>
+<p>Vehicle (5 DOF):</p>
+<pre>
+F_2 = K_s2 (w_c − w_t) + C_s2 (ẇ_c − ẇ_t)
+F_1 = K_s1 (w_t + l_f ψ − w_w1) + C_s1 (ẇ_t + l_f ψ̇ − ẇ_w1)     front bearing force
+F_r = K_s1 (w_t − l_r ψ − w_w2) + C_s1 (ẇ_t − l_r ψ̇ − ẇ_w2)     rear bearing force
+M_c ẅ_c = M_c g − F_2
+M_t ẅ_t = M_t g + F_2 − F_1 − F_r
+J_t ψ̈  = −l_f F_1 + l_r F_r
+M_w ẅ_wj = M_w g + F_j − P_j
+</pre>
+<p>Track: rail in K sine modes over N pads, sleepers and ballast blocks with shear coupling:</p>
+<pre>
+w_r(x,t) = Σ_k sin(kπx/l) q_k(t)
+q̈_k + (EI/m_r)(kπ/l)⁴ q_k = 2/(m_r l) [Σ_j P_j sin(kπx_j/l) − Σ_i F_p,i sin(kπx_i/l)]
+F_p,i = K_p (w_r(x_i) − w_s,i) + C_p (ẇ_r(x_i) − ẇ_s,i)                 pad force
+F_b,i = K_b (w_s,i − w_b,i) + C_b (ẇ_s,i − ẇ_b,i)
+S_i = K_w (2w_b,i − w_b,i−1 − w_b,i+1) + C_w (…),  w_b,0 = w_b,N+1 = 0
+M_s ẅ_s,i = F_p,i − F_b,i
+M_b ẅ_b,i = F_b,i − K_f w_b,i − C_f ẇ_b,i − S_i
+ballast force F_sb,i = F_b,i + S_i
+</pre>
+<p>Contact and flats:</p>
+<pre>
+P_j = C_H max(0, w_wj − w_r(x_j) − r_j(s))^1.5
+u = (s − s_0) mod 2πR,  r = D/2 (1 − cos(2πu/L)) for 0 ≤ u &lt; L, else 0
+x_1 = x_0 + ∫v dt,  x_2 = x_1 − (l_f + l_r),  s = ∫v dt
+</pre>
+<p>Initial state: static equilibrium at x_0 (exact), with the rates of the quasi-static moving start
+ẏ(0) = v ∂y_static/∂x_0. Integration: classical RK4 with steps of at most <code>solver.maxStep</code>,
+landing exactly on every communication point.</p>
+"#;
+
+pub fn vehicle_track() -> String {
+    format!(
+        "<p>The whole coupled system in one FMU: the reference and the fast path. Drive it with \
+         the <code>speed</code> input (m/s); read contact, bearing, pad and ballast forces.</p>\
+         {CONVENTIONS}{EQUATIONS}"
+    )
+}

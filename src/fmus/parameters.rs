@@ -1,0 +1,388 @@
+//! The model parameters as FMU variables: one table binds each structured name to its field of
+//! `model::Parameters`, its unit and its description. The start values are read from
+//! `Parameters::default()` (Table 1 and scenario S1), so the XML, the FMU and the library share
+//! one source for names and defaults.
+
+use crate::fmi::{Causality, Values, Variability, Variable};
+use crate::model::params::{Flat, Parameters, MAX_FLATS_PER_WHEEL, MAX_MODES, MAX_SLEEPERS};
+
+/// A Real parameter bound to a field of `Parameters`.
+pub struct RealParameter {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub unit: &'static str,
+    pub display_unit: Option<&'static str>,
+    pub field: fn(&mut Parameters) -> &mut f64,
+}
+
+macro_rules! real {
+    ($name:literal, $desc:literal, $unit:literal, $display:expr, |$p:ident| $field:expr) => {
+        RealParameter {
+            name: $name,
+            description: $desc,
+            unit: $unit,
+            display_unit: $display,
+            field: |$p: &mut Parameters| &mut $field,
+        }
+    };
+}
+
+/// `vehicle.*` (MODEL.md "Vehicle", Table 1).
+pub const VEHICLE: &[RealParameter] = &[
+    real!(
+        "vehicle.carBodyMass",
+        "Car body mass of the quarter car M_c",
+        "kg",
+        None,
+        |p| p.vehicle.car_body_mass
+    ),
+    real!(
+        "vehicle.bogieMass",
+        "Bogie (side frame) mass M_t",
+        "kg",
+        None,
+        |p| p.vehicle.bogie_mass
+    ),
+    real!("vehicle.wheelMass", "Wheel mass M_w", "kg", None, |p| p
+        .vehicle
+        .wheel_mass),
+    real!(
+        "vehicle.bogiePitchInertia",
+        "Bogie pitch inertia J_t",
+        "kg.m2",
+        None,
+        |p| p.vehicle.bogie_pitch_inertia
+    ),
+    real!(
+        "vehicle.primaryStiffness",
+        "Primary suspension stiffness K_s1",
+        "N/m",
+        Some("MN/m"),
+        |p| p.vehicle.primary_stiffness
+    ),
+    real!(
+        "vehicle.primaryDamping",
+        "Primary suspension damping C_s1",
+        "N.s/m",
+        Some("kN.s/m"),
+        |p| p.vehicle.primary_damping
+    ),
+    real!(
+        "vehicle.secondaryStiffness",
+        "Secondary suspension stiffness K_s2",
+        "N/m",
+        Some("MN/m"),
+        |p| p.vehicle.secondary_stiffness
+    ),
+    real!(
+        "vehicle.secondaryDamping",
+        "Secondary suspension damping C_s2",
+        "N.s/m",
+        Some("kN.s/m"),
+        |p| p.vehicle.secondary_damping
+    ),
+    real!(
+        "vehicle.frontWheelDistance",
+        "Distance l_f of the front wheel ahead of the bogie centre",
+        "m",
+        None,
+        |p| p.vehicle.front_wheel_distance
+    ),
+    real!(
+        "vehicle.rearWheelDistance",
+        "Distance l_r of the rear wheel behind the bogie centre",
+        "m",
+        None,
+        |p| p.vehicle.rear_wheel_distance
+    ),
+    real!(
+        "vehicle.wheelRadius",
+        "Wheel radius R",
+        "m",
+        Some("mm"),
+        |p| p.vehicle.wheel_radius
+    ),
+    real!(
+        "vehicle.initialPosition",
+        "Position x_0 of the front wheel along the rail at t = 0",
+        "m",
+        None,
+        |p| p.vehicle.initial_position
+    ),
+];
+
+/// `contact.*`.
+pub const CONTACT: &[RealParameter] = &[real!(
+    "contact.hertzCoefficient",
+    "Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5",
+    "N/m1.5",
+    None,
+    |p| p.contact.hertz_coefficient
+)];
+
+/// `track.*` Real parameters (MODEL.md "Track", Table 1).
+pub const TRACK: &[RealParameter] = &[
+    real!(
+        "track.railMassPerLength",
+        "Rail mass per length m_r",
+        "kg/m",
+        None,
+        |p| p.track.rail_mass_per_length
+    ),
+    real!(
+        "track.railBendingStiffness",
+        "Rail bending stiffness EI",
+        "N.m2",
+        None,
+        |p| p.track.rail_bending_stiffness
+    ),
+    real!(
+        "track.sleeperMass",
+        "Half sleeper mass M_s",
+        "kg",
+        None,
+        |p| p.track.sleeper_mass
+    ),
+    real!(
+        "track.ballastMass",
+        "Ballast block mass M_b",
+        "kg",
+        None,
+        |p| p.track.ballast_mass
+    ),
+    real!(
+        "track.padStiffness",
+        "Rail pad stiffness K_p",
+        "N/m",
+        Some("MN/m"),
+        |p| p.track.pad_stiffness
+    ),
+    real!(
+        "track.padDamping",
+        "Rail pad damping C_p",
+        "N.s/m",
+        Some("kN.s/m"),
+        |p| p.track.pad_damping
+    ),
+    real!(
+        "track.ballastStiffness",
+        "Ballast stiffness K_b",
+        "N/m",
+        Some("MN/m"),
+        |p| p.track.ballast_stiffness
+    ),
+    real!(
+        "track.ballastDamping",
+        "Ballast damping C_b",
+        "N.s/m",
+        Some("kN.s/m"),
+        |p| p.track.ballast_damping
+    ),
+    real!(
+        "track.ballastShearStiffness",
+        "Ballast shear stiffness K_w between neighbouring blocks",
+        "N/m",
+        Some("MN/m"),
+        |p| p.track.ballast_shear_stiffness
+    ),
+    real!(
+        "track.ballastShearDamping",
+        "Ballast shear damping C_w between neighbouring blocks",
+        "N.s/m",
+        Some("kN.s/m"),
+        |p| p.track.ballast_shear_damping
+    ),
+    real!(
+        "track.subgradeStiffness",
+        "Subgrade stiffness K_f",
+        "N/m",
+        Some("MN/m"),
+        |p| p.track.subgrade_stiffness
+    ),
+    real!(
+        "track.subgradeDamping",
+        "Subgrade damping C_f",
+        "N.s/m",
+        Some("kN.s/m"),
+        |p| p.track.subgrade_damping
+    ),
+    real!(
+        "track.sleeperSpacing",
+        "Sleeper spacing l_s (sleeper i at x = i l_s)",
+        "m",
+        None,
+        |p| p.track.sleeper_spacing
+    ),
+];
+
+/// `solver.maxStep`.
+pub const SOLVER: &[RealParameter] = &[real!(
+    "solver.maxStep",
+    "Largest RK4 step inside a communication step",
+    "s",
+    None,
+    |p| p.solver.max_step
+)];
+
+/// Variables for a group of Real parameters, started at the library defaults.
+pub fn real_variables(group: &[RealParameter]) -> Vec<Variable> {
+    let mut defaults = Parameters::default();
+    group
+        .iter()
+        .map(|p| {
+            let start = *(p.field)(&mut defaults);
+            Variable::real(
+                p.name,
+                p.description,
+                Causality::Parameter,
+                Variability::Fixed,
+            )
+            .unit(p.unit, p.display_unit)
+            .start(start)
+        })
+        .collect()
+}
+
+/// Reads a group of Real parameters from the FMU values into `params`.
+pub fn read_reals(
+    group: &[RealParameter],
+    values: &Values,
+    params: &mut Parameters,
+) -> Result<(), String> {
+    for p in group {
+        *(p.field)(params) = values.real(p.name)?;
+    }
+    Ok(())
+}
+
+/// `track.sleeperCount` and `track.modeCount`, bounded so that absurd values are refused by the
+/// set call itself, before anything is allocated.
+pub fn track_integer_variables() -> Vec<Variable> {
+    let defaults = Parameters::default();
+    let max_sleepers = i32::try_from(MAX_SLEEPERS).unwrap_or(i32::MAX);
+    let max_modes = i32::try_from(MAX_MODES).unwrap_or(i32::MAX);
+    vec![
+        Variable::integer(
+            "track.sleeperCount",
+            "Number N of sleepers; the rail is (N + 1) l_s long, simply supported at both ends",
+            Causality::Parameter,
+            Variability::Fixed,
+        )
+        .integer_bounds(Some(1), Some(max_sleepers))
+        .start_integer(i32::try_from(defaults.track.sleeper_count).unwrap_or(100)),
+        Variable::integer(
+            "track.modeCount",
+            "Number K of rail sine modes",
+            Causality::Parameter,
+            Variability::Fixed,
+        )
+        .integer_bounds(Some(1), Some(max_modes))
+        .start_integer(i32::try_from(defaults.track.mode_count).unwrap_or(100)),
+    ]
+}
+
+pub fn read_track_integers(values: &Values, params: &mut Parameters) -> Result<(), String> {
+    params.track.sleeper_count = count(values, "track.sleeperCount")?;
+    params.track.mode_count = count(values, "track.modeCount")?;
+    Ok(())
+}
+
+fn count(values: &Values, name: &str) -> Result<usize, String> {
+    let value = values.integer(name)?;
+    usize::try_from(value).map_err(|_| format!("{name} must be positive, got {value}"))
+}
+
+/// `monitor.sleeper`: the sleeper whose pad and ballast forces are reported.
+pub fn monitor_variable() -> Variable {
+    Variable::integer(
+        "monitor.sleeper",
+        "Index (1..N) of the sleeper reported by the monitor.* outputs",
+        Causality::Parameter,
+        Variability::Fixed,
+    )
+    .integer_bounds(
+        Some(1),
+        Some(i32::try_from(MAX_SLEEPERS).unwrap_or(i32::MAX)),
+    )
+    .start_integer(22)
+}
+
+pub fn read_monitor(values: &Values) -> Result<usize, String> {
+    count(values, "monitor.sleeper")
+}
+
+fn flat_name(wheel: usize, slot: usize, field: &str) -> String {
+    format!("wheel[{wheel}].flat[{slot}].{field}")
+}
+
+/// `wheel[j].flat[m].{depth,length,position}` for j = 1, 2 and m = 1..3 (depth 0 = no flat).
+pub fn flat_variables() -> Vec<Variable> {
+    let defaults = Parameters::default();
+    let mut variables = Vec::new();
+    for wheel in 1..=2 {
+        for slot in 1..=MAX_FLATS_PER_WHEEL {
+            let flat = defaults
+                .wheel_flats
+                .get(wheel - 1)
+                .and_then(|f| f.get(slot - 1))
+                .copied()
+                .unwrap_or(Flat {
+                    depth: 0.0,
+                    length: 0.05,
+                    position: 0.0,
+                });
+            let which = if wheel == 1 { "front" } else { "rear" };
+            variables.push(
+                Variable::real(
+                    flat_name(wheel, slot, "depth"),
+                    format!("Depth D of flat {slot} on the {which} wheel (0 = no flat)"),
+                    Causality::Parameter,
+                    Variability::Fixed,
+                )
+                .unit("m", Some("mm"))
+                .start(flat.depth),
+            );
+            variables.push(
+                Variable::real(
+                    flat_name(wheel, slot, "length"),
+                    format!("Length L of flat {slot} on the {which} wheel"),
+                    Causality::Parameter,
+                    Variability::Fixed,
+                )
+                .unit("m", Some("mm"))
+                .start(flat.length),
+            );
+            variables.push(
+                Variable::real(
+                    flat_name(wheel, slot, "position"),
+                    format!(
+                        "Rolled distance s_0 at which the leading edge of flat {slot} on the \
+                         {which} wheel first reaches the rail (it returns every 2 pi R)"
+                    ),
+                    Causality::Parameter,
+                    Variability::Fixed,
+                )
+                .unit("m", None)
+                .start(flat.position),
+            );
+        }
+    }
+    variables
+}
+
+pub fn read_flats(values: &Values, params: &mut Parameters) -> Result<(), String> {
+    for wheel in 1..=2 {
+        let mut flats = Vec::with_capacity(MAX_FLATS_PER_WHEEL);
+        for slot in 1..=MAX_FLATS_PER_WHEEL {
+            flats.push(Flat {
+                depth: values.real(&flat_name(wheel, slot, "depth"))?,
+                length: values.real(&flat_name(wheel, slot, "length"))?,
+                position: values.real(&flat_name(wheel, slot, "position"))?,
+            });
+        }
+        if let Some(target) = params.wheel_flats.get_mut(wheel - 1) {
+            *target = flats;
+        }
+    }
+    Ok(())
+}
