@@ -1,0 +1,380 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{696dae65-7c2e-541b-d147-03d0736305b8}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="MN/m" factor="1e-6"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kN.s/m" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m1.5">
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance lifecycle: instantiation, initialization, steps, reset"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="Switches every category on or off"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.30599999999999994" stepSize="0.000078"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="vehicle.carBodyMass" valueReference="0" description="Car body mass of the quarter car M_c" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="19400"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="vehicle.bogieMass" valueReference="1" description="Bogie (side frame) mass M_t" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="500"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="vehicle.wheelMass" valueReference="2" description="Wheel mass M_w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="500"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="vehicle.bogiePitchInertia" valueReference="3" description="Bogie pitch inertia J_t" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="176"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="vehicle.primaryStiffness" valueReference="4" description="Primary suspension stiffness K_s1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="788000000"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="vehicle.primaryDamping" valueReference="5" description="Primary suspension damping C_s1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="3500"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="vehicle.secondaryStiffness" valueReference="6" description="Secondary suspension stiffness K_s2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="6110000"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="vehicle.secondaryDamping" valueReference="7" description="Secondary suspension damping C_s2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="158000"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="vehicle.frontWheelDistance" valueReference="8" description="Distance l_f of the front wheel ahead of the bogie centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.625"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="vehicle.rearWheelDistance" valueReference="9" description="Distance l_r of the rear wheel behind the bogie centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.625"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="vehicle.wheelRadius" valueReference="10" description="Wheel radius R" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.42"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="vehicle.initialPosition" valueReference="11" description="Position x_0 of the front wheel along the rail at t = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="contact.hertzCoefficient" valueReference="12" description="Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" start="87000000000"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="track.railMassPerLength" valueReference="13" description="Rail mass per length m_r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="60.64"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="track.railBendingStiffness" valueReference="14" description="Rail bending stiffness EI" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" start="6620000"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="track.sleeperMass" valueReference="15" description="Half sleeper mass M_s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="118.5"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="track.ballastMass" valueReference="16" description="Ballast block mass M_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="739"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="track.padStiffness" valueReference="17" description="Rail pad stiffness K_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="120000000"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="track.padDamping" valueReference="18" description="Rail pad damping C_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="75000"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="track.ballastStiffness" valueReference="19" description="Ballast stiffness K_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="182000000"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="track.ballastDamping" valueReference="20" description="Ballast damping C_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="58800"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="track.ballastShearStiffness" valueReference="21" description="Ballast shear stiffness K_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="147000000"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="track.ballastShearDamping" valueReference="22" description="Ballast shear damping C_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="80000"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="track.subgradeStiffness" valueReference="23" description="Subgrade stiffness K_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="78400000"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="track.subgradeDamping" valueReference="24" description="Subgrade damping C_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="31150"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="track.sleeperSpacing" valueReference="25" description="Sleeper spacing l_s (sleeper i at x = i l_s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="track.sleeperCount" valueReference="26" description="Number N of sleepers; the rail is (N + 1) l_s long, simply supported at both ends" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="100"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="track.modeCount" valueReference="27" description="Number K of rail sine modes" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="40000" start="100"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="28" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="wheel[1].flat[1].length" valueReference="29" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="wheel[1].flat[1].position" valueReference="30" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="31" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="wheel[1].flat[2].length" valueReference="32" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="wheel[1].flat[2].position" valueReference="33" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="34" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="wheel[1].flat[3].length" valueReference="35" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="wheel[1].flat[3].position" valueReference="36" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="37" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="wheel[2].flat[1].length" valueReference="38" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.052"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="wheel[2].flat[1].position" valueReference="39" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7850621709845735"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="40" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="wheel[2].flat[2].length" valueReference="41" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="wheel[2].flat[2].position" valueReference="42" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="43" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="wheel[2].flat[3].length" valueReference="44" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="wheel[2].flat[3].position" valueReference="45" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="monitor.sleeper" valueReference="46" description="Index (1..N) of the sleeper reported by the monitor.* outputs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="22"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="solver.maxStep" valueReference="47" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="speed" valueReference="48" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="wheel[1].contactForce" valueReference="49" description="Wheel-rail contact force P_j (&gt;= 0), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="wheel[1].bearingForce" valueReference="50" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="wheel[1].displacement" valueReference="51" description="Wheel centre displacement w_wj (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="wheel[1].railDisplacement" valueReference="52" description="Rail displacement under the wheel w_r(x_j) (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="wheel[1].flatDepth" valueReference="53" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="wheel[1].position" valueReference="54" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="wheel[2].contactForce" valueReference="55" description="Wheel-rail contact force P_j (&gt;= 0), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="wheel[2].bearingForce" valueReference="56" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="wheel[2].displacement" valueReference="57" description="Wheel centre displacement w_wj (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="wheel[2].railDisplacement" valueReference="58" description="Rail displacement under the wheel w_r(x_j) (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="wheel[2].flatDepth" valueReference="59" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="wheel[2].position" valueReference="60" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="carBody.displacement" valueReference="61" description="Car body displacement w_c (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="bogie.displacement" valueReference="62" description="Bogie displacement w_t (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="bogie.pitch" valueReference="63" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="monitor.padForce" valueReference="64" description="Rail pad force at the monitored sleeper (MODEL.md eq. 7)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="monitor.ballastForce" valueReference="65" description="Ballast force F_b + S at the monitored sleeper (MODEL.md eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="monitor.railDisplacement" valueReference="66" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="67" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="monitor.ballastDisplacement" valueReference="68" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
