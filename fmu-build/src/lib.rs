@@ -1,3 +1,5 @@
-//! Library side of `fmu-build`, so that its tests can drive the packaging.
+//! Library side of `fmu-build`: packaging, running FMUs through fmi-rs's importer, the main job.
 
+pub mod main_job;
 pub mod package;
+pub mod simulate;

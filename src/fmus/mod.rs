@@ -5,7 +5,7 @@
 use crate::fmi::FmuAdapter;
 
 mod documentation;
-mod parameters;
+pub mod parameters;
 #[cfg(any(test, feature = "toy-fmu"))]
 pub mod toy;
 pub mod vehicle_track;

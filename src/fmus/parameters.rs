@@ -386,3 +386,54 @@ pub fn read_flats(values: &Values, params: &mut Parameters) -> Result<(), String
     }
     Ok(())
 }
+
+/// A value to give an FMU variable before initialization.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StartValue {
+    Real(f64),
+    Integer(i32),
+}
+
+/// Every parameter of `params` (and the `speed` input) under its FMU name, for hosts that set
+/// up a scenario on an FMU; an FMU ignores the names it does not have.
+pub fn start_values(params: &Parameters) -> Vec<(String, StartValue)> {
+    let mut params = params.clone();
+    let mut values = Vec::new();
+    for group in [VEHICLE, CONTACT, TRACK, SOLVER] {
+        for p in group {
+            values.push((p.name.to_owned(), StartValue::Real(*(p.field)(&mut params))));
+        }
+    }
+    for (name, count) in [
+        ("track.sleeperCount", params.track.sleeper_count),
+        ("track.modeCount", params.track.mode_count),
+    ] {
+        values.push((
+            name.to_owned(),
+            StartValue::Integer(i32::try_from(count).unwrap_or(i32::MAX)),
+        ));
+    }
+    for wheel in 1..=2 {
+        let flats = params
+            .wheel_flats
+            .get(wheel - 1)
+            .cloned()
+            .unwrap_or_default();
+        for slot in 1..=MAX_FLATS_PER_WHEEL {
+            let flat = flats.get(slot - 1).copied().unwrap_or(Flat {
+                depth: 0.0,
+                length: 0.05,
+                position: 0.0,
+            });
+            for (field, value) in [
+                ("depth", flat.depth),
+                ("length", flat.length),
+                ("position", flat.position),
+            ] {
+                values.push((flat_name(wheel, slot, field), StartValue::Real(value)));
+            }
+        }
+    }
+    values.push(("speed".to_owned(), StartValue::Real(params.speed)));
+    values
+}
