@@ -82,6 +82,9 @@ const FINITE_ONLY: &[(&str, Field)] = &[
     }),
 ];
 
+/// A change that breaks one parameter.
+type Mutation = fn(&mut Parameters);
+
 /// S1: Table 1 with one flat on the rear wheel, so the flat fields exist.
 fn base() -> Parameters {
     Scenario::S1.parameters()
@@ -496,7 +499,7 @@ fn depth_zero_flat_slot_is_ignored() {
 
 #[test]
 fn monolithic_new_reports_a_parameter_error() {
-    let cases: [(&str, fn(&mut Parameters)); 4] = [
+    let cases: [(&str, Mutation); 4] = [
         ("vehicle.carBodyMass", |p| p.vehicle.car_body_mass = -1.0),
         ("track.sleeperCount", |p| p.track.sleeper_count = 0),
         ("wheel[2].flat[1].length", |p| {
