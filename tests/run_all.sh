@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The whole test suite in one command, for a fresh machine with only a Rust toolchain and
+# Python 3.11 + pip installed:
+#   1. build and package the FMUs (target/fmu/*.fmu), which the Python tests load;
+#   2. the Rust tests of the workspace;
+#   3. a private Python environment (.venv, ignored by git) with pinned fmpy and pytest;
+#   4. the Python tests, which drive the packaged FMU through fmpy as a real importer would.
+# Any failure stops the run with a non-zero exit code. Set PYTHON to choose the interpreter.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+root="$(pwd)"
+python="${PYTHON:-python3}"
+suite_start=$SECONDS
+
+heading() {
+    printf '\n==== %s ====\n' "$*"
+}
+
+part_done() {
+    printf -- '---- %s: ok (%d s)\n' "$1" "$((SECONDS - $2))"
+}
+
+heading "1/4 Build and package the FMUs (cargo run --release -p fmu-build -- package)"
+t=$SECONDS
+cargo run --release -p fmu-build -- package
+part_done "package" "$t"
+
+heading "2/4 Rust tests (cargo test --workspace --release)"
+t=$SECONDS
+cargo test --workspace --release
+part_done "cargo test" "$t"
+
+heading "3/4 Python environment (.venv, tests/python/requirements.txt)"
+t=$SECONDS
+if [[ ! -x "$root/.venv/bin/python" ]]; then
+    "$python" -m venv "$root/.venv"
+fi
+"$root/.venv/bin/python" -m pip install --disable-pip-version-check -q -r tests/python/requirements.txt
+"$root/.venv/bin/python" -m pip list --disable-pip-version-check 2>/dev/null | grep -iE '^(fmpy|pytest|numpy) '
+part_done "python environment" "$t"
+
+heading "4/4 Python tests through fmpy (pytest tests/python)"
+t=$SECONDS
+# The cache plugin is off so that a run leaves no .pytest_cache in the work tree.
+set +e
+"$root/.venv/bin/python" -m pytest tests/python -q -p no:cacheprovider
+rc=$?
+set -e
+if [[ $rc -eq 5 ]]; then
+    # pytest exits with 5 when it collected nothing: a suite that runs no test proves nothing.
+    echo "FAILED: pytest collected no tests in tests/python" >&2
+    exit 1
+elif [[ $rc -ne 0 ]]; then
+    echo "FAILED: pytest exited with status $rc" >&2
+    exit "$rc"
+fi
+part_done "pytest" "$t"
+
+heading "All tests passed ($((SECONDS - suite_start)) s)"
