@@ -411,8 +411,22 @@ impl Instance {
             }
             checked.push((index, *value));
         }
+        let mut input_changed = false;
         for (index, value) in checked {
             self.values.set_real_at(index, value)?;
+            input_changed |= self
+                .adapter
+                .description()
+                .variables
+                .get(index)
+                .is_some_and(|v| v.causality == Causality::Input);
+        }
+        // Outputs with direct feedthrough react to new inputs at once (FMI 2.0 §4.2.2): read
+        // after this call, they must already reflect them.
+        if input_changed {
+            if let Some(simulation) = &self.simulation {
+                simulation.write_outputs(&mut self.values);
+            }
         }
         Ok(fmi2Status::Ok)
     }

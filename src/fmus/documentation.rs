@@ -54,3 +54,36 @@ pub fn vehicle_track() -> String {
          {CONVENTIONS}{EQUATIONS}"
     )
 }
+
+const EXCHANGE: &str = r#"
+<h2>Exchange between Vehicle.fmu and Track.fmu</h2>
+<ul>
+<li>Vehicle.fmu gives <code>wheel[j].treadDisplacement</code> (wheel centre minus defect depth at the
+contact point, from its static equilibrium) and <code>wheel[j].position</code>; it takes
+<code>wheel[j].contactForce</code> (total force, static part included) and <code>speed</code>.
+None of its outputs reacts to an input in the same instant.</li>
+<li>Track.fmu takes <code>wheel[j].treadDisplacement</code>, <code>wheel[j].position</code> and
+<code>speed</code> and gives <code>wheel[j].contactForce</code>, which reacts to the tread and position
+inputs at once. At the end of initialization it solves its static equilibrium under
+<code>wheel[j].staticLoad</code> at the input positions and takes the tread inputs of that moment as
+the equilibrium datum: a vehicle model with any constant datum couples without a start-up jump.</li>
+<li>Recommended coupling (Gauss–Seidel): step the vehicle first with the contact force extrapolated by
+the track's force rate (<code>fmi2GetRealOutputDerivatives</code>), then the track with the tread
+displacement interpolated between the vehicle's old and new values
+(<code>fmi2SetRealInputDerivatives</code>).</li>
+</ul>
+"#;
+
+pub fn vehicle() -> String {
+    format!(
+        "<p>The vehicle on its own, to be coupled to Track.fmu or to another track model.</p>\
+         {EXCHANGE}{CONVENTIONS}{EQUATIONS}"
+    )
+}
+
+pub fn track() -> String {
+    format!(
+        "<p>The track with the wheel-rail contact on its own, to be coupled to Vehicle.fmu or to \
+         another vehicle model.</p>{EXCHANGE}{CONVENTIONS}{EQUATIONS}"
+    )
+}

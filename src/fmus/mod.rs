@@ -8,11 +8,17 @@ mod documentation;
 pub mod parameters;
 #[cfg(any(test, feature = "toy-fmu"))]
 pub mod toy;
+pub mod track;
+pub mod vehicle;
 pub mod vehicle_track;
 
 /// The FMUs that are packaged and shipped.
 pub fn adapters() -> &'static [&'static dyn FmuAdapter] {
-    &[&vehicle_track::VehicleTrack]
+    &[
+        &vehicle_track::VehicleTrack,
+        &vehicle::Vehicle,
+        &track::Track,
+    ]
 }
 
 /// What `fmi2Instantiate` may instantiate: the shipped FMUs plus, in test builds or with the

@@ -69,7 +69,11 @@ impl VehicleSubsystem {
         }
         positive("solver.maxStep", max_step)?;
         check_speed(&InputSignal::held(speed), 0.0)?;
-        if !(wheel_centres.iter().chain(&wheel_rates).all(|v| v.is_finite())) {
+        if !(wheel_centres
+            .iter()
+            .chain(&wheel_rates)
+            .all(|v| v.is_finite()))
+        {
             return Err(ModelError::Input(
                 "the initial wheel centres and rates must be finite".into(),
             ));
@@ -195,15 +199,18 @@ impl VehicleSubsystem {
     pub fn tread_velocities(&self) -> [f64; 2] {
         let mut rates = [0.0; 2];
         for j in 0..2 {
-            rates[j] = self.state[RATES + WHEEL[j]]
-                - self.speed * self.profiles[j].slope(self.rolled);
+            rates[j] =
+                self.state[RATES + WHEEL[j]] - self.speed * self.profiles[j].slope(self.rolled);
         }
         rates
     }
 
     /// Primary suspension (bearing) forces.
     pub fn bearing_forces(&self) -> [f64; 2] {
-        self.equations.vehicle.suspension_forces(&self.state).bearing
+        self.equations
+            .vehicle
+            .suspension_forces(&self.state)
+            .bearing
     }
 
     pub fn body(&self) -> BodyOutputs {
@@ -341,8 +348,14 @@ impl TrackSubsystem {
             equations: TrackEquations {
                 track,
                 hertz_coefficient: contact.hertz_coefficient,
-                tread: [InputSignal::held(tread_now[0]), InputSignal::held(tread_now[1])],
-                positions: [InputSignal::held(positions[0]), InputSignal::held(positions[1])],
+                tread: [
+                    InputSignal::held(tread_now[0]),
+                    InputSignal::held(tread_now[1]),
+                ],
+                positions: [
+                    InputSignal::held(positions[0]),
+                    InputSignal::held(positions[1]),
+                ],
                 tread_offset,
                 step_start: 0.0,
                 shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
@@ -421,8 +434,16 @@ impl TrackSubsystem {
             }
         }
         let rail_length = self.equations.track.rail_length();
-        check_on_track(self.time, [positions[0].value, positions[1].value], rail_length)?;
-        check_on_track(end, [positions[0].at(span), positions[1].at(span)], rail_length)?;
+        check_on_track(
+            self.time,
+            [positions[0].value, positions[1].value],
+            rail_length,
+        )?;
+        check_on_track(
+            end,
+            [positions[0].at(span), positions[1].at(span)],
+            rail_length,
+        )?;
         self.equations.tread = tread;
         self.equations.positions = positions;
         self.equations.step_start = self.time;
@@ -455,10 +476,15 @@ impl TrackSubsystem {
 
     /// Rail displacement under each wheel `w_r(x_j)`.
     pub fn rail_displacements(&self) -> [f64; 2] {
+        self.rail_displacements_at(self.positions_now)
+    }
+
+    /// Rail displacement at the given wheel positions.
+    pub fn rail_displacements_at(&self, positions: [f64; 2]) -> [f64; 2] {
         let eq = &self.equations;
         let mut rail = [0.0; 2];
         for j in 0..2 {
-            let x = self.positions_now[j];
+            let x = positions[j];
             rail[j] = match eq.shapes[j].find(x) {
                 Some(shape) => eq.track.rail_displacement(&self.state, shape),
                 None => eq
@@ -469,18 +495,23 @@ impl TrackSubsystem {
         rail
     }
 
-    fn compressions(&self) -> [f64; 2] {
-        let rail = self.rail_displacements();
+    fn compressions(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
+        let rail = self.rail_displacements_at(positions);
         let offset = self.equations.tread_offset;
         [
-            self.tread_now[0] + offset[0] - rail[0],
-            self.tread_now[1] + offset[1] - rail[1],
+            tread[0] + offset[0] - rail[0],
+            tread[1] + offset[1] - rail[1],
         ]
     }
 
     /// Contact forces at the current state and inputs.
     pub fn contact_forces(&self) -> [f64; 2] {
-        let c = self.compressions();
+        self.contact_forces_at(self.tread_now, self.positions_now)
+    }
+
+    /// Contact forces at the current state for the given inputs (direct feedthrough).
+    pub fn contact_forces_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
+        let c = self.compressions(tread, positions);
         let ch = self.equations.hertz_coefficient;
         [hertz_force(ch, c[0]), hertz_force(ch, c[1])]
     }
@@ -488,7 +519,7 @@ impl TrackSubsystem {
     /// `∂P_j/∂u_j`: the contact stiffness (the only direct dependence of a contact force on
     /// the tread inputs).
     pub fn contact_stiffness(&self) -> [f64; 2] {
-        let c = self.compressions();
+        let c = self.compressions(self.tread_now, self.positions_now);
         let ch = self.equations.hertz_coefficient;
         [hertz_stiffness(ch, c[0]), hertz_stiffness(ch, c[1])]
     }

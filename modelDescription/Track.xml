@@ -1,0 +1,218 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{efa83ae5-ea3b-42b5-4c98-b853e1ccae6e}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="MN/m" factor="1e-6"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kN.s/m" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m1.5">
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance lifecycle: instantiation, initialization, steps, reset"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="Switches every category on or off"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.30599999999999994" stepSize="0.000078"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="track.railMassPerLength" valueReference="0" description="Rail mass per length m_r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="60.64"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="track.railBendingStiffness" valueReference="1" description="Rail bending stiffness EI" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" start="6620000"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="track.sleeperMass" valueReference="2" description="Half sleeper mass M_s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="118.5"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="track.ballastMass" valueReference="3" description="Ballast block mass M_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="739"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="track.padStiffness" valueReference="4" description="Rail pad stiffness K_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="120000000"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="track.padDamping" valueReference="5" description="Rail pad damping C_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="75000"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="track.ballastStiffness" valueReference="6" description="Ballast stiffness K_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="182000000"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="track.ballastDamping" valueReference="7" description="Ballast damping C_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="58800"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="track.ballastShearStiffness" valueReference="8" description="Ballast shear stiffness K_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="147000000"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="track.ballastShearDamping" valueReference="9" description="Ballast shear damping C_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="80000"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="track.subgradeStiffness" valueReference="10" description="Subgrade stiffness K_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="78400000"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="track.subgradeDamping" valueReference="11" description="Subgrade damping C_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="31150"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="track.sleeperSpacing" valueReference="12" description="Sleeper spacing l_s (sleeper i at x = i l_s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="track.sleeperCount" valueReference="13" description="Number N of sleepers; the rail is (N + 1) l_s long, simply supported at both ends" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="100"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="track.modeCount" valueReference="14" description="Number K of rail sine modes" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="40000" start="100"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="contact.hertzCoefficient" valueReference="15" description="Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" start="87000000000"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="wheel[1].staticLoad" valueReference="16" description="Static load of wheel 1: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="wheel[2].staticLoad" valueReference="17" description="Static load of wheel 2: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="monitor.sleeper" valueReference="18" description="Index (1..N) of the sleeper reported by the monitor.* outputs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="22"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="solver.maxStep" valueReference="19" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="20" description="Tread displacement of wheel 1 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="wheel[1].position" valueReference="21" description="Position of wheel 1 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="10"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="22" description="Tread displacement of wheel 2 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="wheel[2].position" valueReference="23" description="Position of wheel 2 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="8.75"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="speed" valueReference="24" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="wheel[1].contactForce" valueReference="25" description="Wheel-rail contact force on wheel 1 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="wheel[1].railDisplacement" valueReference="26" description="Rail displacement under wheel 1 (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="wheel[2].contactForce" valueReference="27" description="Wheel-rail contact force on wheel 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="wheel[2].railDisplacement" valueReference="28" description="Rail displacement under wheel 2 (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="monitor.padForce" valueReference="29" description="Rail pad force at the monitored sleeper (MODEL.md eq. 7)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="monitor.ballastForce" valueReference="30" description="Ballast force F_b + S at the monitored sleeper (MODEL.md eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="monitor.railDisplacement" valueReference="31" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="32" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="monitor.ballastDisplacement" valueReference="33" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="26" dependencies="21 22"/>
+      <Unknown index="27" dependencies="22"/>
+      <Unknown index="28" dependencies="23 24"/>
+      <Unknown index="29" dependencies="24"/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="26" dependencies="21 22"/>
+      <Unknown index="27" dependencies="22"/>
+      <Unknown index="28" dependencies="23 24"/>
+      <Unknown index="29" dependencies="24"/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

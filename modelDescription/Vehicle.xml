@@ -1,0 +1,288 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{2a16d11c-f956-498f-c7b0-decb3a2d6c1e}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="MN/m" factor="1e-6"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kN.s/m" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m1.5">
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance lifecycle: instantiation, initialization, steps, reset"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="Switches every category on or off"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.30599999999999994" stepSize="0.000078"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="vehicle.carBodyMass" valueReference="0" description="Car body mass of the quarter car M_c" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="19400"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="vehicle.bogieMass" valueReference="1" description="Bogie (side frame) mass M_t" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="500"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="vehicle.wheelMass" valueReference="2" description="Wheel mass M_w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="500"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="vehicle.bogiePitchInertia" valueReference="3" description="Bogie pitch inertia J_t" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="176"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="vehicle.primaryStiffness" valueReference="4" description="Primary suspension stiffness K_s1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="788000000"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="vehicle.primaryDamping" valueReference="5" description="Primary suspension damping C_s1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="3500"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="vehicle.secondaryStiffness" valueReference="6" description="Secondary suspension stiffness K_s2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="6110000"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="vehicle.secondaryDamping" valueReference="7" description="Secondary suspension damping C_s2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="158000"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="vehicle.frontWheelDistance" valueReference="8" description="Distance l_f of the front wheel ahead of the bogie centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.625"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="vehicle.rearWheelDistance" valueReference="9" description="Distance l_r of the rear wheel behind the bogie centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.625"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="vehicle.wheelRadius" valueReference="10" description="Wheel radius R" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.42"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="vehicle.initialPosition" valueReference="11" description="Position x_0 of the front wheel along the rail at t = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="12" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="wheel[1].flat[1].length" valueReference="13" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="wheel[1].flat[1].position" valueReference="14" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="15" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="wheel[1].flat[2].length" valueReference="16" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="wheel[1].flat[2].position" valueReference="17" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="18" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="wheel[1].flat[3].length" valueReference="19" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="wheel[1].flat[3].position" valueReference="20" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="21" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="wheel[2].flat[1].length" valueReference="22" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.052"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="wheel[2].flat[1].position" valueReference="23" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7850621709845735"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="24" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="wheel[2].flat[2].length" valueReference="25" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="wheel[2].flat[2].position" valueReference="26" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="27" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="wheel[2].flat[3].length" valueReference="28" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="wheel[2].flat[3].position" valueReference="29" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="solver.maxStep" valueReference="30" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="wheel[1].staticLoad" valueReference="31" description="Static wheel load of wheel 1 (M_w g + its bearing force at rest)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="wheel[2].staticLoad" valueReference="32" description="Static wheel load of wheel 2 (M_w g + its bearing force at rest)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="wheel[1].contactForce" valueReference="33" description="Total wheel-rail contact force on wheel 1, static part included" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="wheel[2].contactForce" valueReference="34" description="Total wheel-rail contact force on wheel 2, static part included" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="speed" valueReference="35" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="36" description="Tread displacement: wheel centre minus defect depth at the contact point, from the static equilibrium (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="wheel[1].position" valueReference="37" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="wheel[1].displacement" valueReference="38" description="Wheel centre displacement from the static equilibrium (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="wheel[1].flatDepth" valueReference="39" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="wheel[1].bearingForce" valueReference="40" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="41" description="Tread displacement: wheel centre minus defect depth at the contact point, from the static equilibrium (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="wheel[2].position" valueReference="42" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="wheel[2].displacement" valueReference="43" description="Wheel centre displacement from the static equilibrium (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="wheel[2].flatDepth" valueReference="44" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="wheel[2].bearingForce" valueReference="45" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="carBody.displacement" valueReference="46" description="Car body displacement w_c from the static equilibrium (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="bogie.displacement" valueReference="47" description="Bogie displacement w_t from the static equilibrium (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="bogie.pitch" valueReference="48" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
