@@ -353,9 +353,8 @@ def main(argv=None):
     for scheme in SCHEMES:
         run = run_split(paths["Vehicle"], paths["Track"], S4, S4_STOP, step, scheme)
         peak = run.contact_force[:, 0].max()
-        print(
-            f"  {scheme:<16s} {peak / 1e3:9.2f} kN  error {100 * (peak - ref_peak) / ref_peak:+6.2f} %"
-        )
+        error = (peak - ref_peak) / ref_peak
+        print(f"  {scheme:<16s} {peak / 1e3:9.2f} kN  error {100 * error:+6.2f} %")
 
 
 if __name__ == "__main__":
