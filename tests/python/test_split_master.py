@@ -156,18 +156,30 @@ def test_every_scheme_converges_with_the_communication_step(paths, capsys):
     assert abs(errors["jacobi"][i78]) > 2 * abs(errors["gauss-seidel"][i78])
 
 
-@pytest.mark.parametrize("tread_offset", [0.0, 1e-3])
-def test_perfect_wheels_stay_at_the_static_load(paths, tread_offset):
+@pytest.mark.parametrize(
+    "tread_offset, car_body_mass, static_load",
+    [
+        (0.0, None, STATIC_WHEEL_LOAD),
+        (1e-3, None, STATIC_WHEEL_LOAD),
+        # MODEL.md: M_c = 15217.6 kg gives W = 82 kN. Track's own default static load is
+        # Table 1's, so only this case shows that the vehicle's load reaches Track's
+        # equilibrium (a master that skips the transfer starts 25 % off).
+        (0.0, 15217.6, 82e3),
+    ],
+)
+def test_perfect_wheels_stay_at_the_static_load(paths, tread_offset, car_body_mass, static_load):
     # MODEL.md: from the quasi-static moving start a perfect wheel at 70 km/h stays within
     # 0.5 % of the static load. Track takes its datum from the tread at initialization, so a
     # vehicle that measures its tread from another reference (+1 mm here) changes nothing.
     start = dict(PERFECT_WHEELS, speed=70 * KMH)
+    if car_body_mass is not None:
+        start["vehicle.carBodyMass"] = car_body_mass
     run = split(paths, start, 0.1, PAPER_STEP, tread_offset=tread_offset)
     assert run.time[-1] == pytest.approx(0.1)
-    deviation = np.abs(run.contact_force / STATIC_WHEEL_LOAD - 1).max(axis=0)
+    deviation = np.abs(run.contact_force / static_load - 1).max(axis=0)
     assert np.all(deviation <= 5e-3), (
-        f"tread offset {tread_offset} m: contact force deviates from the static load by "
-        f"{100 * deviation[0]:.3f} % (front), {100 * deviation[1]:.3f} % (rear)"
+        f"tread offset {tread_offset} m, static load {static_load} N: contact force deviates "
+        f"by {100 * deviation[0]:.3f} % (front), {100 * deviation[1]:.3f} % (rear)"
     )
     # The wheels do roll: 70 km/h for 0.1 s.
     assert run.position[-1, 0] - run.position[0, 0] == pytest.approx(70 * KMH * 0.1, rel=1e-9)
