@@ -12,14 +12,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let probe = model.sleeper_probe(22)?;
     let dt = params.solver.max_step;
     let steps = (scenario.duration() / dt).ceil() as usize;
-    let (mut peak, mut min, mut peak2, mut bear, mut wd) = (0.0f64, f64::MAX, 0.0f64, 0.0f64, 0.0f64);
+    let (mut peak, mut min, mut peak2, mut bear, mut wd) =
+        (0.0f64, f64::MAX, 0.0f64, 0.0f64, 0.0f64);
     let mut t_peak = 0.0;
     let start = std::time::Instant::now();
     for i in 1..=steps {
         let end = (i as f64 * dt).min(scenario.duration());
         model.advance(end, InputSignal::held(params.speed))?;
         let o = model.outputs();
-        if o.wheels[0].contact_force > peak { peak = o.wheels[0].contact_force; t_peak = end; }
+        if o.wheels[0].contact_force > peak {
+            peak = o.wheels[0].contact_force;
+            t_peak = end;
+        }
         min = min.min(o.wheels[0].contact_force);
         peak2 = peak2.max(o.wheels[1].contact_force);
         bear = bear.max(o.wheels[0].bearing_force);

@@ -63,11 +63,20 @@ fn assert_rel(name: &str, actual: f64, expected: f64, tolerance: f64) {
 fn s4_reproduces_model_md_check_values() {
     let e = extremes(&Scenario::S4.parameters(), Scenario::S4.duration(), 78e-6);
     assert_rel("peak P1", e.peak_front, 221.6e3, 0.005);
-    assert!((e.peak_front_time - 0.0727).abs() < 1e-3, "peak at {}", e.peak_front_time);
+    assert!(
+        (e.peak_front_time - 0.0727).abs() < 1e-3,
+        "peak at {}",
+        e.peak_front_time
+    );
     assert_rel("min P1", e.min_front, 18.3e3, 0.005);
     assert_rel("peak P2", e.peak_rear, 127.1e3, 0.005);
     assert_rel("peak front bearing", e.peak_front_bearing, 145.3e3, 0.005);
-    assert_rel("peak front wheel displacement", e.peak_front_displacement, 2.056e-3, 0.005);
+    assert_rel(
+        "peak front wheel displacement",
+        e.peak_front_displacement,
+        2.056e-3,
+        0.005,
+    );
 }
 
 /// A smooth case (perfect wheels, the car body released 1 mm from equilibrium): the error at
@@ -88,7 +97,9 @@ fn rk4_is_fourth_order() {
         let mut state = model.state().to_vec();
         state[3] += 5e-6;
         model.set_state(&state).expect("same layout");
-        model.advance(end, InputSignal::held(p.speed)).expect("runs");
+        model
+            .advance(end, InputSignal::held(p.speed))
+            .expect("runs");
         model.outputs().wheels[0].contact_force
     };
     let reference = front_force(78e-6 / 32.0);
@@ -182,8 +193,14 @@ fn fast_track_run_equals_dense_run_for_k_twice_n() {
             let x = (self.positions)(t);
             let shapes = x.map(|x| self.track.mode_shape_at(x));
             let loads = [
-                PointLoad { force: 1e5, shape: &shapes[0] },
-                PointLoad { force: 0.8e5, shape: &shapes[1] },
+                PointLoad {
+                    force: 1e5,
+                    shape: &shapes[0],
+                },
+                PointLoad {
+                    force: 0.8e5,
+                    shape: &shapes[1],
+                },
             ];
             self.track.derivative(y, &loads, dy);
         }
@@ -220,8 +237,15 @@ fn fast_track_run_equals_dense_run_for_k_twice_n() {
             let _ = &self.track;
         }
     }
-    let mut fast = Fast { track: track.clone(), positions: Box::new(positions) };
-    let mut dense = Dense { track: track.clone(), params: params.clone(), positions: Box::new(positions) };
+    let mut fast = Fast {
+        track: track.clone(),
+        positions: Box::new(positions),
+    };
+    let mut dense = Dense {
+        track: track.clone(),
+        params: params.clone(),
+        positions: Box::new(positions),
+    };
     let mut fast_state = start.clone();
     let p = track.physical_state(&start);
     let mut dense_state = [
@@ -235,8 +259,26 @@ fn fast_track_run_equals_dense_run_for_k_twice_n() {
     .concat();
     let (mut t1, mut t2) = (0.0, 0.0);
     let ok = |_: f64, _: &[f64]| -> Result<(), ()> { Ok(()) };
-    integrate(&mut Rk4::default(), &mut fast, &mut t1, &mut fast_state, 0.02, 78e-6, ok).ok();
-    integrate(&mut Rk4::default(), &mut dense, &mut t2, &mut dense_state, 0.02, 78e-6, ok).ok();
+    integrate(
+        &mut Rk4::default(),
+        &mut fast,
+        &mut t1,
+        &mut fast_state,
+        0.02,
+        78e-6,
+        ok,
+    )
+    .ok();
+    integrate(
+        &mut Rk4::default(),
+        &mut dense,
+        &mut t2,
+        &mut dense_state,
+        0.02,
+        78e-6,
+        ok,
+    )
+    .ok();
     let f = track.physical_state(&fast_state);
     let fast_flat = [f.rail_modes, f.sleepers, f.ballast].concat();
     let scale = max_abs(&dense_state);
@@ -260,7 +302,10 @@ fn pad_coupling_is_diagonal_exactly_when_k_at_most_n() {
     for k in 1..=n {
         for m in 1..=n {
             let expected = if k == m { 0.5 * (n as f64 + 1.0) } else { 0.0 };
-            assert!((coupling(k, m) - expected).abs() < 1e-12, "k = {k}, m = {m}");
+            assert!(
+                (coupling(k, m) - expected).abs() < 1e-12,
+                "k = {k}, m = {m}"
+            );
         }
     }
     // Mode N + 2 aliases onto mode N with a negative sign.
@@ -272,8 +317,8 @@ fn split_run_matches_monolithic_s4_peak() {
     let params = Scenario::S4.parameters();
     let duration = 0.1; // the impact is at 0.0727 s
     let mono = run_monolithic(&params, duration, 78e-6).expect("runs");
-    let split = run_split(&params, duration, 78e-6, Coupling::GaussSeidelInterpolated)
-        .expect("runs");
+    let split =
+        run_split(&params, duration, 78e-6, Coupling::GaussSeidelInterpolated).expect("runs");
     let (m, s) = (peak(&mono, 0), peak(&split, 0));
     eprintln!("S4 peak P1: monolithic {m:.1} N, split {s:.1} N");
     assert_rel("split S4 peak P1", s, m, 0.01);
@@ -295,7 +340,10 @@ fn moving_start_keeps_perfect_wheel_quiet() {
             .flat_map(|c| c.iter())
             .map(|p| (p - load).abs() / load)
             .fold(0.0, f64::max);
-        eprintln!("{name}: largest deviation from the static load {:.4} %", worst * 100.0);
+        eprintln!(
+            "{name}: largest deviation from the static load {:.4} %",
+            worst * 100.0
+        );
         assert!(worst < 0.005, "{name}: deviation {:.3} %", worst * 100.0);
     }
 }
@@ -316,13 +364,19 @@ fn deep_flat_lifts_the_wheel_and_it_lands_again() {
     let run = run_monolithic(&params, 0.12, 78e-6).expect("no divergence");
     let front: Vec<f64> = run.contact.iter().map(|c| c[0]).collect();
     assert!(front.iter().all(|p| p.is_finite() && *p >= 0.0));
-    let first_zero = front.iter().position(|&p| p == 0.0).expect("contact is lost");
+    let first_zero = front
+        .iter()
+        .position(|&p| p == 0.0)
+        .expect("contact is lost");
     let landing = front[first_zero..]
         .iter()
         .position(|&p| p > 0.0)
         .expect("the wheel lands again")
         + first_zero;
-    assert!(front[landing..].iter().any(|&p| p > 102514.5), "impact on landing");
+    assert!(
+        front[landing..].iter().any(|&p| p > 102514.5),
+        "impact on landing"
+    );
     // At 70 km/h the flat reaches the rail at s = 1 m, t ≈ 51 ms.
     assert!(run.times[first_zero] > 0.05 && run.times[first_zero] < 0.06);
 }

@@ -45,7 +45,12 @@ fn static_sleeper_values() {
         let r = model.sleeper_response(&model.sleeper_probe(sleeper).expect("exists"));
         // Quoted to 1 N: the tolerance is the larger of 1e-4 relative and the quoting step.
         let tol = |v: f64| TOL.max(0.5 / v);
-        assert_rel(&format!("pad force {sleeper}"), r.pad_force * 1e-3, pad[offset], tol(pad[offset] * 1e3));
+        assert_rel(
+            &format!("pad force {sleeper}"),
+            r.pad_force * 1e-3,
+            pad[offset],
+            tol(pad[offset] * 1e3),
+        );
         assert_rel(
             &format!("ballast force {sleeper}"),
             r.ballast_force * 1e-3,

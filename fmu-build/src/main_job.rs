@@ -23,7 +23,8 @@ const TABLE: [(&str, &str); 8] = [
 /// Summary table in kN (forces) or mm (displacements): static value, peak, time of the peak.
 pub fn summary(recording: &Recording) -> String {
     let mut text =
-        format!("| quantity | static | peak | t of peak (s) | min |\n|---|---:|---:|---:|---:|\n");
+        "| quantity | static | peak | t of peak (s) | min |\n|---|---:|---:|---:|---:|\n"
+            .to_owned();
     for (name, label) in TABLE {
         let Some(column) = recording.column(name) else {
             continue;

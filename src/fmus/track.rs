@@ -263,9 +263,9 @@ impl Simulation for TrackSimulation {
         let rates = self
             .model
             .contact_force_rates(self.tread_rates, self.speed_now);
-        for j in 0..2 {
-            if index == self.contact_force[j] {
-                return Ok(rates[j]);
+        for (&output, rate) in self.contact_force.iter().zip(rates) {
+            if index == output {
+                return Ok(rate);
             }
         }
         Err("a derivative is provided for wheel[j].contactForce only".into())

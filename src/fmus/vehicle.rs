@@ -235,11 +235,11 @@ impl Simulation for VehicleSimulation {
             ));
         }
         let tread_rates = self.model.tread_velocities();
-        for j in 0..2 {
-            if index == self.wheel_outputs[j][0] {
-                return Ok(tread_rates[j]);
+        for (outputs, tread_rate) in self.wheel_outputs.iter().zip(tread_rates) {
+            if index == outputs[0] {
+                return Ok(tread_rate);
             }
-            if index == self.wheel_outputs[j][1] {
+            if index == outputs[1] {
                 return Ok(self.model.speed());
             }
         }

@@ -10,7 +10,12 @@ pub enum ModelError {
     /// An input or argument that cannot be used (NaN speed, time going backwards, …).
     Input(String),
     /// A wheel reached a rail support: the modelled track ends there.
-    LeftTrack { time: f64, wheel: usize, position: f64, rail_length: f64 },
+    LeftTrack {
+        time: f64,
+        wheel: usize,
+        position: f64,
+        rail_length: f64,
+    },
     /// The solution became NaN, infinite or absurd.
     Diverged { time: f64, what: String },
 }

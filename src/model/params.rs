@@ -174,7 +174,10 @@ fn finite(name: &str, value: f64) -> Result<(), ParameterError> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(reject(name, format!("must be a finite number, got {value}")))
+        Err(reject(
+            name,
+            format!("must be a finite number, got {value}"),
+        ))
     }
 }
 

@@ -535,12 +535,10 @@ impl TrackSubsystem {
     pub fn rail_slopes(&self) -> [f64; 2] {
         let track = &self.equations.track;
         let mut slope_shape = vec![0.0; track.mode_count()];
-        let mut slopes = [0.0; 2];
-        for j in 0..2 {
-            track.mode_slope(self.positions_now[j], &mut slope_shape);
-            slopes[j] = track.rail_displacement(&self.state, &slope_shape);
-        }
-        slopes
+        self.positions_now.map(|x| {
+            track.mode_slope(x, &mut slope_shape);
+            track.rail_displacement(&self.state, &slope_shape)
+        })
     }
 
     /// `dP_j/dt = k_H·(u̇_j − ∂w_r/∂t − v·∂w_r/∂x)` for given tread and wheel velocities.

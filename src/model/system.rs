@@ -352,8 +352,7 @@ fn moving_start(system: &CoupledSystem, speed: f64) -> Vec<f64> {
     }
     let positions = (state.len() - TRACK) / 2;
     for i in 0..positions {
-        state[TRACK + positions + i] =
-            speed * (ahead[TRACK + i] - behind[TRACK + i]) / (2.0 * eps);
+        state[TRACK + positions + i] = speed * (ahead[TRACK + i] - behind[TRACK + i]) / (2.0 * eps);
     }
     state
 }
@@ -418,7 +417,7 @@ pub(crate) fn check_finite(
     Ok(())
 }
 
-/// `v − v` is 0 for a finite `v` and NaN otherwise; summed in independent lanes this checks a
+/// `0·v` is 0 for a finite `v` and NaN otherwise; summed in independent lanes this checks a
 /// whole state at vector speed.
 pub(crate) fn all_finite(values: &[f64]) -> bool {
     const LANES: usize = 8;
@@ -426,9 +425,9 @@ pub(crate) fn all_finite(values: &[f64]) -> bool {
     let mut chunks = values.chunks_exact(LANES);
     for chunk in &mut chunks {
         for lane in 0..LANES {
-            lanes[lane] += chunk[lane] - chunk[lane];
+            lanes[lane] += 0.0 * chunk[lane];
         }
     }
-    let tail: f64 = chunks.remainder().iter().map(|v| v - v).sum();
+    let tail: f64 = chunks.remainder().iter().map(|v| 0.0 * v).sum();
     (lanes.iter().sum::<f64>() + tail) == 0.0
 }

@@ -300,8 +300,10 @@ impl Track {
                     .iter()
                     .zip(&self.ballast_support_damping),
             );
-        for ((((((a_acc, b_acc), pad_out), (a, a_rate)), (b, b_rate)), (rail, rail_rate)), (ks, cs)) in
-            blocks
+        for (
+            (((((a_acc, b_acc), pad_out), (a, a_rate)), (b, b_rate)), (rail, rail_rate)),
+            (ks, cs),
+        ) in blocks
         {
             let pad = kp * (rail - a) + cp * (rail_rate - a_rate);
             let ballast = kb * (a - b) + cb * (a_rate - b_rate);
@@ -313,10 +315,7 @@ impl Track {
         // Rail modes: q̈_k = −ω_k² q_k + 2/(m_r l)·[Σ_j P_j sin(kπx_j/l) − Σ_i F_p,i sin(kπx_i/l)].
         let pad_projection = 0.5 * (n as f64 + 1.0);
         let factor = self.modal_force_factor;
-        let modal = q_acc
-            .iter_mut()
-            .zip(q)
-            .zip(&self.rail_stiffness_per_mass);
+        let modal = q_acc.iter_mut().zip(q).zip(&self.rail_stiffness_per_mass);
         match loads {
             [front, rear] if self.aliasing_is_identity => {
                 let (front_shape, rear_shape) = (&front.shape[..k_modes], &rear.shape[..k_modes]);
@@ -379,7 +378,9 @@ impl Track {
             state[k_modes + n + m] = ballast;
         }
         for (k, alias) in self.alias.iter().enumerate() {
-            let pad = alias.sleeper_mode.map_or(0.0, |m| alias.sign * pad_force[m]);
+            let pad = alias
+                .sleeper_mode
+                .map_or(0.0, |m| alias.sign * pad_force[m]);
             state[k] = (generalized[k] - beta * pad) / self.rail_stiffness_per_mass[k];
         }
         state
@@ -423,10 +424,11 @@ impl Track {
                 * self.shear_eigenvalue[m]
                 * (p.ballast_shear_stiffness * b[m] + p.ballast_shear_damping * b_rate[m]);
         }
-        let ballast_spring =
-            p.ballast_stiffness * (sleeper - ballast) + p.ballast_damping * (sleeper_rate - ballast_rate);
+        let ballast_spring = p.ballast_stiffness * (sleeper - ballast)
+            + p.ballast_damping * (sleeper_rate - ballast_rate);
         SleeperResponse {
-            pad_force: p.pad_stiffness * (rail - sleeper) + p.pad_damping * (rail_rate - sleeper_rate),
+            pad_force: p.pad_stiffness * (rail - sleeper)
+                + p.pad_damping * (rail_rate - sleeper_rate),
             ballast_force: ballast_spring + shear,
             rail_displacement: rail,
             sleeper_displacement: sleeper,

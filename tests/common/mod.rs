@@ -48,19 +48,16 @@ pub fn dense_track_rate(
                     - neighbour(&s.ballast_rates, ii + 1));
         pad[i - 1] = pad_i;
         sleeper_acc[i - 1] = (pad_i - ballast_i) / p.sleeper_mass;
-        ballast_acc[i - 1] = (ballast_i
-            - p.subgrade_stiffness * wb
-            - p.subgrade_damping * vb
-            - shear)
-            / p.ballast_mass;
+        ballast_acc[i - 1] =
+            (ballast_i - p.subgrade_stiffness * wb - p.subgrade_damping * vb - shear)
+                / p.ballast_mass;
     }
     let rail_acc = (1..=k_modes)
         .map(|k| {
             let omega_sq = p.rail_mode_frequency(k).powi(2);
             let wheels: f64 = loads.iter().map(|&(x, f)| f * phi(k, x)).sum();
             let pads: f64 = (1..=n).map(|i| pad[i - 1] * phi(k, x_sleeper(i))).sum();
-            -omega_sq * s.rail_modes[k - 1]
-                + 2.0 / (p.rail_mass_per_length * l) * (wheels - pads)
+            -omega_sq * s.rail_modes[k - 1] + 2.0 / (p.rail_mass_per_length * l) * (wheels - pads)
         })
         .collect();
     PhysicalTrackState {
@@ -130,7 +127,10 @@ pub fn run_split(
             params.vehicle.wheel_radius,
         )
     });
-    let centres = [tread[0] + profiles[0].depth(0.0), tread[1] + profiles[1].depth(0.0)];
+    let centres = [
+        tread[0] + profiles[0].depth(0.0),
+        tread[1] + profiles[1].depth(0.0),
+    ];
     let mut vehicle = VehicleSubsystem::new(
         &params.vehicle,
         &params.wheel_flats,
@@ -206,5 +206,8 @@ pub fn run_monolithic(
 }
 
 pub fn peak(run: &SplitRun, wheel: usize) -> f64 {
-    run.contact.iter().map(|c| c[wheel]).fold(f64::MIN, f64::max)
+    run.contact
+        .iter()
+        .map(|c| c[wheel])
+        .fold(f64::MIN, f64::max)
 }
