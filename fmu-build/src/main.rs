@@ -2,7 +2,8 @@
 
 use std::process::ExitCode;
 
-use fmu_build::{main_job, package};
+use fmu_build::master::{self, RunSettings, Scheme};
+use fmu_build::{main_job, package, ssp};
 use railvti::model::Scenario;
 
 /// `run [scenario] [step]`.
@@ -34,11 +35,80 @@ fn main_job(root: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4] [step_s]>
+/// `split [scenario] [step] [scheme]`: the scenario through Vehicle.fmu + Track.fmu.
+fn split_job(root: &std::path::Path) -> Result<(), String> {
+    let mut args = std::env::args().skip(2);
+    let scenario = match args.next() {
+        Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}"))?,
+        None => Scenario::S1,
+    };
+    let step = match args.next() {
+        Some(text) => text
+            .parse::<f64>()
+            .ok()
+            .filter(|h| h.is_finite() && *h > 0.0)
+            .ok_or(format!("bad communication step {text}"))?,
+        None => 78e-6,
+    };
+    let scheme = match args.next() {
+        Some(name) => Scheme::from_name(&name).ok_or(format!(
+            "unknown scheme {name} (recommended, gauss-seidel, jacobi)"
+        ))?,
+        None => Scheme::Recommended,
+    };
+    let fmu_dir = root.join("target").join("fmu");
+    let settings = RunSettings::new(&scenario.parameters(), scenario.duration(), step);
+    let start = std::time::Instant::now();
+    let recording = master::run_split(&fmu_dir, &settings, scheme)?;
+    let out = root.join("out");
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let csv = out.join(format!("{}-split-{}.csv", scenario.name(), scheme.name()));
+    recording.write_csv(&csv)?;
+    println!(
+        "\n{} through Vehicle.fmu + Track.fmu ({} scheme) at a communication step of {} s ({:.2} s wall):\n\n{}\ntime histories: {}\n",
+        scenario.name(),
+        scheme.name(),
+        step,
+        start.elapsed().as_secs_f64(),
+        main_job::summary(&recording),
+        csv.display()
+    );
+    Ok(())
+}
+
+/// `convergence [scenario]`: every scheme and step against VehicleTrack.fmu.
+fn convergence_job(root: &std::path::Path) -> Result<(), String> {
+    let scenario = match std::env::args().nth(2) {
+        Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}"))?,
+        None => Scenario::S4,
+    };
+    let start = std::time::Instant::now();
+    let table = master::convergence(
+        &root.join("target").join("fmu"),
+        &scenario.parameters(),
+        scenario.duration(),
+    )?;
+    println!(
+        "\n{}: front contact force of the split pair against VehicleTrack.fmu at the same \
+         communication step ({:.1} s wall):\n\n{table}",
+        scenario.name(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4] [step_s]
+                 | split [S1|S2|S3|S4] [step_s] [recommended|gauss-seidel|jacobi]
+                 | convergence [S4] | ssp>
   xml      write modelDescription/<ModelIdentifier>.xml for every FMU
   package  build the release binary and write target/fmu/<ModelIdentifier>.fmu
   run      package, then run a MODEL.md scenario (default S1, step 78 us) through
-           target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv";
+           target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv
+  split    package, then run the scenario through Vehicle.fmu + Track.fmu coupled by a
+           master (default recommended scheme); writes out/<scenario>-split-<scheme>.csv
+  convergence  package, then compare every scheme at 312, 156, 78, 39 us with
+           VehicleTrack.fmu at the same step (default S4)
+  ssp      package, then write target/fmu/VehicleTrack-split.ssp";
 
 fn main() -> ExitCode {
     let command = std::env::args().nth(1).unwrap_or_default();
@@ -49,6 +119,14 @@ fn main() -> ExitCode {
         "package" => package::package(adapters, &root.join("target").join("fmu")),
         "run" => package::package(adapters, &root.join("target").join("fmu"))
             .and_then(|paths| main_job(&root).map(|()| paths)),
+        "split" => package::package(adapters, &root.join("target").join("fmu"))
+            .and_then(|paths| split_job(&root).map(|()| paths)),
+        "convergence" => package::package(adapters, &root.join("target").join("fmu"))
+            .and_then(|paths| convergence_job(&root).map(|()| paths)),
+        "ssp" => package::package(adapters, &root.join("target").join("fmu")).and_then(|_| {
+            let fmu_dir = root.join("target").join("fmu");
+            ssp::write_ssp(&fmu_dir, &fmu_dir.join("VehicleTrack-split.ssp")).map(|p| vec![p])
+        }),
         _ => Err(USAGE.to_owned()),
     };
     match result {
