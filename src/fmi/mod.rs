@@ -47,6 +47,32 @@ pub trait Simulation: Send {
         let _ = (index, order);
         Err("output derivatives are not supported".to_owned())
     }
+
+    /// A copy of the running model (`fmi2GetFMUstate`).
+    fn clone_box(&self) -> Box<dyn Simulation>;
+
+    /// Everything that changes while the model runs, as numbers (for
+    /// `fmi2SerializeFMUstate`). Parameters are not part of it: deserialization rebuilds the
+    /// simulation with `FmuAdapter::initialize` from the serialized values first, then calls
+    /// `restore_dynamic_state`.
+    fn dynamic_state(&self) -> Vec<f64>;
+
+    /// Restores what `dynamic_state` returned, so that the run continues bit-identically;
+    /// `Err` (and nothing changed) on a wrong length or a non-finite value.
+    fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String>;
+
+    /// `∂output/∂input` at the current state, with the inputs at their values in `values`
+    /// (`fmi2GetDirectionalDerivative`; value references as indices). The default, 0, is right
+    /// for every output that does not react to the input in the same instant.
+    fn partial_derivative(
+        &self,
+        values: &Values,
+        output: usize,
+        input: usize,
+    ) -> Result<f64, String> {
+        let _ = (values, output, input);
+        Ok(0.0)
+    }
 }
 
 #[cfg(test)]

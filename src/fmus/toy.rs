@@ -83,6 +83,7 @@ fn build() -> FmuDescription {
     }
 }
 
+#[derive(Clone)]
 struct Indices {
     stiffness: usize,
     force: usize,
@@ -125,6 +126,7 @@ impl FmuAdapter for ToyOscillator {
     }
 }
 
+#[derive(Clone)]
 struct Oscillator {
     mass: f64,
     stiffness: f64,
@@ -176,6 +178,41 @@ impl Simulation for Oscillator {
         ] {
             let _ = values.set_real_at(index, value);
         }
+    }
+
+    fn clone_box(&self) -> Box<dyn Simulation> {
+        Box::new(self.clone())
+    }
+
+    fn dynamic_state(&self) -> Vec<f64> {
+        vec![self.stiffness, self.position, self.velocity, self.force]
+    }
+
+    fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String> {
+        match state {
+            [stiffness, position, velocity, force] if state.iter().all(|v| v.is_finite()) => {
+                (self.stiffness, self.position, self.velocity, self.force) =
+                    (*stiffness, *position, *velocity, *force);
+                Ok(())
+            }
+            _ => Err(format!("a toy state holds 4 finite values, got {state:?}")),
+        }
+    }
+
+    /// `springForce = k x + c x' + F` reacts to `force` with slope 1.
+    fn partial_derivative(
+        &self,
+        _values: &Values,
+        output: usize,
+        input: usize,
+    ) -> Result<f64, String> {
+        Ok(
+            if output == self.indices.spring_force && input == self.indices.force {
+                1.0
+            } else {
+                0.0
+            },
+        )
     }
 
     fn output_derivative(&self, index: usize, order: i32) -> Result<f64, String> {

@@ -180,6 +180,7 @@ impl FmuAdapter for Track {
     }
 }
 
+#[derive(Clone)]
 struct TrackSimulation {
     model: TrackSubsystem,
     probe: SleeperProbe,
@@ -226,6 +227,68 @@ impl Simulation for TrackSimulation {
         self.tread_rates = [tread[0].rate_at(step), tread[1].rate_at(step)];
         self.speed_now = speed.at(step);
         Ok(())
+    }
+
+    fn clone_box(&self) -> Box<dyn Simulation> {
+        Box::new(self.clone())
+    }
+
+    /// The subsystem's state, then the input rates and speed of the last step's end.
+    fn dynamic_state(&self) -> Vec<f64> {
+        let mut state = self.model.dynamic_state();
+        state.extend_from_slice(&self.tread_rates);
+        state.push(self.speed_now);
+        state
+    }
+
+    fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String> {
+        let Some((model, adapter)) = state.split_last_chunk::<3>() else {
+            return Err("a saved Track state is too short".into());
+        };
+        if !adapter.iter().all(|v| v.is_finite()) {
+            return Err("a saved Track state holds a NaN or infinite value".into());
+        }
+        self.model
+            .restore_dynamic_state(model)
+            .map_err(|e| e.to_string())?;
+        self.tread_rates = [adapter[0], adapter[1]];
+        self.speed_now = adapter[2];
+        Ok(())
+    }
+
+    /// Exact direct dependences: `∂P_j/∂u_j = k_H`, `∂P_j/∂x_j = −k_H ∂w_r/∂x`,
+    /// `∂w_r(x_j)/∂x_j = ∂w_r/∂x`, at the state and the inputs as they are now.
+    fn partial_derivative(
+        &self,
+        values: &Values,
+        output: usize,
+        input: usize,
+    ) -> Result<f64, String> {
+        let tread = [
+            values.real_at(self.tread[0])?,
+            values.real_at(self.tread[1])?,
+        ];
+        let positions = [
+            values.real_at(self.position[0])?,
+            values.real_at(self.position[1])?,
+        ];
+        for j in 0..2 {
+            let (force, rail) = (self.contact_force[j], self.rail_displacement[j]);
+            if output != force && output != rail {
+                continue;
+            }
+            if input == self.tread[j] && output == force {
+                return Ok(self.model.contact_stiffness_at(tread, positions)[j]);
+            }
+            if input == self.position[j] {
+                let slope = self.model.rail_slopes_at(positions)[j];
+                if output == rail {
+                    return Ok(slope);
+                }
+                return Ok(-self.model.contact_stiffness_at(tread, positions)[j] * slope);
+            }
+        }
+        Ok(0.0)
     }
 
     fn write_outputs(&self, values: &mut Values) {

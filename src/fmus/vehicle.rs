@@ -166,6 +166,7 @@ impl FmuAdapter for Vehicle {
     }
 }
 
+#[derive(Clone)]
 struct VehicleSimulation {
     model: VehicleSubsystem,
     start_time: f64,
@@ -193,6 +194,20 @@ impl Simulation for VehicleSimulation {
         let speed = signal(inputs, self.speed)?;
         self.model
             .advance(time + step - self.start_time, contact, speed)
+            .map_err(|e| e.to_string())
+    }
+
+    fn clone_box(&self) -> Box<dyn Simulation> {
+        Box::new(self.clone())
+    }
+
+    fn dynamic_state(&self) -> Vec<f64> {
+        self.model.dynamic_state()
+    }
+
+    fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String> {
+        self.model
+            .restore_dynamic_state(state)
             .map_err(|e| e.to_string())
     }
 

@@ -229,6 +229,7 @@ impl FmuAdapter for VehicleTrack {
     }
 }
 
+#[derive(Clone)]
 struct VehicleTrackSimulation {
     model: Monolithic,
     probe: SleeperProbe,
@@ -249,6 +250,20 @@ impl Simulation for VehicleTrackSimulation {
         };
         let end = time + step - self.start_time;
         self.model.advance(end, speed).map_err(|e| e.to_string())
+    }
+
+    fn clone_box(&self) -> Box<dyn Simulation> {
+        Box::new(self.clone())
+    }
+
+    fn dynamic_state(&self) -> Vec<f64> {
+        self.model.dynamic_state()
+    }
+
+    fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String> {
+        self.model
+            .restore_dynamic_state(state)
+            .map_err(|e| e.to_string())
     }
 
     fn write_outputs(&self, values: &mut Values) {

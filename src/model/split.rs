@@ -15,7 +15,9 @@ use super::error::ModelError;
 use super::integrator::{integrate, InputSignal, OdeSystem, Rk4};
 use super::outputs::BodyOutputs;
 use super::params::{positive, ContactParams, Flat, TrackParams, VehicleParams};
-use super::system::{body_outputs, check_finite, check_on_track, check_speed, ModeShapeCache};
+use super::system::{
+    body_outputs, check_dynamic_state, check_finite, check_on_track, check_speed, ModeShapeCache,
+};
 use super::track::{PointLoad, SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
 
@@ -166,6 +168,24 @@ impl VehicleSubsystem {
         self.speed = speed.at(time - start);
         self.time = time;
         result
+    }
+
+    /// Everything that changes during a run: time, rolled distance, speed and the state.
+    pub fn dynamic_state(&self) -> Vec<f64> {
+        let mut values = vec![self.time, self.rolled, self.speed];
+        values.extend_from_slice(&self.state);
+        values
+    }
+
+    /// Restores what `dynamic_state` returned (nothing changes on error).
+    pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let state = check_dynamic_state(values, 3, self.state.len())?;
+        self.time = values[0];
+        self.rolled = values[1];
+        self.speed = values[2];
+        self.equations.step_start = self.time;
+        self.state.copy_from_slice(state);
+        Ok(())
     }
 
     /// Wheel positions `x_1 = x_0 + s`, `x_2 = x_1 − (l_f + l_r)`.
@@ -464,6 +484,29 @@ impl TrackSubsystem {
         result
     }
 
+    /// Everything that changes during a run: time, inputs of the current instant, the tread
+    /// datum offset and the state vector.
+    pub fn dynamic_state(&self) -> Vec<f64> {
+        let mut values = vec![self.time];
+        values.extend_from_slice(&self.tread_now);
+        values.extend_from_slice(&self.positions_now);
+        values.extend_from_slice(&self.equations.tread_offset);
+        values.extend_from_slice(&self.state);
+        values
+    }
+
+    /// Restores what `dynamic_state` returned (nothing changes on error).
+    pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let state = check_dynamic_state(values, 7, self.state.len())?;
+        self.time = values[0];
+        self.tread_now = [values[1], values[2]];
+        self.positions_now = [values[3], values[4]];
+        self.equations.tread_offset = [values[5], values[6]];
+        self.equations.step_start = self.time;
+        self.state.copy_from_slice(state);
+        Ok(())
+    }
+
     /// Sets the inputs of the current instant (the contact forces react to them at once).
     pub fn set_inputs(&mut self, tread: [f64; 2], positions: [f64; 2]) {
         self.tread_now = tread;
@@ -519,7 +562,12 @@ impl TrackSubsystem {
     /// `∂P_j/∂u_j`: the contact stiffness (the only direct dependence of a contact force on
     /// the tread inputs).
     pub fn contact_stiffness(&self) -> [f64; 2] {
-        let c = self.compressions(self.tread_now, self.positions_now);
+        self.contact_stiffness_at(self.tread_now, self.positions_now)
+    }
+
+    /// `∂P_j/∂u_j` for the given inputs.
+    pub fn contact_stiffness_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
+        let c = self.compressions(tread, positions);
         let ch = self.equations.hertz_coefficient;
         [hertz_stiffness(ch, c[0]), hertz_stiffness(ch, c[1])]
     }
@@ -533,9 +581,14 @@ impl TrackSubsystem {
 
     /// `∂w_r/∂x` under each wheel.
     pub fn rail_slopes(&self) -> [f64; 2] {
+        self.rail_slopes_at(self.positions_now)
+    }
+
+    /// `∂w_r/∂x` at the given wheel positions.
+    pub fn rail_slopes_at(&self, positions: [f64; 2]) -> [f64; 2] {
         let track = &self.equations.track;
         let mut slope_shape = vec![0.0; track.mode_count()];
-        self.positions_now.map(|x| {
+        positions.map(|x| {
             track.mode_slope(x, &mut slope_shape);
             track.rail_displacement(&self.state, &slope_shape)
         })

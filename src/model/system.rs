@@ -229,6 +229,27 @@ impl Monolithic {
         Ok(())
     }
 
+    /// Everything that changes during a run: time, rolled distance, speed and the state vector
+    /// (the parameters and caches are not part of it).
+    pub fn dynamic_state(&self) -> Vec<f64> {
+        let mut values = vec![self.time, self.system.rolled_start, self.speed];
+        values.extend_from_slice(&self.state);
+        values
+    }
+
+    /// Restores what `dynamic_state` returned on a model built from the same parameters, so the
+    /// run continues bit-identically (nothing changes on error).
+    pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let state = check_dynamic_state(values, 3, self.state.len())?;
+        self.time = values[0];
+        self.system.rolled_start = values[1];
+        self.speed = values[2];
+        self.system.step_start = self.time;
+        self.system.speed = InputSignal::held(self.speed);
+        self.state.copy_from_slice(state);
+        Ok(())
+    }
+
     /// Right-hand side at the current state (accelerations etc.), for checks.
     pub fn derivative(&mut self) -> Vec<f64> {
         let mut rate = vec![0.0; self.state.len()];
@@ -430,4 +451,26 @@ pub(crate) fn all_finite(values: &[f64]) -> bool {
     }
     let tail: f64 = chunks.remainder().iter().map(|v| 0.0 * v).sum();
     (lanes.iter().sum::<f64>() + tail) == 0.0
+}
+
+/// Splits a saved dynamic state into its `header` scalars and a state vector of `state_len`
+/// values, checking the length and that every value is finite.
+pub(crate) fn check_dynamic_state(
+    values: &[f64],
+    header: usize,
+    state_len: usize,
+) -> Result<&[f64], ModelError> {
+    if values.len() != header + state_len {
+        return Err(ModelError::Input(format!(
+            "a saved state of this model holds {} values, got {}",
+            header + state_len,
+            values.len()
+        )));
+    }
+    if !all_finite(values) {
+        return Err(ModelError::Input(
+            "a saved state holds a NaN or infinite value".into(),
+        ));
+    }
+    Ok(&values[header..])
 }
