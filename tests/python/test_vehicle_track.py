@@ -503,8 +503,9 @@ def test_interleaved_instances_give_identical_results(unzip_dir, model_descripti
     for key, start_values in (("a", S4_START), ("c", {})):
         alone = simulate(fmu_path, start_values=start_values, stop_time=0.1, output_interval=1e-3)
         expected = np.array([[alone[n][i] for n in names] for i in range(1, 101)])
-        # Round-off level only: per output, 1e-10 of its largest magnitude (forces that nearly
-        # cancel, like a pad force passing through zero, differ in their last digits).
+        # fmpy steps to the points (n + 1) h, this master accumulates t += h, so the step sizes
+        # differ in their last bit. Round-off level only: per output, 1e-10 of its largest
+        # magnitude (a pad force passing through zero differs in its last digits).
         scale = np.max(np.abs(expected), axis=0)
         assert np.all(np.abs(np.array(rows[key]) - expected) <= 1e-10 * scale), key
 
