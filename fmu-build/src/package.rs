@@ -36,6 +36,14 @@ pub fn write_model_descriptions(
             .map_err(|e| format!("{}: {e}", path.display()))?;
         written.push(path);
     }
+    // README.md carries the same variable tables, between markers.
+    let readme_path = workspace_root().join("README.md");
+    if let Ok(readme) = fs::read_to_string(&readme_path) {
+        let descriptions: Vec<&FmuDescription> = adapters.iter().map(|a| a.description()).collect();
+        let updated = railvti::fmus::documentation::update_readme(&readme, &descriptions)?;
+        fs::write(&readme_path, updated).map_err(|e| format!("{}: {e}", readme_path.display()))?;
+        written.push(readme_path);
+    }
     Ok(written)
 }
 

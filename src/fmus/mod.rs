@@ -4,7 +4,7 @@
 
 use crate::fmi::FmuAdapter;
 
-mod documentation;
+pub mod documentation;
 pub mod parameters;
 #[cfg(any(test, feature = "toy-fmu"))]
 pub mod toy;
