@@ -72,7 +72,11 @@ fn subsystems_restore_bit_identically() {
         let forces = track.contact_forces();
         let x = vehicle.wheel_positions();
         vehicle
-            .advance(end, forces.map(InputSignal::held), InputSignal::held(params.speed))
+            .advance(
+                end,
+                forces.map(InputSignal::held),
+                InputSignal::held(params.speed),
+            )
             .expect("runs");
         track
             .advance(

@@ -153,7 +153,10 @@ pub fn update_readme(
             .find(&end)
             .ok_or(format!("README.md lacks the marker {end}"))?
             + start;
-        text.replace_range(start..stop, &format!("\n{}", markdown_variables(description)));
+        text.replace_range(
+            start..stop,
+            &format!("\n{}", markdown_variables(description)),
+        );
     }
     Ok(text)
 }

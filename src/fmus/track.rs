@@ -8,12 +8,11 @@ use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
 use super::vehicle_track::{output, speed_input, wheel_output_name, MONITOR_OUTPUTS};
 use crate::fmi::{
-    standard_units, Causality, DefaultExperiment, FmuAdapter, FmuDescription, Inputs, Simulation,
-    Values, Variability, Variable,
+    Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
 };
 use crate::model::split::TrackSubsystem;
 use crate::model::vehicle::Vehicle;
-use crate::model::{InputSignal, Parameters, Scenario, SleeperProbe};
+use crate::model::{InputSignal, Parameters, SleeperProbe};
 
 pub struct Track;
 
@@ -91,24 +90,15 @@ fn build() -> FmuDescription {
     for (name, description, unit, display) in MONITOR_OUTPUTS {
         variables.push(output(name, description, unit, display));
     }
-    FmuDescription {
-        model_identifier: "Track",
-        model_name: "Track".into(),
-        description: "Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, \
+    super::fmu_description(
+        "Track",
+        "Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, \
                       subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel \
-                      positions, gives contact forces"
-            .into(),
+                      positions, gives contact forces",
         variables,
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: Scenario::S1.duration(),
-            step_size: defaults.solver.max_step,
-        },
-        can_interpolate_inputs: true,
-        max_output_derivative_order: 1,
-        units: standard_units(),
-        documentation_html: Some(documentation::track()),
-    }
+        1,
+        documentation::track(),
+    )
 }
 
 static DESCRIPTION: OnceLock<FmuDescription> = OnceLock::new();
@@ -197,21 +187,13 @@ struct TrackSimulation {
     speed_now: f64,
 }
 
-fn signal(inputs: &Inputs, index: usize) -> Result<InputSignal, String> {
-    Ok(InputSignal {
-        value: inputs.real_at(index)?,
-        first: inputs.derivative_at(index, 1),
-        second: inputs.derivative_at(index, 2),
-    })
-}
-
 impl Simulation for TrackSimulation {
     fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String> {
         let tread = [
-            signal(inputs, self.tread[0])?,
-            signal(inputs, self.tread[1])?,
+            super::input_signal(inputs, self.tread[0])?,
+            super::input_signal(inputs, self.tread[1])?,
         ];
-        let speed = signal(inputs, self.speed)?;
+        let speed = super::input_signal(inputs, self.speed)?;
         // The wheels advance with the speed inside the step: x_j(τ) = x_j + ∫ v dτ.
         let positions = [0, 1].map(|j| -> Result<InputSignal, String> {
             Ok(InputSignal {

@@ -8,13 +8,12 @@ use super::documentation;
 use super::parameters::{self, SOLVER, VEHICLE};
 use super::vehicle_track::{output, speed_input, wheel_output_name};
 use crate::fmi::{
-    standard_units, Causality, DefaultExperiment, FmuAdapter, FmuDescription, Inputs, Simulation,
-    Values, Variability, Variable,
+    Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
 };
 use crate::model::defects::WheelProfile;
 use crate::model::split::VehicleSubsystem;
 use crate::model::vehicle::Vehicle as VehicleEquations;
-use crate::model::{InputSignal, Parameters, Scenario};
+use crate::model::Parameters;
 
 pub struct Vehicle;
 
@@ -92,23 +91,14 @@ fn build() -> FmuDescription {
     for (name, description, unit, display) in BODY_OUTPUTS {
         variables.push(output(name, description, unit, display));
     }
-    FmuDescription {
-        model_identifier: "Vehicle",
-        model_name: "Vehicle".into(),
-        description: "Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact \
-                      forces and speed, gives tread displacements and wheel positions"
-            .into(),
+    super::fmu_description(
+        "Vehicle",
+        "Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact \
+                      forces and speed, gives tread displacements and wheel positions",
         variables,
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: Scenario::S1.duration(),
-            step_size: defaults.solver.max_step,
-        },
-        can_interpolate_inputs: true,
-        max_output_derivative_order: 1,
-        units: standard_units(),
-        documentation_html: Some(documentation::vehicle()),
-    }
+        1,
+        documentation::vehicle(),
+    )
 }
 
 static DESCRIPTION: OnceLock<FmuDescription> = OnceLock::new();
@@ -177,21 +167,13 @@ struct VehicleSimulation {
     body_outputs: [usize; 3],
 }
 
-fn signal(inputs: &Inputs, index: usize) -> Result<InputSignal, String> {
-    Ok(InputSignal {
-        value: inputs.real_at(index)?,
-        first: inputs.derivative_at(index, 1),
-        second: inputs.derivative_at(index, 2),
-    })
-}
-
 impl Simulation for VehicleSimulation {
     fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String> {
         let contact = [
-            signal(inputs, self.contact[0])?,
-            signal(inputs, self.contact[1])?,
+            super::input_signal(inputs, self.contact[0])?,
+            super::input_signal(inputs, self.contact[1])?,
         ];
-        let speed = signal(inputs, self.speed)?;
+        let speed = super::input_signal(inputs, self.speed)?;
         self.model
             .advance(time + step - self.start_time, contact, speed)
             .map_err(|e| e.to_string())

@@ -5,10 +5,9 @@ use std::sync::OnceLock;
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
 use crate::fmi::{
-    standard_units, Causality, DefaultExperiment, FmuAdapter, FmuDescription, Inputs, Simulation,
-    Values, Variability, Variable,
+    Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
 };
-use crate::model::{InputSignal, Monolithic, Parameters, Scenario, SleeperProbe};
+use crate::model::{Monolithic, Parameters, SleeperProbe};
 
 pub struct VehicleTrack;
 
@@ -163,23 +162,14 @@ fn build() -> FmuDescription {
     for (name, description, unit, display) in BODY_OUTPUTS.into_iter().chain(MONITOR_OUTPUTS) {
         variables.push(output(name, description, unit, display));
     }
-    FmuDescription {
-        model_identifier: "VehicleTrack",
-        model_name: "VehicleTrack".into(),
-        description: "Freight car (5-DOF pitch-plane quarter car) on a ballasted track with \
-                      wheel flats: vehicle, track and Hertz contact in one FMU"
-            .into(),
+    super::fmu_description(
+        "VehicleTrack",
+        "Freight car (5-DOF pitch-plane quarter car) on a ballasted track with \
+                      wheel flats: vehicle, track and Hertz contact in one FMU",
         variables,
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: Scenario::S1.duration(),
-            step_size: defaults.solver.max_step,
-        },
-        can_interpolate_inputs: true,
-        max_output_derivative_order: 0,
-        units: standard_units(),
-        documentation_html: Some(documentation::vehicle_track()),
-    }
+        0,
+        documentation::vehicle_track(),
+    )
 }
 
 static DESCRIPTION: OnceLock<FmuDescription> = OnceLock::new();
@@ -243,11 +233,7 @@ struct VehicleTrackSimulation {
 
 impl Simulation for VehicleTrackSimulation {
     fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String> {
-        let speed = InputSignal {
-            value: inputs.real_at(self.speed)?,
-            first: inputs.derivative_at(self.speed, 1),
-            second: inputs.derivative_at(self.speed, 2),
-        };
+        let speed = super::input_signal(inputs, self.speed)?;
         let end = time + step - self.start_time;
         self.model.advance(end, speed).map_err(|e| e.to_string())
     }
