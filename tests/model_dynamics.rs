@@ -380,3 +380,21 @@ fn deep_flat_lifts_the_wheel_and_it_lands_again() {
     // At 70 km/h the flat reaches the rail at s = 1 m, t ≈ 51 ms.
     assert!(run.times[first_zero] > 0.05 && run.times[first_zero] < 0.06);
 }
+
+/// A communication step that would take hours is refused at once (a host must never hang),
+/// and the model can go on with a sensible step afterwards.
+#[test]
+fn absurdly_long_step_is_refused_without_moving() {
+    let mut params = Parameters::default();
+    params.speed = 0.0;
+    let mut model = Monolithic::new(&params).expect("valid");
+    let before = model.dynamic_state();
+    let started = std::time::Instant::now();
+    let error = model
+        .advance(1e6, InputSignal::held(0.0))
+        .expect_err("refused");
+    assert!(error.to_string().contains("RK4 steps"), "{error}");
+    assert!(started.elapsed().as_secs_f64() < 1.0);
+    assert_eq!(model.dynamic_state(), before);
+    model.advance(0.01, InputSignal::held(0.0)).expect("goes on");
+}

@@ -16,7 +16,8 @@ use super::integrator::{integrate, InputSignal, OdeSystem, Rk4};
 use super::outputs::BodyOutputs;
 use super::params::{positive, ContactParams, Flat, TrackParams, VehicleParams};
 use super::system::{
-    body_outputs, check_dynamic_state, check_finite, check_on_track, check_speed, ModeShapeCache,
+    body_outputs, check_dynamic_state, check_finite, check_on_track, check_span, check_speed,
+    ModeShapeCache,
 };
 use super::track::{PointLoad, SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
@@ -135,13 +136,7 @@ impl VehicleSubsystem {
         contact: [InputSignal; 2],
         speed: InputSignal,
     ) -> Result<(), ModelError> {
-        let span = end - self.time;
-        if !(end.is_finite() && span >= 0.0) {
-            return Err(ModelError::Input(format!(
-                "cannot advance from t = {} s to t = {end} s",
-                self.time
-            )));
-        }
+        let span = check_span(self.time, end, self.max_step)?;
         check_speed(&speed, span)?;
         for (j, force) in contact.iter().enumerate() {
             if !force.is_finite() {
@@ -430,13 +425,7 @@ impl TrackSubsystem {
         tread: [InputSignal; 2],
         positions: [InputSignal; 2],
     ) -> Result<(), ModelError> {
-        let span = end - self.time;
-        if !(end.is_finite() && span >= 0.0) {
-            return Err(ModelError::Input(format!(
-                "cannot advance from t = {} s to t = {end} s",
-                self.time
-            )));
-        }
+        let span = check_span(self.time, end, self.max_step)?;
         for j in 0..2 {
             if !tread[j].is_finite() {
                 return Err(ModelError::Input(format!(

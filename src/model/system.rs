@@ -261,13 +261,7 @@ impl Monolithic {
     /// steps of at most `max_step`. On error the state is that of the last good step, except
     /// for a wheel that would leave the track, which is refused before anything moves.
     pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<(), ModelError> {
-        let span = end - self.time;
-        if !(end.is_finite() && span >= 0.0) {
-            return Err(ModelError::Input(format!(
-                "cannot advance from t = {} s to t = {end} s",
-                self.time
-            )));
-        }
+        let span = check_span(self.time, end, self.max_step)?;
         check_speed(&speed, span)?;
         let rail_length = self.system.track.rail_length();
         let end_positions = self
@@ -376,6 +370,28 @@ fn moving_start(system: &CoupledSystem, speed: f64) -> Vec<f64> {
         state[TRACK + positions + i] = speed * (ahead[TRACK + i] - behind[TRACK + i]) / (2.0 * eps);
     }
     state
+}
+
+/// Most RK4 steps one call may take: 10⁷ steps (about 20 s of computing, 780 s simulated at
+/// 78 µs). A longer call is refused at once instead of hanging its host.
+pub const MAX_STEPS_PER_CALL: f64 = 1e7;
+
+/// The span from `time` to `end`, if it is a forward span the integrator can cover.
+pub(crate) fn check_span(time: f64, end: f64, max_step: f64) -> Result<f64, ModelError> {
+    let span = end - time;
+    if !(end.is_finite() && span >= 0.0) {
+        return Err(ModelError::Input(format!(
+            "cannot advance from t = {time} s to t = {end} s"
+        )));
+    }
+    if span / max_step > MAX_STEPS_PER_CALL {
+        return Err(ModelError::Input(format!(
+            "a step of {span} s needs {:.3e} RK4 steps of at most solver.maxStep = {max_step} s; \
+             at most {MAX_STEPS_PER_CALL:e} are taken in one call: use shorter communication steps",
+            (span / max_step).ceil()
+        )));
+    }
+    Ok(span)
 }
 
 pub(crate) fn check_speed(speed: &InputSignal, span: f64) -> Result<(), ModelError> {
