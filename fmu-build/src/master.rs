@@ -529,7 +529,8 @@ pub struct SplitPair {
 }
 
 impl SplitPair {
-    /// Loads and initializes both FMUs (see the module notes in the README of the master).
+    /// Loads and initializes both FMUs: Vehicle first (its static equilibrium gives the static
+    /// loads and the initial tread and positions), then Track with those as its inputs.
     pub fn new(
         vehicle_fmu: &Path,
         track_fmu: &Path,
