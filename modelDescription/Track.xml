@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{efa83ae5-ea3b-42b5-4c98-b853e1ccae6e}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{43de6923-aa7b-497e-fccc-90bd7373a35b}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{2a16d11c-f956-498f-c7b0-decb3a2d6c1e}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{687cd58a-dbea-0916-6ab5-0c340a38e931}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>

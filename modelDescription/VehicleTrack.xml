@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{696dae65-7c2e-541b-d147-03d0736305b8}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{b3fba05a-6548-b95e-a840-98142a85aebf}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>

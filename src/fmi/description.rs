@@ -334,7 +334,7 @@ impl FmuDescription {
         );
         let _ = writeln!(
             xml,
-            r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="{}" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>"#,
+            r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="{}" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>"#,
             escape_xml(self.model_identifier),
             self.can_interpolate_inputs,
             self.max_output_derivative_order

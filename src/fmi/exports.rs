@@ -18,8 +18,9 @@ use super::types::{
     fmi2String, fmi2ValueReference,
 };
 
-use super::instance::{allowed, Instance, State, StatusKind};
+use super::instance::{allowed, Instance, Snapshot, State, StatusKind};
 use super::logging::{send, CallbackFunctions, LogCategory, Logger};
+use super::state::FmuState;
 use super::uri::file_uri_to_path;
 
 /// `fmi2CoSimulation` in `fmi2Type`; taken as a plain C int so that any value is legal.
@@ -430,98 +431,182 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
-// ---- §2.1.8 FMU state, §2.1.9 directional derivatives: not provided ------------------------
+// ---- §2.1.8 FMU state ------------------------------------------------------------------------
 
-fn not_supported(instance: &Instance, capability: &str) -> Result<fmi2Status, String> {
-    Err(format!(
-        "not supported by {} ({capability}=\"false\")",
-        instance.model_name()
-    ))
+/// The `FmuState` behind `state`, after checking that it is one and of this instance's model
+/// (see `super::state` for what cannot be detected).
+unsafe fn fmu_state<'a>(
+    instance: &Instance,
+    state: fmi2FMUstate,
+) -> Result<&'a mut FmuState, String> {
+    // SAFETY: NULL or a pointer from fmi2GetFMUstate / fmi2DeSerializeFMUstate not yet freed
+    // (FMI 2.0 §2.1.8); `check` refuses one of another model.
+    let Some(object) = (unsafe { state.cast::<FmuState>().as_mut() }) else {
+        return Err("FMUstate is NULL".to_owned());
+    };
+    object.check(instance.guid(), instance.model_identifier())?;
+    Ok(object)
+}
+
+/// Stores `snapshot` in `*FMUstate`: in the object already there (overwritten, §2.1.8) or,
+/// when `*FMUstate` is NULL, in a new one.
+unsafe fn store_fmu_state(
+    instance: &Instance,
+    target: *mut fmi2FMUstate,
+    snapshot: Snapshot,
+) -> Result<fmi2Status, String> {
+    // SAFETY: NULL or a valid location for one fmi2FMUstate.
+    let Some(slot) = (unsafe { target.as_mut() }) else {
+        return Err("FMUstate is NULL".to_owned());
+    };
+    if slot.is_null() {
+        let object = FmuState::new(instance.guid(), instance.model_identifier(), snapshot);
+        *slot = Box::into_raw(Box::new(object)).cast();
+    } else {
+        let object = unsafe { fmu_state(instance, *slot) }?;
+        object.snapshot = snapshot;
+    }
+    Ok(fmi2Status::Ok)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
-    _FMUstate: *mut fmi2FMUstate,
+    FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     call(c, "fmi2GetFMUstate", allowed::FMU_STATE, |instance| {
-        not_supported(instance, "canGetAndSetFMUstate")
+        let snapshot = instance.snapshot();
+        unsafe { store_fmu_state(instance, FMUstate, snapshot) }
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2SetFMUstate", allowed::FMU_STATE, |instance| {
-        not_supported(instance, "canGetAndSetFMUstate")
+        let object = unsafe { fmu_state(instance, FMUstate) }?;
+        instance.restore(&object.snapshot)
     })
 }
 
+/// §2.1.8: frees the state and sets `*FMUstate` to NULL; a NULL `FMUstate` or `*FMUstate` is
+/// ignored.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
-    _FMUstate: *mut fmi2FMUstate,
+    FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     call(c, "fmi2FreeFMUstate", allowed::FMU_STATE, |instance| {
-        not_supported(instance, "canGetAndSetFMUstate")
+        // SAFETY: NULL or a valid location for one fmi2FMUstate.
+        let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
+            return Ok(fmi2Status::Ok);
+        };
+        if slot.is_null() {
+            return Ok(fmi2Status::Ok);
+        }
+        let object = unsafe { fmu_state(instance, *slot) }?;
+        object.invalidate();
+        // SAFETY: checked above; created by Box::into_raw in store_fmu_state or
+        // fmi2DeSerializeFMUstate.
+        drop(unsafe { Box::from_raw(ptr::from_mut(object)) });
+        *slot = ptr::null_mut();
+        Ok(fmi2Status::Ok)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
-    _FMUstate: fmi2FMUstate,
-    _size: *mut usize,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
 ) -> fmi2Status {
     call(
         c,
         "fmi2SerializedFMUstateSize",
         allowed::FMU_STATE,
-        |instance| not_supported(instance, "canSerializeFMUstate"),
+        |instance| {
+            let object = unsafe { fmu_state(instance, FMUstate) }?;
+            let out = unsafe { output_slice(size, 1, "size") }?;
+            let bytes = instance.serialize_snapshot(&object.snapshot);
+            if let Some(slot) = out.first_mut() {
+                *slot = bytes.len();
+            }
+            Ok(fmi2Status::Ok)
+        },
     )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _FMUstate: fmi2FMUstate,
-    _serializedState: *mut fmi2Byte,
-    _size: usize,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
 ) -> fmi2Status {
     call(c, "fmi2SerializeFMUstate", allowed::FMU_STATE, |instance| {
-        not_supported(instance, "canSerializeFMUstate")
+        let object = unsafe { fmu_state(instance, FMUstate) }?;
+        let bytes = instance.serialize_snapshot(&object.snapshot);
+        if size != bytes.len() {
+            return Err(format!(
+                "size is {size}, but the serialized state has {} bytes (fmi2SerializedFMUstateSize)",
+                bytes.len()
+            ));
+        }
+        let out = unsafe { output_slice(serializedState, size, "serializedState") }?;
+        out.copy_from_slice(&bytes);
+        Ok(fmi2Status::Ok)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _serializedState: *const fmi2Byte,
-    _size: usize,
-    _FMUstate: *mut fmi2FMUstate,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     call(
         c,
         "fmi2DeSerializeFMUstate",
         allowed::FMU_STATE,
-        |instance| not_supported(instance, "canSerializeFMUstate"),
+        |instance| {
+            if FMUstate.is_null() {
+                return Err("FMUstate is NULL".to_owned());
+            }
+            if serializedState.is_null() {
+                return Err("serializedState is NULL".to_owned());
+            }
+            let bytes = unsafe { input_slice(serializedState, size, "serializedState") }?;
+            let snapshot = instance
+                .snapshot_from_bytes(bytes)
+                .map_err(|message| format!("serialized state refused: {message}"))?;
+            unsafe { store_fmu_state(instance, FMUstate, snapshot) }
+        },
     )
 }
+
+// ---- §2.1.9 directional derivatives ------------------------------------------------------------
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     call(
         c,
         "fmi2GetDirectionalDerivative",
         allowed::DIRECTIONAL_DERIVATIVE,
-        |instance| not_supported(instance, "providesDirectionalDerivative"),
+        |instance| {
+            let unknowns = unsafe { input_slice(vUnknown_ref, nUnknown, "vUnknown_ref") }?;
+            let knowns = unsafe { input_slice(vKnown_ref, nKnown, "vKnown_ref") }?;
+            let seed = unsafe { input_slice(dvKnown, nKnown, "dvKnown") }?;
+            let out = unsafe { output_slice(dvUnknown, nUnknown, "dvUnknown") }?;
+            instance.directional_derivative(unknowns, knowns, seed, out)
+        },
     )
 }
 

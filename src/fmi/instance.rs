@@ -1,13 +1,13 @@
 //! One FMU instance: the FMI 2.0 Co-Simulation state machine (§4.2.4), argument checks and
 //! the value store. Everything here is safe Rust; the C boundary is in `exports`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2ValueReference};
 
 use super::description::FmuDescription;
 use super::logging::Logger;
-use super::values::{Inputs, Values};
+use super::values::{Inputs, Value, Values};
 use super::variables::{Causality, Variability, Variable, VariableKind};
 use super::{FmuAdapter, Simulation};
 
@@ -126,9 +126,38 @@ impl StatusKind {
 
 const INSTANCE_MAGIC: u64 = 0x7261_696c_7674_6931;
 
+/// Everything of an instance that changes after `fmi2Instantiate`: what an FMU state holds
+/// (FMI 2.0 §2.1.8). The logger and the resource directory stay with the instance.
+pub struct Snapshot {
+    pub(super) state: State,
+    pub(super) time: f64,
+    pub(super) start_time: f64,
+    pub(super) stop_time: Option<f64>,
+    pub(super) values: Values,
+    pub(super) input_derivatives: Vec<[f64; 2]>,
+    pub(super) simulation: Option<Box<dyn Simulation>>,
+}
+
+impl Snapshot {
+    /// A deep copy (the simulation through `Simulation::clone_box`).
+    fn duplicate(&self) -> Snapshot {
+        Snapshot {
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            values: self.values.clone(),
+            input_derivatives: self.input_derivatives.clone(),
+            simulation: self.simulation.as_ref().map(|s| s.clone_box()),
+        }
+    }
+}
+
 pub struct Instance {
     magic: u64,
     description: &'static FmuDescription,
+    /// The model's GUID, computed once (FMU states carry and check it).
+    guid: String,
     adapter: &'static dyn FmuAdapter,
     pub logger: Logger,
     state: State,
@@ -158,6 +187,7 @@ impl Instance {
         Instance {
             magic: INSTANCE_MAGIC,
             description,
+            guid: description.guid(),
             adapter,
             logger,
             state: State::Instantiated,
@@ -194,6 +224,14 @@ impl Instance {
 
     pub fn model_name(&self) -> &str {
         &self.description.model_name
+    }
+
+    pub fn model_identifier(&self) -> &'static str {
+        self.description.model_identifier
+    }
+
+    pub fn guid(&self) -> &str {
+        &self.guid
     }
 
     pub fn check_state(&self, function: &str, mask: u16) -> Result<(), String> {
@@ -340,6 +378,169 @@ impl Instance {
         self.time = 0.0;
         self.state = State::Instantiated;
         self.logger.event("reset");
+        Ok(fmi2Status::Ok)
+    }
+
+    // ---- §2.1.8 FMU state ------------------------------------------------------------------
+
+    /// A deep copy of everything that changes (`fmi2GetFMUstate`).
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            values: self.values.clone(),
+            input_derivatives: self.input_derivatives.clone(),
+            simulation: self.simulation.as_ref().map(|s| s.clone_box()),
+        }
+    }
+
+    /// `fmi2SetFMUstate`: the instance continues exactly as the one the snapshot was taken
+    /// from. The snapshot stays usable (§2.1.8: a state may be set any number of times). The
+    /// resource directory and the logging settings remain this instance's own.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Result<fmi2Status, String> {
+        if snapshot.values.len() != self.values.len()
+            || snapshot.input_derivatives.len() != self.input_derivatives.len()
+        {
+            return Err("the FMUstate does not fit this model's variable table".to_owned());
+        }
+        let copy = snapshot.duplicate();
+        let resource_dir = self.values.resource_dir().map(Path::to_path_buf);
+        self.state = copy.state;
+        self.time = copy.time;
+        self.start_time = copy.start_time;
+        self.stop_time = copy.stop_time;
+        self.values = copy.values;
+        self.values.set_resource_dir(resource_dir);
+        self.input_derivatives = copy.input_derivatives;
+        self.simulation = copy.simulation;
+        self.logger.event(&format!(
+            "FMU state set: {} at t = {}",
+            self.state.name(),
+            self.time
+        ));
+        Ok(fmi2Status::Ok)
+    }
+
+    /// `fmi2SerializeFMUstate`: the bytes of `snapshot` (format in `super::state`).
+    pub fn serialize_snapshot(&self, snapshot: &Snapshot) -> Vec<u8> {
+        let dynamic = snapshot.simulation.as_ref().map(|s| s.dynamic_state());
+        super::state::serialize(&self.guid, snapshot, dynamic.as_deref())
+    }
+
+    /// `fmi2DeSerializeFMUstate`: checks the bytes (see `super::state::deserialize`), then
+    /// rebuilds the simulation with `FmuAdapter::initialize` from the saved values and start
+    /// time (which validates the parameters) and restores its dynamic state. Nothing of the
+    /// instance changes, whatever the outcome.
+    pub fn snapshot_from_bytes(&self, bytes: &[u8]) -> Result<Snapshot, String> {
+        let decoded = super::state::deserialize(bytes, &self.guid, self.description)?;
+        let mut values = self.start_values.clone();
+        for (index, value) in decoded.values.iter().enumerate() {
+            match value {
+                Value::Real(value) => values.set_real_at(index, *value)?,
+                Value::Integer(value) => values.set_integer_at(index, *value)?,
+            }
+        }
+        let simulation = match &decoded.dynamic_state {
+            None => None,
+            Some(dynamic) => {
+                let mut simulation = self
+                    .adapter
+                    .initialize(&values, decoded.start_time)
+                    .map_err(|message| format!("the saved values are refused: {message}"))?;
+                simulation
+                    .restore_dynamic_state(dynamic)
+                    .map_err(|message| format!("the saved dynamic state is refused: {message}"))?;
+                Some(simulation)
+            }
+        };
+        Ok(Snapshot {
+            state: decoded.state,
+            time: decoded.time,
+            start_time: decoded.start_time,
+            stop_time: decoded.stop_time,
+            values,
+            input_derivatives: decoded.input_derivatives,
+            simulation,
+        })
+    }
+
+    // ---- §2.1.9 directional derivatives ------------------------------------------------------
+
+    /// `fmi2GetDirectionalDerivative` for co-simulation (§2.1.9, §4.2.1): unknowns are outputs
+    /// or calculated parameters, knowns are inputs, all Real;
+    /// `out[i] = Σ_j ∂unknown_i/∂known_j · seed[j]` at the current state and inputs. In
+    /// initializationMode the derivatives are those of the simulation the current values
+    /// would start. `out` is written only when every argument is valid.
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[fmi2ValueReference],
+        knowns: &[fmi2ValueReference],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<fmi2Status, String> {
+        let mut unknown_indices = Vec::with_capacity(unknowns.len());
+        for vr in unknowns {
+            let (index, variable) = self.typed_variable(*vr, "Real")?;
+            if !matches!(
+                variable.causality,
+                Causality::Output | Causality::CalculatedParameter
+            ) {
+                return Err(format!(
+                    "{} (value reference {vr}) is a {}: unknowns must be outputs or calculated parameters",
+                    variable.name,
+                    variable.causality.as_str()
+                ));
+            }
+            unknown_indices.push(index);
+        }
+        let mut known_indices = Vec::with_capacity(knowns.len());
+        for (vr, value) in knowns.iter().zip(seed) {
+            let (index, variable) = self.typed_variable(*vr, "Real")?;
+            if variable.causality != Causality::Input {
+                return Err(format!(
+                    "{} (value reference {vr}) is a {}: knowns must be inputs",
+                    variable.name,
+                    variable.causality.as_str()
+                ));
+            }
+            if !value.is_finite() {
+                return Err(format!(
+                    "dvKnown for {} (value reference {vr}) is {value}, not finite",
+                    variable.name
+                ));
+            }
+            known_indices.push((index, *value));
+        }
+        let temporary;
+        let simulation: &dyn Simulation = match (&self.simulation, self.state) {
+            (Some(simulation), _) => simulation.as_ref(),
+            (None, State::InitializationMode) => {
+                temporary = self
+                    .adapter
+                    .initialize(&self.values, self.start_time)
+                    .map_err(|message| format!("the current values are refused: {message}"))?;
+                temporary.as_ref()
+            }
+            (None, state) => {
+                return Err(format!(
+                    "no simulation is running in state {} (initialization failed)",
+                    state.name()
+                ))
+            }
+        };
+        let mut result = Vec::with_capacity(unknown_indices.len());
+        for &unknown in &unknown_indices {
+            let mut sum = 0.0;
+            for &(known, value) in &known_indices {
+                sum += simulation.partial_derivative(&self.values, unknown, known)? * value;
+            }
+            result.push(sum);
+        }
+        for (slot, value) in out.iter_mut().zip(result) {
+            *slot = value;
+        }
         Ok(fmi2Status::Ok)
     }
 

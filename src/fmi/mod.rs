@@ -8,6 +8,7 @@ pub mod description;
 pub mod exports;
 pub mod instance;
 pub mod logging;
+pub mod state;
 pub mod types;
 pub mod uri;
 pub mod values;
@@ -75,5 +76,7 @@ pub trait Simulation: Send {
     }
 }
 
+#[cfg(test)]
+mod state_tests;
 #[cfg(test)]
 mod tests;

@@ -238,6 +238,19 @@ fn calls_outside_their_state_are_refused() {
     unsafe {
         assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), fmi2Status::Error);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::Error);
+        // FMI 2.0 §4.2.4: no directional derivatives before initialization mode.
+        assert_eq!(
+            fmi2GetDirectionalDerivative(
+                c,
+                ptr::null(),
+                0,
+                ptr::null(),
+                0,
+                ptr::null(),
+                ptr::null_mut()
+            ),
+            fmi2Status::Error
+        );
         let mut x = 0.0;
         assert_eq!(
             fmi2GetReal(c, &vr("position"), 1, &mut x),
@@ -255,18 +268,6 @@ fn calls_outside_their_state_are_refused() {
         assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::Error);
         assert_eq!(fmi2CancelStep(c), fmi2Status::Error);
         assert_eq!(fmi2GetFMUstate(c, ptr::null_mut()), fmi2Status::Error);
-        assert_eq!(
-            fmi2GetDirectionalDerivative(
-                c,
-                ptr::null(),
-                0,
-                ptr::null(),
-                0,
-                ptr::null(),
-                ptr::null_mut()
-            ),
-            fmi2Status::Error
-        );
         fmi2FreeInstance(c);
     }
 }
