@@ -21,9 +21,10 @@ part_done() {
     printf -- '---- %s: ok (%d s)\n' "$1" "$((SECONDS - $2))"
 }
 
-heading "1/4 Build and package the FMUs (cargo run --release -p fmu-build -- package)"
+heading "1/4 Build and package the FMUs and the SSP (cargo run --release -p fmu-build -- ssp)"
 t=$SECONDS
-cargo run --release -p fmu-build -- package
+# `ssp` packages the three FMUs first, then writes target/fmu/VehicleTrack-split.ssp.
+cargo run --release -p fmu-build -- ssp
 part_done "package" "$t"
 
 heading "2/4 Rust tests (cargo test --workspace --release)"
