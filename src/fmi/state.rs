@@ -155,7 +155,12 @@ fn push_f64(out: &mut Vec<u8>, value: f64) {
 pub fn serialize(guid: &str, snapshot: &Snapshot, dynamic_state: Option<&[f64]>) -> Vec<u8> {
     let values = snapshot.values.len();
     let dynamic = dynamic_state.map_or(0, <[f64]>::len);
-    let mut out = Vec::with_capacity(64 + guid.len() + values * (9 + 16) + dynamic * 8 + 8 + 8);
+    let capacity = guid
+        .len()
+        .saturating_add(values.saturating_mul(9 + 16))
+        .saturating_add(dynamic.saturating_mul(8))
+        .saturating_add(96);
+    let mut out = Vec::with_capacity(capacity.min(1 << 30));
     out.extend_from_slice(&SERIALIZED_MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     push_u32(&mut out, guid.len());

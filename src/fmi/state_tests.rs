@@ -782,7 +782,7 @@ fn fuzzed_buffers_never_crash() {
     let mut rng = Rng(0x5eed_f00d_1234_5678);
     let (mut accepted, mut total) = (0usize, 0usize);
     let panics_before = panics();
-    while total < 100_000 {
+    while total < 250_000 {
         let (model, base) = &bases[rng.below(bases.len())];
         let (_, other) = &bases[rng.below(bases.len())];
         let buffer = mutate(&mut rng, base, other);
