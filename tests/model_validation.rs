@@ -568,3 +568,15 @@ fn json_with_unknown_or_snake_case_keys_is_refused() {
     let snake = json.replace("carBodyMass", "car_body_mass");
     assert!(serde_json::from_str::<Parameters>(&snake).is_err());
 }
+
+/// A vanishing `solver.maxStep` would make every step take forever: refused at validation.
+#[test]
+fn tiny_max_step_is_rejected() {
+    let mut params = Parameters::default();
+    params.solver.max_step = 1e-300;
+    let error = params.validate().expect_err("refused");
+    assert_eq!(error.parameter, "solver.maxStep");
+    assert!(error.to_string().contains("solver.maxStep"));
+    params.solver.max_step = railvti::model::params::MIN_MAX_STEP;
+    params.validate().expect("the bound itself is accepted");
+}

@@ -22,6 +22,9 @@ pub const MAX_SLEEPERS: usize = 10_000;
 /// against `solver.maxStep`) is usually the tighter bound.
 pub const MAX_MODES: usize = 40_000;
 
+/// Smallest `solver.maxStep` accepted (s).
+pub const MIN_MAX_STEP: f64 = 1e-8;
+
 /// Largest `ω·h` of the stiffest rail mode: classical RK4 is stable for an undamped oscillator
 /// up to `ω·h = 2√2 ≈ 2.83`; we keep a margin.
 pub const MAX_RK4_OMEGA_STEP: f64 = 2.5;
@@ -433,7 +436,7 @@ impl Parameters {
         self.track.validate()?;
         positive("contact.hertzCoefficient", self.contact.hertz_coefficient)?;
         non_negative("speed", self.speed)?;
-        positive("solver.maxStep", self.solver.max_step)?;
+        validate_max_step(self.solver.max_step)?;
         self.track.validate_step(self.solver.max_step)?;
         let circumference = self.vehicle.wheel_circumference();
         for (index, flats) in self.wheel_flats.iter().enumerate() {
@@ -446,6 +449,21 @@ impl Parameters {
             self.track.rail_length(),
         )
     }
+}
+
+/// `solver.maxStep`: positive and not below `MIN_MAX_STEP`.
+pub fn validate_max_step(max_step: f64) -> Result<(), ParameterError> {
+    positive("solver.maxStep", max_step)?;
+    if max_step < MIN_MAX_STEP {
+        return Err(reject(
+            "solver.maxStep",
+            format!(
+                "{max_step} s is below {MIN_MAX_STEP} s: far finer than any rail mode needs, and \
+                 every simulated millisecond would cost millions of steps"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Both wheels strictly between the rail supports: the front wheel at `front` and the rear one

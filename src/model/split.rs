@@ -70,7 +70,7 @@ impl VehicleSubsystem {
         for (index, wheel_flats) in flats.iter().enumerate() {
             super::params::validate_flats(index + 1, wheel_flats, circumference)?;
         }
-        positive("solver.maxStep", max_step)?;
+        super::params::validate_max_step(max_step)?;
         check_speed(&InputSignal::held(speed), 0.0)?;
         if !(wheel_centres
             .iter()
@@ -315,7 +315,7 @@ impl TrackSubsystem {
     ) -> Result<Self, ModelError> {
         track_params.validate()?;
         positive("contact.hertzCoefficient", contact.hertz_coefficient)?;
-        positive("solver.maxStep", max_step)?;
+        super::params::validate_max_step(max_step)?;
         track_params.validate_step(max_step)?;
         for (j, load) in static_loads.iter().enumerate() {
             if !(load.is_finite() && *load > 0.0) {

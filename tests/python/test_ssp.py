@@ -16,6 +16,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.ssp import simulation as ssp_sim
 from fmpy.ssp.ssd import System, read_ssd
+from fmi_log import LOG
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 SSP_PATH = REPO_ROOT / "target" / "fmu" / "VehicleTrack-split.ssp"
@@ -56,15 +57,15 @@ def test_system_structure_is_valid_ssp_1_0(ssp_path):
     assert (None, "speed", "Track", "speed") in wiring
 
 
-def test_stock_simulate_ssp_fails_at_the_first_step(ssp_path, capfd):
+def test_stock_simulate_ssp_fails_at_the_first_step(ssp_path):
     with pytest.raises(FMICallException) as failure:
         ssp_sim.simulate_ssp(
             str(ssp_path), stop_time=0.01, step_size=STEP, input={"speed": lambda t: SPEED}
         )
     assert "fmi2DoStep" in str(failure.value)
     # Track's own message names the cause: the zero-initialized position connector.
-    log = capfd.readouterr()
-    assert "wheel 1 reached x = 0.0000 m, outside the modelled rail" in log.out + log.err
+    messages = [record[3] or "" for record in LOG.records]
+    assert any("wheel 1 reached x = 0.0000 m, outside the modelled rail" in m for m in messages)
 
 
 def jacobi_from_initial_values(ssp_filename, stop_time, step_size, speed):

@@ -6,22 +6,13 @@ FMU would get wrong.
 """
 
 import math
-from ctypes import byref
 from pathlib import Path
 
 import fmpy
 import numpy as np
 import pytest
-from fmpy import calloc, free
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 # MODEL.md: static wheel load W = ((M_c + M_t)/2 + M_w) g and the static check values.
@@ -58,45 +49,8 @@ def assert_rel(value, reference, tol, what):
     )
 
 
-# --------------------------------------------------------------------------------------------
-# Log capture.
-#
-# The FMU calls the logger as a C variadic function. fmpy's native proxy (addLoggerProxy) does
-# the printf formatting and forwards the finished text to one Python callable; that proxy keeps
-# the callable in a single global, so the whole module shares one callback struct and tells
-# messages apart by instance name.
-
-
-class LogCapture:
-    def __init__(self):
-        self.records = []  # (instance name, status, category, message)
-        # Kept as attributes: ctypes callbacks must outlive every call the FMU makes.
-        self._logger = fmi2CallbackLoggerTYPE(self._log)
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._logger
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self.callbacks))
-
-    def _log(self, env, instance_name, status, category, message):
-        self.records.append(
-            (
-                instance_name.decode("utf-8", "replace") if instance_name else None,
-                status,
-                category.decode("utf-8", "replace") if category else None,
-                message.decode("utf-8", "replace") if message else None,
-            )
-        )
-
-    def of(self, instance_name):
-        return [r for r in self.records if r[0] == instance_name]
-
-    def errors_of(self, instance_name):
-        # fmi2Error = 3, fmi2Fatal = 4
-        return [r for r in self.of(instance_name) if r[1] >= 3]
-
-
-LOG = LogCapture()
+# Log capture: one process-wide callback struct (see fmi_log.py).
+from fmi_log import LOG  # noqa: E402
 
 
 # --------------------------------------------------------------------------------------------
