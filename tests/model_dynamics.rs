@@ -395,5 +395,35 @@ fn absurdly_long_step_is_refused_without_moving() {
     assert!(error.to_string().contains("RK4 steps"), "{error}");
     // Refused before anything moved: not a single step was taken.
     assert_eq!(model.dynamic_state(), before);
-    model.advance(0.01, InputSignal::held(0.0)).expect("goes on");
+    model
+        .advance(0.01, InputSignal::held(0.0))
+        .expect("goes on");
+}
+
+/// A contact far too stiff for the step makes RK4 blow up: reported as an error with its time,
+/// never returned as data; the failed call leaves the model as it was.
+#[test]
+fn divergence_is_reported_not_returned() {
+    let mut params = Scenario::S4.parameters();
+    params.contact.hertz_coefficient = 1e17;
+    let mut model = Monolithic::new(&params).expect("valid parameters");
+    let mut outcome = Ok(());
+    let mut before = model.dynamic_state();
+    for n in 1..=4000 {
+        before = model.dynamic_state();
+        outcome = model.advance(n as f64 * 78e-6, InputSignal::held(params.speed));
+        if outcome.is_err() {
+            break;
+        }
+    }
+    let error = outcome.expect_err("diverges");
+    assert!(
+        matches!(error, railvti::model::ModelError::Diverged { .. }),
+        "{error}"
+    );
+    assert!(error.to_string().contains("diverged"), "{error}");
+    assert_eq!(model.dynamic_state(), before);
+    assert!(model.dynamic_state().iter().all(|v| v.is_finite()));
+    let o = model.outputs();
+    assert!(o.wheels.iter().all(|w| w.contact_force.is_finite()));
 }

@@ -149,6 +149,7 @@ impl VehicleSubsystem {
         }
         self.equations.contact = contact;
         self.equations.step_start = self.time;
+        let saved = self.state.clone();
         let (start, mut time) = (self.time, self.time);
         let result = integrate(
             &mut self.stepper,
@@ -159,10 +160,15 @@ impl VehicleSubsystem {
             self.max_step,
             |t, state| check_finite(t, state, WHEEL[0], WHEEL[1]),
         );
+        if result.is_err() {
+            // A failed call leaves the vehicle where it was.
+            self.state = saved;
+            return result;
+        }
         self.rolled += speed.integral(time - start);
         self.speed = speed.at(time - start);
         self.time = time;
-        result
+        Ok(())
     }
 
     /// Everything that changes during a run: time, rolled distance, speed and the state.
@@ -293,6 +299,8 @@ pub struct TrackSubsystem {
     /// Inputs at the current instant.
     tread_now: [f64; 2],
     positions_now: [f64; 2],
+    /// The state at the start of `advance`, restored if the call fails.
+    backup: Vec<f64>,
 }
 
 /// Step of the central difference of the quasi-static moving start (m).
@@ -380,6 +388,7 @@ impl TrackSubsystem {
             max_step,
             tread_now,
             positions_now: positions,
+            backup: Vec::new(),
         })
     }
 
@@ -456,6 +465,8 @@ impl TrackSubsystem {
         self.equations.tread = tread;
         self.equations.positions = positions;
         self.equations.step_start = self.time;
+        self.backup.clear();
+        self.backup.extend_from_slice(&self.state);
         let (start, mut time) = (self.time, self.time);
         let result = integrate(
             &mut self.stepper,
@@ -466,11 +477,16 @@ impl TrackSubsystem {
             self.max_step,
             |t, state| check_finite(t, state, 0, 0),
         );
+        if result.is_err() {
+            // A failed call leaves the track where it was.
+            self.state.copy_from_slice(&self.backup);
+            return result;
+        }
         let tau = time - start;
         self.tread_now = [tread[0].at(tau), tread[1].at(tau)];
         self.positions_now = [positions[0].at(tau), positions[1].at(tau)];
         self.time = time;
-        result
+        Ok(())
     }
 
     /// Everything that changes during a run: time, inputs of the current instant, the tread

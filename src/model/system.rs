@@ -159,6 +159,8 @@ pub struct Monolithic {
     stepper: Rk4,
     max_step: f64,
     speed: f64,
+    /// The state at the start of `advance`, restored if the call fails.
+    backup: Vec<f64>,
 }
 
 impl Monolithic {
@@ -192,6 +194,7 @@ impl Monolithic {
             stepper: Rk4::new(len),
             max_step: params.solver.max_step,
             speed: params.speed,
+            backup: Vec::with_capacity(len),
         })
     }
 
@@ -258,8 +261,8 @@ impl Monolithic {
     }
 
     /// Advances to `end` with the speed `speed` (a polynomial in the time since now), in RK4
-    /// steps of at most `max_step`. On error the state is that of the last good step, except
-    /// for a wheel that would leave the track, which is refused before anything moves.
+    /// steps of at most `max_step`. On error (bad input, a wheel that would leave the track,
+    /// divergence) the model is left as it was before the call.
     pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<(), ModelError> {
         let span = check_span(self.time, end, self.max_step)?;
         check_speed(&speed, span)?;
@@ -269,6 +272,8 @@ impl Monolithic {
             .positions(self.system.rolled_start + speed.integral(span));
         check_on_track(end, end_positions, rail_length)?;
         self.system.speed = speed;
+        self.backup.clear();
+        self.backup.extend_from_slice(&self.state);
         let (mut time, max_step) = (self.time, self.max_step);
         let result = integrate(
             &mut self.stepper,
@@ -279,14 +284,18 @@ impl Monolithic {
             max_step,
             |t, state| check_finite(t, state, VEHICLE + WHEEL[0], VEHICLE + WHEEL[1]),
         );
-        // The distance rolled up to where the integration stopped (the end, or the last good
-        // step on error), so outputs and the next call start from there.
+        if result.is_err() {
+            // A failed call leaves the model where it was (the host may retry or roll back).
+            self.state.copy_from_slice(&self.backup);
+            self.system.speed = InputSignal::held(self.speed);
+            return result;
+        }
         self.system.rolled_start = self.system.rolled_at(time);
         self.system.step_start = time;
         self.speed = speed.at(time - self.time);
         self.system.speed = InputSignal::held(self.speed);
         self.time = time;
-        result
+        Ok(())
     }
 
     /// Every wheel and body quantity at the current instant.
