@@ -1,0 +1,404 @@
+"""Robustness of the packaged FMUs at the C interface: every exported function in every state,
+NULL and nonsense arguments, absurd parameters, non-finite inputs, threads, many life cycles,
+log hygiene and random serialized states.
+
+The binary is called through ctypes (fmi_ctypes.py), not fmpy: fmpy checks states and
+arguments itself, and these tests must reach the binary with exactly what a careless or
+hostile importer would pass. Expected outcomes come from FMI 2.0 (§2.1, the state table of
+§4.2.4), written out here independently of the implementation's own state masks.
+
+The tracks are small (N = K = 10 sleepers and modes, 6.6 m of rail, front wheel at 3 m) so that
+the whole file runs in well under a minute.
+"""
+
+import ctypes
+import math
+import os
+import random
+import shutil
+import struct
+import subprocess
+import threading
+from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p
+from pathlib import Path
+
+import pytest
+
+import fmi_ctypes as F
+from fmi_ctypes import DISCARD, ERROR, OK, Instance, Log, Model, int_array, real_array, vr_array
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+# A small track: rail (N + 1) * 0.6 m = 6.6 m long; both wheels (2.5 m wheelbase... the rear
+# wheel trails the front one) stay on it for the short runs below. monitor.sleeper must be
+# <= N.
+SMALL = {
+    "track.sleeperCount": 10,
+    "track.modeCount": 10,
+    "vehicle.initialPosition": 3.0,
+    "monitor.sleeper": 5,
+}
+SMALL_TRACK = {"track.sleeperCount": 10, "track.modeCount": 10, "monitor.sleeper": 5}
+H = 1e-3  # communication step used throughout (13 RK4 steps of 78 us)
+
+# The speed that drives the front wheel off the 6.6 m rail within one step of 0.01 s.
+RUNAWAY_SPEED = 1000.0
+
+
+@pytest.fixture(scope="module")
+def log():
+    return Log()
+
+
+@pytest.fixture(scope="module")
+def unzipped(tmp_path_factory):
+    root = tmp_path_factory.mktemp("robustness")
+    return {m: F.extract(m, root / m) for m in ("VehicleTrack", "Vehicle", "Track")}
+
+
+@pytest.fixture(scope="module")
+def vt(unzipped):
+    return Model(unzipped["VehicleTrack"])
+
+
+@pytest.fixture(scope="module")
+def track(unzipped):
+    return Model(unzipped["Track"])
+
+
+@pytest.fixture(scope="module")
+def vehicle(unzipped):
+    return Model(unzipped["Vehicle"])
+
+
+_names = iter(range(10**9))
+
+
+def fresh_name(prefix):
+    """Unique instance names, so that log records of different cases never mix."""
+    return f"{prefix}-{next(_names)}"
+
+
+def error_lines(log, name, *needles):
+    """The error log lines of `name` that contain every needle."""
+    return [r for r in log.errors_of(name) if all(n in r[4] for n in needles)]
+
+
+# ============================================================================================
+# 1. Every exported function in every state (FMI 2.0 §4.2.4).
+
+INST, INIT, STEP, TERM, ERR_STEP, ERR_INIT, RESET = (
+    "instantiated",
+    "initializationMode",
+    "stepComplete",
+    "terminated",
+    "error after a failed step",
+    "error after a failed initialization",
+    "instantiated after fmi2Reset",
+)
+STATES = [INST, INIT, STEP, TERM, ERR_STEP, ERR_INIT, RESET]
+# The name the FMU reports for each state in its "not allowed in state ..." messages.
+STATE_NAMES = {
+    INST: "instantiated",
+    INIT: "initializationMode",
+    STEP: "stepComplete",
+    TERM: "terminated",
+    ERR_STEP: "error",
+    ERR_INIT: "error",
+    RESET: "instantiated",
+}
+
+
+def reach(model, log, state):
+    """A fresh instance in `state`, reached the way a master would."""
+    inst = Instance(model, log, fresh_name("sm"), logging_on=False)
+    if state == ERR_INIT:
+        # monitor.sleeper beyond N: accepted by SetInteger (within its declared range), refused
+        # when the model is built.
+        assert inst.set({**SMALL, "monitor.sleeper": 50}) == OK
+        assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK
+        assert inst.lib.fmi2ExitInitializationMode(inst.c) == ERROR
+        assert error_lines(log, inst.name, "fmi2ExitInitializationMode", "monitor.sleeper")
+        return inst
+    assert inst.set(SMALL) == OK
+    if state == INST:
+        return inst
+    assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK
+    if state == INIT:
+        return inst
+    assert inst.lib.fmi2ExitInitializationMode(inst.c) == OK
+    assert inst.step(H) == OK
+    if state == STEP:
+        return inst
+    if state == TERM:
+        assert inst.lib.fmi2Terminate(inst.c) == OK
+    elif state == ERR_STEP:
+        assert inst.set({"speed": RUNAWAY_SPEED}) == OK
+        assert inst.lib.fmi2DoStep(inst.c, inst.time, 0.01, 1) == ERROR
+        assert error_lines(log, inst.name, "fmi2DoStep", "outside the modelled rail")
+    elif state == RESET:
+        assert inst.lib.fmi2Reset(inst.c) == OK
+    return inst
+
+
+ALL = set(STATES)
+GETTABLE = {INIT, STEP, TERM, ERR_STEP, ERR_INIT}
+SETTABLE = {INST, INIT, STEP, RESET}
+# FMI 2.0 §4.2.4, the table of allowed calls, for the states reachable here (stepInProgress,
+# stepFailed and stepCanceled never occur: fmi2DoStep is synchronous).
+ALLOWED = {
+    "fmi2SetDebugLogging": ALL,
+    "fmi2FreeInstance": ALL,
+    "fmi2SetupExperiment": {INST, RESET},
+    "fmi2EnterInitializationMode": {INST, RESET},
+    "fmi2ExitInitializationMode": {INIT},
+    "fmi2Terminate": {STEP},
+    "fmi2Reset": ALL,
+    "fmi2GetReal": GETTABLE,
+    "fmi2GetInteger": GETTABLE,
+    "fmi2GetBoolean": GETTABLE,
+    "fmi2GetString": GETTABLE,
+    "fmi2SetReal": SETTABLE,
+    "fmi2SetInteger": SETTABLE,
+    "fmi2SetBoolean": SETTABLE,
+    "fmi2SetString": SETTABLE,
+    "fmi2GetFMUstate": ALL,
+    "fmi2SetFMUstate": ALL,
+    "fmi2FreeFMUstate": ALL,
+    "fmi2SerializedFMUstateSize": ALL,
+    "fmi2SerializeFMUstate": ALL,
+    "fmi2DeSerializeFMUstate": ALL,
+    "fmi2GetDirectionalDerivative": GETTABLE,
+    "fmi2SetRealInputDerivatives": SETTABLE,
+    "fmi2GetRealOutputDerivatives": {STEP, TERM, ERR_STEP, ERR_INIT},
+    "fmi2DoStep": {STEP},
+    "fmi2CancelStep": set(),  # stepInProgress only
+    "fmi2GetStatus": {STEP, TERM},
+    "fmi2GetRealStatus": {STEP, TERM},
+    "fmi2GetIntegerStatus": {STEP, TERM},
+    "fmi2GetBooleanStatus": {STEP, TERM},
+    "fmi2GetStringStatus": {STEP, TERM},
+}
+
+
+def own_state(inst, ctx):
+    """An FMUstate of `inst` itself (legal in every state here), freed after the case."""
+    state = inst.get_state()
+    ctx["states"].append(state)
+    return state
+
+
+def own_serialized(inst, ctx):
+    state = own_state(inst, ctx)
+    data = inst.serialize(state)
+    ctx["buffer"] = ctypes.create_string_buffer(data, len(data))
+    return ctx["buffer"], len(data)
+
+
+def serialize_args(inst, ctx):
+    state = own_state(inst, ctx)
+    size = len(inst.serialize(state))
+    ctx["buffer"] = ctypes.create_string_buffer(size)
+    return (inst.c, state, ctx["buffer"], size)
+
+
+def deserialize_args(inst, ctx):
+    buffer, size = own_serialized(inst, ctx)
+    target = F.fmi2FMUstate()
+    ctx["states"].append(target)
+    return (inst.c, buffer, size, byref(target))
+
+
+def free_state_args(inst, ctx):
+    state = inst.get_state()
+    ctx["states"].append(state)  # freed after the case if the call was refused
+    return (inst.c, byref(state))
+
+
+# (function, args factory, kind of outcome when allowed). The arguments are valid ones, so an
+# allowed call has no reason to fail. Kinds other than OK are the standard's answers for what
+# these FMUs do not have: Discard for status kinds that do not exist for a synchronous
+# fmi2DoStep, Error for a feature the FMU does not declare.
+def call_table(model):
+    speed = model.vr("speed")
+    out = model.vr("wheel[1].contactForce")
+    sleeper = model.vr("monitor.sleeper")
+    rows = [
+        ("fmi2SetDebugLogging", lambda i, x: (i.c, 0, 0, None), OK),
+        ("fmi2FreeInstance", lambda i, x: (i.c,), None),
+        ("fmi2SetupExperiment", lambda i, x: (i.c, 0, 0.0, 0.0, 1, 1.0), OK),
+        ("fmi2EnterInitializationMode", lambda i, x: (i.c,), OK),
+        ("fmi2ExitInitializationMode", lambda i, x: (i.c,), OK),
+        ("fmi2Terminate", lambda i, x: (i.c,), OK),
+        ("fmi2Reset", lambda i, x: (i.c,), OK),
+        ("fmi2GetReal", lambda i, x: (i.c, vr_array([out, speed]), 2, real_array([0, 0])), OK),
+        ("fmi2GetInteger", lambda i, x: (i.c, vr_array([sleeper]), 1, int_array([0])), OK),
+        # No Boolean or String variables exist: nvr = 0 with real buffers.
+        ("fmi2GetBoolean", lambda i, x: (i.c, vr_array([0]), 0, int_array([0])), OK),
+        ("fmi2GetString", lambda i, x: (i.c, vr_array([0]), 0, (c_char_p * 1)()), OK),
+        ("fmi2SetReal", lambda i, x: (i.c, vr_array([speed]), 1, real_array([5.0])), OK),
+        # monitor.sleeper is a fixed parameter: settable in instantiated and
+        # initializationMode only (§4.2.4 rule 6), see OUTCOME_OVERRIDES.
+        ("fmi2SetInteger", lambda i, x: (i.c, vr_array([sleeper]), 1, int_array([5])), OK),
+        ("fmi2SetBoolean", lambda i, x: (i.c, vr_array([0]), 0, int_array([0])), OK),
+        ("fmi2SetString", lambda i, x: (i.c, vr_array([0]), 0, (c_char_p * 1)()), OK),
+        ("fmi2GetFMUstate", lambda i, x: (i.c, byref(x["new"])), OK),
+        ("fmi2SetFMUstate", lambda i, x: (i.c, own_state(i, x)), OK),
+        ("fmi2FreeFMUstate", free_state_args, OK),
+        ("fmi2SerializedFMUstateSize", lambda i, x: (i.c, own_state(i, x), byref(c_size_t())), OK),
+        ("fmi2SerializeFMUstate", serialize_args, OK),
+        ("fmi2DeSerializeFMUstate", deserialize_args, OK),
+        (
+            "fmi2GetDirectionalDerivative",
+            lambda i, x: (i.c, vr_array([out]), 1, vr_array([speed]), 1, real_array([1.0]), real_array([0.0])),
+            OK,
+        ),
+        (
+            "fmi2SetRealInputDerivatives",
+            lambda i, x: (i.c, vr_array([speed]), 1, int_array([1]), real_array([0.5])),
+            OK if model.can_interpolate_inputs else ERROR,
+        ),
+        (
+            "fmi2GetRealOutputDerivatives",
+            lambda i, x: (i.c, vr_array([out]), 1, int_array([1]), real_array([0.0])),
+            OK if model.max_output_derivative_order >= 1 else ERROR,
+        ),
+        ("fmi2DoStep", lambda i, x: (i.c, i.time, H, 1), OK),
+        ("fmi2CancelStep", lambda i, x: (i.c,), ERROR),
+        ("fmi2GetStatus", lambda i, x: (i.c, 0, byref(c_int(-1))), DISCARD),  # fmi2DoStepStatus
+        ("fmi2GetRealStatus", lambda i, x: (i.c, 2, byref(c_double(-1))), OK),  # LastSuccessfulTime
+        ("fmi2GetIntegerStatus", lambda i, x: (i.c, 1, byref(c_int(-1))), DISCARD),  # no such kind
+        ("fmi2GetBooleanStatus", lambda i, x: (i.c, 3, byref(c_int(-1))), OK),  # fmi2Terminated
+        ("fmi2GetStringStatus", lambda i, x: (i.c, 1, byref(c_char_p())), DISCARD),  # PendingStatus
+    ]
+    return {name: (factory, outcome) for name, factory, outcome in rows}
+
+
+# Allowed calls whose arguments are wrong for that particular state (not a state refusal):
+# (function, state) -> (status, words of the logged reason).
+OUTCOME_OVERRIDES = {
+    ("fmi2SetInteger", STEP): (ERROR, "monitor.sleeper", "cannot be set in state stepComplete"),
+    # No simulation was ever built, so there is nothing to differentiate.
+    ("fmi2GetDirectionalDerivative", ERR_INIT): (ERROR, "no simulation"),
+}
+
+
+def state_cases():
+    functions = list(ALLOWED)
+    return [(f, s) for f in functions for s in STATES]
+
+
+STATE_CASES = state_cases()
+
+
+def test_the_state_table_covers_every_function_with_a_component():
+    # Every exported function except the three without an fmi2Component argument.
+    assert set(ALLOWED) == set(F.SIGNATURES) - {"fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate"}
+    assert len(STATE_CASES) == 31 * 7
+
+
+@pytest.mark.parametrize("function,state", STATE_CASES, ids=[f"{f}-{s}" for f, s in STATE_CASES])
+def test_every_function_in_every_state(vt, log, function, state):
+    inst = reach(vt, log, state)
+    factory, allowed_outcome = call_table(vt)[function]
+    ctx = {"states": [], "new": F.fmi2FMUstate()}
+    args = factory(inst, ctx)
+    errors_before = len(log.errors_of(inst.name))
+    status = getattr(vt.lib, function)(*args)
+    new_errors = log.errors_of(inst.name)[errors_before:]
+
+    if function == "fmi2FreeInstance":
+        # void; the instance is gone: nothing may be logged as an error and the handle may not
+        # be used any more.
+        assert status is None and new_errors == []
+        inst.c = None
+        return
+
+    if state in ALLOWED[function]:
+        expected, *reason = OUTCOME_OVERRIDES.get((function, state), (allowed_outcome,))
+    else:
+        expected, reason = ERROR, [f"{function} is not allowed in state {STATE_NAMES[state]}"]
+        if function == "fmi2CancelStep":
+            reason = ["fmi2CancelStep", "not supported"]
+    assert status == expected, (
+        f"{function} in {state}: {F.STATUS_NAMES[status]}, expected {F.STATUS_NAMES[expected]}; "
+        f"log: {new_errors}"
+    )
+    if expected == ERROR:
+        # One logStatusError line naming the function (logging is off: errors are sent anyway).
+        assert len(new_errors) == 1, new_errors
+        _, _, category, fmt, message = new_errors[0]
+        assert category == "logStatusError" and fmt == "%s"
+        assert message.startswith(function), message
+        for words in reason:
+            assert words in message, message
+    else:
+        assert new_errors == [], new_errors
+
+    if expected == OK:
+        check_allowed_effect(vt, inst, function, state, args, ctx)
+    elif state == STEP:
+        # A refused call changes nothing: the instance still steps.
+        assert inst.step(H) == OK, log.errors_of(inst.name)
+
+    for fmu_state in ctx["states"] + [ctx["new"]]:
+        if fmu_state.value and inst.c:
+            inst.lib.fmi2FreeFMUstate(inst.c, byref(fmu_state))
+    inst.free()
+
+
+def check_allowed_effect(model, inst, function, state, args, ctx):
+    """What an allowed call must have done, beyond returning fmi2OK."""
+    lib = inst.lib
+    if function == "fmi2GetReal":
+        force, speed = args[3]
+        assert speed == (RUNAWAY_SPEED if state == ERR_STEP else 19.444444444444446)
+        if state in (STEP, TERM):
+            assert 5e4 < force < 2e5  # near the static wheel load of 102.5 kN
+    elif function == "fmi2GetInteger":
+        assert args[3][0] == (50 if state == ERR_INIT else 5)
+    elif function == "fmi2GetFMUstate":
+        assert ctx["new"].value
+    elif function == "fmi2FreeFMUstate":
+        assert not ctx["states"][-1].value  # *FMUstate set to NULL
+    elif function == "fmi2SerializedFMUstateSize":
+        assert args[2]._obj.value > 100
+    elif function == "fmi2SerializeFMUstate":
+        assert ctx["buffer"].raw[:8] == b"RVTIFMU\0"
+    elif function == "fmi2DeSerializeFMUstate":
+        assert ctx["states"][-1].value
+        assert lib.fmi2SetFMUstate(inst.c, ctx["states"][-1]) == OK
+    elif function == "fmi2GetRealStatus":
+        assert args[2]._obj.value == pytest.approx(inst.time, abs=1e-15)
+    elif function == "fmi2GetBooleanStatus":
+        assert args[2]._obj.value == 0  # the FMU never asks to stop
+    elif function == "fmi2DoStep":
+        inst.time += H
+        assert lib.fmi2DoStep(inst.c, inst.time, H, 1) == OK
+    elif function == "fmi2ExitInitializationMode":
+        assert inst.step(H) == OK
+    elif function == "fmi2Reset":
+        # Back to instantiated with the start values: the default speed again.
+        speed = real_array([0.0])
+        assert lib.fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0) == OK
+        assert lib.fmi2GetReal(inst.c, vr_array([model.vr("speed")]), 1, speed) == ERROR
+    elif function == "fmi2Terminate":
+        assert lib.fmi2DoStep(inst.c, inst.time, H, 1) == ERROR
+    elif function == "fmi2GetDirectionalDerivative":
+        assert math.isfinite(args[6][0])
+
+
+def test_platform_and_version(vt):
+    # No component, any time.
+    assert vt.lib.fmi2GetTypesPlatform() == b"default"
+    assert vt.lib.fmi2GetVersion() == b"2.0"
+
+
+def test_only_fmi2_symbols_are_exported(vt):
+    nm = shutil.which("nm")
+    if nm is None:
+        pytest.skip("nm (binutils) is not installed")
+    out = subprocess.run([nm, "-D", "--defined-only", str(vt.library_path)], capture_output=True, text=True, check=True)
+    symbols = {line.split()[-1] for line in out.stdout.splitlines() if line.split()[1] in "TtDdBbRrVvWw"}
+    assert set(F.SIGNATURES) <= symbols
+    assert {s for s in symbols if not s.startswith("fmi2")} == set(), "exports beyond the fmi2 API"
