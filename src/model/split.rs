@@ -17,9 +17,9 @@ use super::outputs::BodyOutputs;
 use super::params::{positive, ContactParams, Flat, TrackParams, VehicleParams};
 use super::system::{
     body_outputs, check_dynamic_state, check_finite, check_on_track, check_span, check_speed,
-    ModeShapeCache,
+    WheelRailContacts,
 };
-use super::track::{PointLoad, SleeperProbe, SleeperResponse, Track};
+use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
 
 // ---------------------------------------------------------------------------------------------
@@ -250,41 +250,24 @@ impl VehicleSubsystem {
 #[derive(Debug, Clone)]
 struct TrackEquations {
     track: Track,
-    hertz_coefficient: f64,
+    contacts: WheelRailContacts,
     tread: [InputSignal; 2],
     positions: [InputSignal; 2],
     /// Added to the tread inputs to make them absolute (see `TrackSubsystem::new`).
     tread_offset: [f64; 2],
     step_start: f64,
-    shapes: [ModeShapeCache; 2],
 }
 
 impl OdeSystem for TrackEquations {
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
-        let mut forces = [0.0; 2];
-        let mut slots = [0; 2];
-        for j in 0..2 {
-            slots[j] = self.shapes[j].slot(&self.track, self.positions[j].at(tau));
-            let rail = self
-                .track
-                .rail_displacement(state, self.shapes[j].shape(slots[j]));
-            forces[j] = hertz_force(
-                self.hertz_coefficient,
-                self.tread[j].at(tau) + self.tread_offset[j] - rail,
-            );
-        }
-        let loads = [
-            PointLoad {
-                force: forces[0],
-                shape: self.shapes[0].shape(slots[0]),
-            },
-            PointLoad {
-                force: forces[1],
-                shape: self.shapes[1].shape(slots[1]),
-            },
+        let positions = [self.positions[0].at(tau), self.positions[1].at(tau)];
+        let tread = [
+            self.tread[0].at(tau) + self.tread_offset[0],
+            self.tread[1].at(tau) + self.tread_offset[1],
         ];
-        self.track.derivative(state, &loads, rate);
+        self.contacts
+            .track_derivative(&mut self.track, state, positions, tread, rate);
     }
 }
 
@@ -365,12 +348,11 @@ impl TrackSubsystem {
                 None => tread_now[j] = absolute,
             }
         }
-        let modes = track.mode_count();
         Ok(TrackSubsystem {
             stepper: Rk4::new(state.len()),
             equations: TrackEquations {
+                contacts: WheelRailContacts::new(contact.hertz_coefficient, track.mode_count()),
                 track,
-                hertz_coefficient: contact.hertz_coefficient,
                 tread: [
                     InputSignal::held(tread_now[0]),
                     InputSignal::held(tread_now[1]),
@@ -381,7 +363,6 @@ impl TrackSubsystem {
                 ],
                 tread_offset,
                 step_start: 0.0,
-                shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
             },
             state,
             time: 0.0,
@@ -530,17 +511,10 @@ impl TrackSubsystem {
     /// Rail displacement at the given wheel positions.
     pub fn rail_displacements_at(&self, positions: [f64; 2]) -> [f64; 2] {
         let eq = &self.equations;
-        let mut rail = [0.0; 2];
-        for j in 0..2 {
-            let x = positions[j];
-            rail[j] = match eq.shapes[j].find(x) {
-                Some(shape) => eq.track.rail_displacement(&self.state, shape),
-                None => eq
-                    .track
-                    .rail_displacement(&self.state, &eq.track.mode_shape_at(x)),
-            };
-        }
-        rail
+        [0, 1].map(|j| {
+            eq.contacts
+                .rail_displacement(&eq.track, &self.state, j, positions[j])
+        })
     }
 
     fn compressions(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
@@ -560,7 +534,7 @@ impl TrackSubsystem {
     /// Contact forces at the current state for the given inputs (direct feedthrough).
     pub fn contact_forces_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
         let c = self.compressions(tread, positions);
-        let ch = self.equations.hertz_coefficient;
+        let ch = self.equations.contacts.hertz_coefficient;
         [hertz_force(ch, c[0]), hertz_force(ch, c[1])]
     }
 
@@ -573,7 +547,7 @@ impl TrackSubsystem {
     /// `∂P_j/∂u_j` for the given inputs.
     pub fn contact_stiffness_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
         let c = self.compressions(tread, positions);
-        let ch = self.equations.hertz_coefficient;
+        let ch = self.equations.contacts.hertz_coefficient;
         [hertz_stiffness(ch, c[0]), hertz_stiffness(ch, c[1])]
     }
 

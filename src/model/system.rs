@@ -67,12 +67,77 @@ impl ModeShapeCache {
     }
 }
 
+/// The two wheel–rail contacts acting on the track: the Hertz law at each wheel and the
+/// moving point loads it puts on the rail (MODEL.md "Wheel–rail contact"), shared by the
+/// monolithic model and the track subsystem.
+#[derive(Debug, Clone)]
+pub(crate) struct WheelRailContacts {
+    pub(crate) hertz_coefficient: f64,
+    shapes: [ModeShapeCache; 2],
+}
+
+impl WheelRailContacts {
+    pub(crate) fn new(hertz_coefficient: f64, modes: usize) -> Self {
+        WheelRailContacts {
+            hertz_coefficient,
+            shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
+        }
+    }
+
+    /// The contact forces for wheel treads at `tread` (wheel centre minus defect depth) over
+    /// `positions`, and the track's rate of change under them into `track_rate`.
+    pub(crate) fn track_derivative(
+        &mut self,
+        track: &mut Track,
+        track_state: &[f64],
+        positions: [f64; 2],
+        tread: [f64; 2],
+        track_rate: &mut [f64],
+    ) -> [f64; 2] {
+        let slots = [
+            self.shapes[0].slot(track, positions[0]),
+            self.shapes[1].slot(track, positions[1]),
+        ];
+        let mut forces = [0.0; 2];
+        for j in 0..2 {
+            let rail = track.rail_displacement(track_state, self.shapes[j].shape(slots[j]));
+            forces[j] = hertz_force(self.hertz_coefficient, tread[j] - rail);
+        }
+        let loads = [
+            PointLoad {
+                force: forces[0],
+                shape: self.shapes[0].shape(slots[0]),
+            },
+            PointLoad {
+                force: forces[1],
+                shape: self.shapes[1].shape(slots[1]),
+            },
+        ];
+        track.derivative(track_state, &loads, track_rate);
+        forces
+    }
+
+    /// `w_r(x)` under wheel `wheel` at `x`, from the cached mode shape when there is one.
+    pub(crate) fn rail_displacement(
+        &self,
+        track: &Track,
+        track_state: &[f64],
+        wheel: usize,
+        x: f64,
+    ) -> f64 {
+        match self.shapes.get(wheel).and_then(|cache| cache.find(x)) {
+            Some(shape) => track.rail_displacement(track_state, shape),
+            None => track.rail_displacement(track_state, &track.mode_shape_at(x)),
+        }
+    }
+}
+
 /// The coupled right-hand side.
 #[derive(Debug, Clone)]
 struct CoupledSystem {
     vehicle: Vehicle,
     track: Track,
-    hertz_coefficient: f64,
+    contacts: WheelRailContacts,
     profiles: [WheelProfile; 2],
     initial_position: f64,
     wheelbase: f64,
@@ -80,7 +145,6 @@ struct CoupledSystem {
     speed: InputSignal,
     step_start: f64,
     rolled_start: f64,
-    shapes: [ModeShapeCache; 2],
 }
 
 impl CoupledSystem {
@@ -108,7 +172,7 @@ impl CoupledSystem {
             let shape = self.track.mode_shape_at(positions[j]);
             centres[j] = self.track.rail_displacement(&track_state, &shape)
                 + self.profiles[j].depth(rolled)
-                + hertz_compression(self.hertz_coefficient, loads[j]);
+                + hertz_compression(self.contacts.hertz_coefficient, loads[j]);
         }
         let mut state = Vec::with_capacity(TRACK + track_state.len());
         state.extend_from_slice(&self.vehicle.static_state(centres));
@@ -122,31 +186,19 @@ impl OdeSystem for CoupledSystem {
         let rolled = self.rolled_at(time);
         let positions = self.positions(rolled);
         let (vehicle_state, track_state) = state.split_at(VEHICLE_STATES);
-        let slots = [
-            self.shapes[0].slot(&self.track, positions[0]),
-            self.shapes[1].slot(&self.track, positions[1]),
+        let tread = [
+            vehicle_state[WHEEL[0]] - self.profiles[0].depth(rolled),
+            vehicle_state[WHEEL[1]] - self.profiles[1].depth(rolled),
         ];
-        let mut forces = [0.0; 2];
-        for j in 0..2 {
-            let shape = self.shapes[j].shape(slots[j]);
-            let compression = vehicle_state[WHEEL[j]]
-                - self.track.rail_displacement(track_state, shape)
-                - self.profiles[j].depth(rolled);
-            forces[j] = hertz_force(self.hertz_coefficient, compression);
-        }
         let (vehicle_rate, track_rate) = rate.split_at_mut(VEHICLE_STATES);
+        let forces = self.contacts.track_derivative(
+            &mut self.track,
+            track_state,
+            positions,
+            tread,
+            track_rate,
+        );
         self.vehicle.derivative(vehicle_state, forces, vehicle_rate);
-        let loads = [
-            PointLoad {
-                force: forces[0],
-                shape: self.shapes[0].shape(slots[0]),
-            },
-            PointLoad {
-                force: forces[1],
-                shape: self.shapes[1].shape(slots[1]),
-            },
-        ];
-        self.track.derivative(track_state, &loads, track_rate);
     }
 }
 
@@ -172,7 +224,7 @@ impl Monolithic {
         let modes = track.mode_count();
         let system = CoupledSystem {
             vehicle: Vehicle::new(&params.vehicle),
-            hertz_coefficient: params.contact.hertz_coefficient,
+            contacts: WheelRailContacts::new(params.contact.hertz_coefficient, modes),
             profiles: [
                 WheelProfile::new(&params.wheel_flats[0], params.vehicle.wheel_radius),
                 WheelProfile::new(&params.wheel_flats[1], params.vehicle.wheel_radius),
@@ -182,7 +234,6 @@ impl Monolithic {
             speed: InputSignal::held(params.speed),
             step_start: 0.0,
             rolled_start: 0.0,
-            shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
             track,
         };
         let state = moving_start(&system, params.speed);
@@ -307,16 +358,13 @@ impl Monolithic {
         let bearing = sys.vehicle.suspension_forces(vehicle_state).bearing;
         let mut wheels = [WheelOutputs::default(); 2];
         for j in 0..2 {
-            let rail = match sys.shapes[j].find(positions[j]) {
-                Some(shape) => sys.track.rail_displacement(track_state, shape),
-                None => sys
-                    .track
-                    .rail_displacement(track_state, &sys.track.mode_shape_at(positions[j])),
-            };
+            let rail = sys
+                .contacts
+                .rail_displacement(&sys.track, track_state, j, positions[j]);
             let flat_depth = sys.profiles[j].depth(rolled);
             wheels[j] = WheelOutputs {
                 contact_force: hertz_force(
-                    sys.hertz_coefficient,
+                    sys.contacts.hertz_coefficient,
                     vehicle_state[WHEEL[j]] - rail - flat_depth,
                 ),
                 bearing_force: bearing[j],
