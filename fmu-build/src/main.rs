@@ -51,15 +51,13 @@ fn split_job(root: &std::path::Path) -> Result<(), String> {
         None => 78e-6,
     };
     let scheme = match args.next() {
-        Some(name) => Scheme::from_name(&name).ok_or(format!(
-            "unknown scheme {name} (recommended, gauss-seidel, jacobi)"
-        ))?,
+        Some(name) => parse_scheme(&name)?,
         None => Scheme::Recommended,
     };
     let fmu_dir = root.join("target").join("fmu");
     let settings = RunSettings::new(&scenario.parameters(), scenario.duration(), step);
     let start = std::time::Instant::now();
-    let recording = master::run_split(&fmu_dir, &settings, scheme)?;
+    let (recording, iterations) = master::run_split_counted(&fmu_dir, &settings, scheme)?;
     let out = root.join("out");
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let csv = out.join(format!("{}-split-{}.csv", scenario.name(), scheme.name()));
@@ -73,20 +71,38 @@ fn split_job(root: &std::path::Path) -> Result<(), String> {
         main_job::summary(&recording),
         csv.display()
     );
+    if let Some(stats) = iterations {
+        println!(
+            "fixed-point iterations per communication step: mean {:.2}, max {} ({} steps)\n",
+            stats.mean, stats.max, stats.steps
+        );
+    }
     Ok(())
 }
 
-/// `convergence [scenario]`: every scheme and step against VehicleTrack.fmu.
+fn parse_scheme(name: &str) -> Result<Scheme, String> {
+    Scheme::from_name(name).ok_or(format!(
+        "unknown scheme {name} ({})",
+        Scheme::ALL.map(Scheme::name).join(", ")
+    ))
+}
+
+/// `convergence [scenario] [scheme]`: every scheme (or one) and step against VehicleTrack.fmu.
 fn convergence_job(root: &std::path::Path) -> Result<(), String> {
     let scenario = match std::env::args().nth(2) {
         Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}"))?,
         None => Scenario::S4,
+    };
+    let schemes = match std::env::args().nth(3) {
+        Some(name) => vec![parse_scheme(&name)?],
+        None => Scheme::ALL.to_vec(),
     };
     let start = std::time::Instant::now();
     let table = master::convergence(
         &root.join("target").join("fmu"),
         &scenario.parameters(),
         scenario.duration(),
+        &schemes,
     )?;
     println!(
         "\n{}: front contact force of the split pair against VehicleTrack.fmu at the same \
@@ -98,16 +114,18 @@ fn convergence_job(root: &std::path::Path) -> Result<(), String> {
 }
 
 const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4] [step_s]
-                 | split [S1|S2|S3|S4] [step_s] [recommended|gauss-seidel|jacobi]
-                 | convergence [S4] | ssp>
+                 | split [S1|S2|S3|S4] [step_s] [recommended|gauss-seidel|jacobi|iterative]
+                 | convergence [S4] [scheme] | ssp>
   xml      write modelDescription/<ModelIdentifier>.xml for every FMU
   package  build the release binary and write target/fmu/<ModelIdentifier>.fmu
   run      package, then run a MODEL.md scenario (default S1, step 78 us) through
            target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv
   split    package, then run the scenario through Vehicle.fmu + Track.fmu coupled by a
-           master (default recommended scheme); writes out/<scenario>-split-<scheme>.csv
-  convergence  package, then compare every scheme at 312, 156, 78, 39 us with
-           VehicleTrack.fmu at the same step (default S4)
+           master (default recommended scheme; iterative = strong coupling with state
+           rollback, prints its fixed-point iterations per step);
+           writes out/<scenario>-split-<scheme>.csv
+  convergence  package, then compare every scheme (or the one given) at 312, 156, 78,
+           39 us with VehicleTrack.fmu at the same step (default S4)
   ssp      package, then write target/fmu/VehicleTrack-split.ssp";
 
 fn main() -> ExitCode {

@@ -8,7 +8,8 @@
 //! the archive and parse the model description, fmi-rs's C logger proxy for the variadic logger,
 //! and calls the co-simulation functions of the shared library itself.
 
-use std::ffi::{c_char, CStr, CString};
+use std::cell::RefCell;
+use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::Path;
 
 use fmi_rs::fmi2::builder::FMU2Builder;
@@ -22,6 +23,11 @@ use railvti::fmus::parameters::{start_values, StartValue};
 use railvti::model::params::Parameters;
 
 use crate::simulate::Recording;
+
+// The iterative scheme lives in its own file next to this one (src/strong.rs).
+#[path = "strong.rs"]
+pub mod strong;
+use strong::{IterationStats, IterativeMemory};
 
 unsafe extern "C" {
     /// fmi-rs's C shim (linked with fmi-rs): swaps the logger for a variadic C function that
@@ -76,6 +82,25 @@ type SetRealInputDerivatives =
 type GetRealOutputDerivatives =
     unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32, *mut f64) -> i32;
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, i32) -> i32;
+type GetFmuState = unsafe extern "C" fn(fmi2Component, *mut *mut c_void) -> i32;
+type SetFmuState = unsafe extern "C" fn(fmi2Component, *mut c_void) -> i32;
+type GetDirectionalDerivative = unsafe extern "C" fn(
+    fmi2Component,
+    *const u32,
+    usize,
+    *const u32,
+    usize,
+    *const f64,
+    *mut f64,
+) -> i32;
+
+/// An FMU state (`fmi2FMUstate`) of one [`CsFmu`], from [`CsFmu::get_state`]. It must go back
+/// to the instance that made it, through [`CsFmu::free_state`]: the FMU owns the memory, so a
+/// state that is only dropped leaks.
+pub struct FmuState {
+    pointer: *mut c_void,
+    owner: String,
+}
 
 /// A co-simulation instance of a packaged FMU, with input and output derivatives.
 pub struct CsFmu {
@@ -94,6 +119,10 @@ pub struct CsFmu {
     set_input_derivatives: SetRealInputDerivatives,
     get_output_derivatives: GetRealOutputDerivatives,
     do_step: DoStep,
+    get_fmu_state: GetFmuState,
+    set_fmu_state: SetFmuState,
+    free_fmu_state: GetFmuState,
+    get_directional_derivative: GetDirectionalDerivative,
     /// Declared last: the library is unloaded only after the instance is freed.
     _library: Library,
 }
@@ -197,6 +226,10 @@ impl CsFmu {
             set_input_derivatives: symbol(&library, "fmi2SetRealInputDerivatives")?,
             get_output_derivatives: symbol(&library, "fmi2GetRealOutputDerivatives")?,
             do_step: symbol(&library, "fmi2DoStep")?,
+            get_fmu_state: symbol(&library, "fmi2GetFMUstate")?,
+            set_fmu_state: symbol(&library, "fmi2SetFMUstate")?,
+            free_fmu_state: symbol(&library, "fmi2FreeFMUstate")?,
+            get_directional_derivative: symbol(&library, "fmi2GetDirectionalDerivative")?,
             builder,
             _library: library,
         })
@@ -338,9 +371,101 @@ impl CsFmu {
     }
 
     pub fn do_step(&self, time: f64, step: f64) -> Result<(), String> {
+        self.do_step_with_rollback(time, step, false)
+    }
+
+    /// `fmi2DoStep` telling the FMU whether the master may still restore a state from before
+    /// `time + step` (`noSetFMUStatePriorToCurrentPoint` = `!rollback`, FMI 2.0 §4.2.2).
+    pub fn do_step_with_rollback(
+        &self,
+        time: f64,
+        step: f64,
+        rollback: bool,
+    ) -> Result<(), String> {
         // SAFETY: plain values.
-        let status = unsafe { (self.do_step)(self.component, time, step, 1) };
+        let status = unsafe { (self.do_step)(self.component, time, step, i32::from(!rollback)) };
         check(status, &format!("fmi2DoStep at t = {time}"), &self.name)
+    }
+
+    /// `fmi2GetFMUstate`: a copy of the instance's state, written into `reuse` if given (the
+    /// FMU then overwrites that state instead of allocating a new one).
+    pub fn get_state(&self, reuse: Option<FmuState>) -> Result<FmuState, String> {
+        let mut pointer = match reuse {
+            Some(state) => {
+                self.check_owner(&state)?;
+                state.pointer
+            }
+            None => std::ptr::null_mut(),
+        };
+        // SAFETY: `pointer` is NULL or a state this instance made.
+        let status = unsafe { (self.get_fmu_state)(self.component, &mut pointer) };
+        check(status, "fmi2GetFMUstate", &self.name)?;
+        if pointer.is_null() {
+            return Err(format!("{}: fmi2GetFMUstate gave no state", self.name));
+        }
+        Ok(FmuState {
+            pointer,
+            owner: self.name.clone(),
+        })
+    }
+
+    /// `fmi2SetFMUstate`: the instance continues from `state` (which stays valid).
+    pub fn set_state(&self, state: &FmuState) -> Result<(), String> {
+        self.check_owner(state)?;
+        // SAFETY: a state this instance made and has not freed.
+        let status = unsafe { (self.set_fmu_state)(self.component, state.pointer) };
+        check(status, "fmi2SetFMUstate", &self.name)
+    }
+
+    /// `fmi2FreeFMUstate`.
+    pub fn free_state(&self, state: FmuState) -> Result<(), String> {
+        self.check_owner(&state)?;
+        let mut pointer = state.pointer;
+        // SAFETY: a state this instance made; it is consumed here, so it is freed once.
+        let status = unsafe { (self.free_fmu_state)(self.component, &mut pointer) };
+        check(status, "fmi2FreeFMUstate", &self.name)
+    }
+
+    fn check_owner(&self, state: &FmuState) -> Result<(), String> {
+        if state.owner == self.name {
+            Ok(())
+        } else {
+            Err(format!(
+                "{}: an FMU state of {} cannot be used here",
+                self.name, state.owner
+            ))
+        }
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `Σ_k ∂unknown_i/∂known_k · seed_k` for every unknown,
+    /// at the current state and inputs.
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> Result<Vec<f64>, String> {
+        if knowns.len() != seed.len() {
+            return Err(format!(
+                "{}: directional derivative with mismatched lengths",
+                self.name
+            ));
+        }
+        let mut values = vec![0.0; unknowns.len()];
+        // SAFETY: every buffer holds as many elements as its length argument says.
+        let status = unsafe {
+            (self.get_directional_derivative)(
+                self.component,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                values.as_mut_ptr(),
+            )
+        };
+        check(status, "fmi2GetDirectionalDerivative", &self.name)?;
+        Ok(values)
     }
 
     pub fn terminate(&self) -> Result<(), String> {
@@ -367,16 +492,26 @@ pub enum Scheme {
     GaussSeidel,
     /// Both step from the old exchanged values, held.
     Jacobi,
+    /// Strong coupling: each step is repeated from saved FMU states until the contact forces
+    /// and treads at its end agree (quasi-Newton on the end forces, inputs interpolated by
+    /// quadratics through the last three exchanges; see [`strong`]).
+    Iterative,
 }
 
 impl Scheme {
-    pub const ALL: [Scheme; 3] = [Scheme::Recommended, Scheme::GaussSeidel, Scheme::Jacobi];
+    pub const ALL: [Scheme; 4] = [
+        Scheme::Recommended,
+        Scheme::GaussSeidel,
+        Scheme::Jacobi,
+        Scheme::Iterative,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
             Scheme::Recommended => "recommended",
             Scheme::GaussSeidel => "gauss-seidel",
             Scheme::Jacobi => "jacobi",
+            Scheme::Iterative => "iterative",
         }
     }
 
@@ -511,21 +646,26 @@ pub fn run_monolithic(fmu: &Path, settings: &RunSettings) -> Result<Recording, S
 pub struct SplitPair {
     pub vehicle: CsFmu,
     pub track: CsFmu,
-    vehicle_contact: Vec<u32>,
-    vehicle_tread: Vec<u32>,
-    vehicle_position: Vec<u32>,
-    vehicle_speed: [u32; 1],
-    track_tread: Vec<u32>,
-    track_position: Vec<u32>,
-    track_speed: [u32; 1],
-    track_contact: Vec<u32>,
+    pub(crate) vehicle_contact: Vec<u32>,
+    pub(crate) vehicle_tread: Vec<u32>,
+    pub(crate) vehicle_position: Vec<u32>,
+    pub(crate) vehicle_speed: [u32; 1],
+    pub(crate) track_tread: Vec<u32>,
+    pub(crate) track_position: Vec<u32>,
+    pub(crate) track_speed: [u32; 1],
+    pub(crate) track_contact: Vec<u32>,
+    /// The vehicle's static wheel loads (N): the scale of the iterative scheme's tolerance.
+    pub(crate) static_loads: [f64; 2],
+    /// What the iterative scheme keeps between steps (saved states, the last exchange, the
+    /// vehicle's compliance). Behind a RefCell so that `step` takes `&self` for every scheme.
+    pub(crate) iterative: RefCell<IterativeMemory>,
     /// For each recorded name: true if Track gives it, and its value reference there.
     recorded: Vec<(bool, u32)>,
     /// Added to each recorded column: Vehicle.fmu measures its displacements from its own
     /// static equilibrium with the wheels at rest at zero, VehicleTrack.fmu from the unloaded
     /// track (MODEL.md). The recording uses the latter, so both kinds of run compare directly.
     datum: Vec<f64>,
-    tread_offset: f64,
+    pub(crate) tread_offset: f64,
 }
 
 impl SplitPair {
@@ -619,6 +759,8 @@ impl SplitPair {
             recorded,
             datum,
             tread_offset: offset,
+            static_loads: [loads[0], loads[1]],
+            iterative: RefCell::new(IterativeMemory::default()),
         })
     }
 
@@ -646,12 +788,15 @@ impl SplitPair {
             .collect()
     }
 
-    fn shifted(&self, tread: &[f64]) -> Vec<f64> {
+    pub(crate) fn shifted(&self, tread: &[f64]) -> Vec<f64> {
         tread.iter().map(|u| u + self.tread_offset).collect()
     }
 
     /// One communication step `[time, time + h]` with `speed` (value at `time`, rate).
     pub fn step(&self, scheme: Scheme, time: f64, h: f64, speed: (f64, f64)) -> Result<(), String> {
+        if scheme == Scheme::Iterative {
+            return strong::step(self, time, h, speed);
+        }
         for (fmu, vr) in [
             (&self.vehicle, &self.vehicle_speed),
             (&self.track, &self.track_speed),
@@ -692,6 +837,7 @@ impl SplitPair {
                 self.vehicle.do_step(time, h)?;
                 self.track.do_step(time, h)?;
             }
+            Scheme::Iterative => unreachable!("returned to strong::step above"),
         }
         // Exchange at the new point: Track's contact force reacts to the new tread at once.
         let new_tread = self.vehicle.get_reals(&self.vehicle_tread)?;
@@ -703,9 +849,27 @@ impl SplitPair {
         self.vehicle.set_reals(&self.vehicle_contact, &forces)
     }
 
+    /// Fixed-point iterations of every iterative step so far.
+    pub fn iteration_stats(&self) -> Option<IterationStats> {
+        IterationStats::of(&self.iterative.borrow().iterations)
+    }
+
     pub fn terminate(&self) -> Result<(), String> {
         self.vehicle.terminate()?;
         self.track.terminate()
+    }
+}
+
+impl Drop for SplitPair {
+    fn drop(&mut self) {
+        // The saved states belong to the instances, which are freed after this.
+        let memory = self.iterative.get_mut();
+        if let Some(state) = memory.vehicle_state.take() {
+            let _ = self.vehicle.free_state(state);
+        }
+        if let Some(state) = memory.track_state.take() {
+            let _ = self.track.free_state(state);
+        }
     }
 }
 
@@ -715,6 +879,15 @@ pub fn run_split(
     settings: &RunSettings,
     scheme: Scheme,
 ) -> Result<Recording, String> {
+    run_split_counted(fmu_dir, settings, scheme).map(|(recording, _)| recording)
+}
+
+/// [`run_split`] plus the fixed-point iterations per step (iterative scheme only).
+pub fn run_split_counted(
+    fmu_dir: &Path,
+    settings: &RunSettings,
+    scheme: Scheme,
+) -> Result<(Recording, Option<IterationStats>), String> {
     let pair = SplitPair::new(
         &fmu_dir.join("Vehicle.fmu"),
         &fmu_dir.join("Track.fmu"),
@@ -737,7 +910,7 @@ pub fn run_split(
         recording.rows.push(pair.outputs()?);
     }
     pair.terminate()?;
-    Ok(recording)
+    Ok((recording, pair.iteration_stats()))
 }
 
 /// Relative peak error and RMS error (relative to the reference peak) of `name`.
@@ -758,12 +931,18 @@ pub fn compare(run: &Recording, reference: &Recording, name: &str) -> Result<(f6
     ))
 }
 
-/// The convergence table: every scheme at 312, 156, 78, 39 µs against VehicleTrack.fmu at the
-/// same communication step, front contact force.
-pub fn convergence(fmu_dir: &Path, params: &Parameters, stop: f64) -> Result<String, String> {
+/// The convergence table: each of `schemes` at 312, 156, 78, 39 µs against VehicleTrack.fmu at
+/// the same communication step, front contact force, with the fixed-point iterations per step
+/// of the iterative scheme.
+pub fn convergence(
+    fmu_dir: &Path,
+    params: &Parameters,
+    stop: f64,
+    schemes: &[Scheme],
+) -> Result<String, String> {
     let mut text = String::from(
-        "| scheme | step (us) | peak P1 split (kN) | peak P1 mono (kN) | peak error | RMS error / peak |\n\
-         |---|---:|---:|---:|---:|---:|\n",
+        "| scheme | step (us) | peak P1 split (kN) | peak P1 mono (kN) | peak error | RMS error / peak | iterations mean / max |\n\
+         |---|---:|---:|---:|---:|---:|---:|\n",
     );
     let steps = [312e-6, 156e-6, 78e-6, 39e-6];
     let mut references = Vec::new();
@@ -780,13 +959,16 @@ pub fn convergence(fmu_dir: &Path, params: &Parameters, stop: f64) -> Result<Str
             .into_iter()
             .fold(f64::MIN, f64::max)
     };
-    for scheme in Scheme::ALL {
+    for &scheme in schemes {
         for (&step, reference) in steps.iter().zip(&references) {
             let settings = RunSettings::new(params, stop, step);
-            let run = run_split(fmu_dir, &settings, scheme)?;
+            let (run, stats) = run_split_counted(fmu_dir, &settings, scheme)?;
             let (peak_error, rms) = compare(&run, reference, "wheel[1].contactForce")?;
+            let iterations = stats
+                .map(|s| format!("{:.2} / {}", s.mean, s.max))
+                .unwrap_or_else(|| "–".to_owned());
             text.push_str(&format!(
-                "| {} | {:.0} | {:.3} | {:.3} | {:.3e} | {:.3e} |\n",
+                "| {} | {:.0} | {:.3} | {:.3} | {:.3e} | {:.3e} | {iterations} |\n",
                 scheme.name(),
                 step * 1e6,
                 peak(&run) * 1e-3,
