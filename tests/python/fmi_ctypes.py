@@ -323,3 +323,12 @@ def rss_kib():
     with open("/proc/self/statm") as statm:
         pages = int(statm.read().split()[1])
     return pages * os.sysconf("SC_PAGE_SIZE") // 1024
+
+
+def proc_status_kib(field):
+    """A field of /proc/self/status in KiB, e.g. VmHWM (peak resident) or VmPeak (peak virtual)."""
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith(field + ":"):
+                return int(line.split()[1])
+    raise KeyError(field)

@@ -673,3 +673,185 @@ def test_unknown_value_references_and_wrong_types(vt, log):
     assert inst.step(H) == OK
     inst.free()
     assert len(cases) == 26
+
+
+# ============================================================================================
+# 3. Absurd parameters: refused with the variable's name, never a huge allocation or a hang.
+
+# Per model: what makes a small, valid set-up (Track's wheel positions are inputs; the
+# wheelbase is 2 x 0.625 m).
+SMALL_FOR = {
+    "VehicleTrack": SMALL,
+    "Track": {**SMALL_TRACK, "wheel[1].position": 3.0, "wheel[2].position": 1.75},
+    "Vehicle": {"vehicle.initialPosition": 3.0},
+}
+
+NON_FINITE = [math.nan, math.inf, -math.inf]
+BAD_INTEGERS = [0, -1, 10**9, -(2**31), 2**31 - 1]
+# Physical quantities that must be > 0 (a zero or negative value has no meaning); dampings and
+# flat geometry may be 0, flat positions are arbitrary rolled distances.
+MUST_BE_POSITIVE = (
+    "Mass",
+    "Inertia",
+    "Stiffness",
+    "wheelRadius",
+    "hertzCoefficient",
+    "sleeperSpacing",
+    "maxStep",
+    "WheelDistance",
+)
+
+
+def attempt(model, log, values, h=H):
+    """Set `values` on a small set-up and initialize and step once. Returns (phase, status,
+    error messages): phase is where it stopped ("set", "exit", "step") or "ran"."""
+    inst = Instance(model, log, fresh_name("param"))
+    try:
+        assert inst.setup() == OK
+        assert inst.set(SMALL_FOR[model.identifier]) == OK
+        status = inst.set(values)
+        if status != OK:
+            return "set", status, [r[4] for r in log.errors_of(inst.name)]
+        assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK
+        status = inst.lib.fmi2ExitInitializationMode(inst.c)
+        if status != OK:
+            return "exit", status, [r[4] for r in log.errors_of(inst.name)]
+        status = inst.step(h)
+        if status != OK:
+            return "step", status, [r[4] for r in log.errors_of(inst.name)]
+        outputs = inst.get_reals(model.names("output"))
+        assert all(math.isfinite(v) for v in outputs), outputs
+        return "ran", OK, []
+    finally:
+        inst.free()
+
+
+@pytest.mark.parametrize(
+    "name,value,phase,function",
+    [
+        ("track.sleeperCount", 10**9, "set", "fmi2SetInteger"),
+        ("track.modeCount", 10**9, "set", "fmi2SetInteger"),
+        ("solver.maxStep", 1e-300, "exit", "fmi2ExitInitializationMode"),
+        # The RK4 stability limit of the fastest rail mode: refused, not a divergence later.
+        ("solver.maxStep", 1.0, "exit", "fmi2ExitInitializationMode"),
+        ("solver.maxStep", math.nan, "set", "fmi2SetReal"),
+        ("vehicle.carBodyMass", math.inf, "set", "fmi2SetReal"),
+        ("vehicle.carBodyMass", -1.0, "exit", "fmi2ExitInitializationMode"),
+        ("vehicle.carBodyMass", 0.0, "exit", "fmi2ExitInitializationMode"),
+        pytest.param(
+            "vehicle.carBodyMass",
+            1e300,
+            "exit",
+            "fmi2ExitInitializationMode",
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="no upper plausibility bound on masses: initialization accepts 1e300 kg and "
+                "the first fmi2DoStep fails with 'the solution diverged' without naming the "
+                "variable (see test_huge_mass_fails_at_the_first_step_and_reset_recovers)",
+            ),
+        ),
+    ],
+)
+def test_absurd_parameter_is_refused_with_its_name(vt, log, name, value, phase, function):
+    peak_before = F.proc_status_kib("VmHWM")
+    got_phase, status, errors = attempt(vt, log, {name: value})
+    assert (got_phase, status) == (phase, ERROR), errors
+    assert len(errors) == 1 and errors[0].startswith(function) and name in errors[0], errors
+    # Nothing was allocated for 10**9 sleepers or modes, nor 1e300 / 1e-300 s worth of steps.
+    assert F.proc_status_kib("VmHWM") - peak_before < 50_000
+
+
+def test_huge_mass_fails_at_the_first_step_and_reset_recovers(vt, log):
+    # What 1e300 kg does today: a clear divergence error at the first step, instance in the
+    # error state, and fmi2Reset + sane values give a working instance again.
+    inst = Instance(vt, log, fresh_name("mass"))
+    assert inst.set({**SMALL, "vehicle.carBodyMass": 1e300}) == OK
+    assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK
+    assert inst.lib.fmi2ExitInitializationMode(inst.c) == OK
+    assert inst.step(H) == ERROR
+    assert error_lines(log, inst.name, "fmi2DoStep", "diverged")
+    assert inst.step(H) == ERROR  # error state: fmi2DoStep is not allowed any more
+    assert error_lines(log, inst.name, "fmi2DoStep is not allowed in state error")
+    assert inst.lib.fmi2Reset(inst.c) == OK
+    inst.start(SMALL)
+    assert inst.step(H) == OK
+    assert 5e4 < inst.get_reals(["wheel[1].contactForce"])[0] < 2e5
+    inst.free()
+
+
+def test_largest_declared_track_is_small_in_memory(vt, log):
+    # The largest N and K the variable ranges and the RK4 limit allow (solver.maxStep at its
+    # 1e-8 s floor): the model's storage grows like N + K, so this stays a few MB.
+    peak_before = F.proc_status_kib("VmHWM")
+    values = {
+        "track.sleeperCount": 10000,
+        "track.modeCount": 40000,
+        "solver.maxStep": 1e-8,
+        "vehicle.initialPosition": 3.0,
+    }
+    assert attempt(vt, log, values, h=1e-8) == ("ran", OK, [])
+    assert F.proc_status_kib("VmHWM") - peak_before < 100_000
+
+
+def test_a_step_needing_too_many_rk4_steps_is_refused_not_run(vt, log):
+    # 1 s at solver.maxStep = 1e-8 s would be 1e8 RK4 steps of a 40-mode track: refused at once.
+    inst = Instance(vt, log, fresh_name("long"))
+    inst.start({**SMALL, "solver.maxStep": 1e-8, "speed": 0.0})
+    assert inst.step(1.0) == ERROR
+    assert error_lines(log, inst.name, "fmi2DoStep")
+    inst.free()
+
+
+def sweep_values(kind, start):
+    if kind == "Integer":
+        return BAD_INTEGERS
+    return NON_FINITE + [0.0, -abs(start) if start else -1.0, 1e300, -1e300]
+
+
+@pytest.mark.parametrize("model_name", ["VehicleTrack", "Track", "Vehicle"])
+def test_every_parameter_with_absurd_values(unzipped, log, model_name):
+    """Every parameter of every FMU with NaN, +-inf, 0, negative, +-1e300 (Integers: 0, -1,
+    10**9, INT_MIN, INT_MAX). Each value is refused with the variable's name at the Set call or
+    at fmi2ExitInitializationMode, or runs with finite outputs, or (huge stiff values) fails at
+    the first step with a divergence message: never a crash, a hang or a huge allocation."""
+    model = Model(unzipped[model_name])
+    starts = parameter_starts(model)
+    peak_before = F.proc_status_kib("VmHWM")
+    count = 0
+    for name in model.names("parameter"):
+        kind = model.variables[name][1]
+        for value in sweep_values(kind, starts[name]):
+            phase, status, errors = attempt(model, log, {name: value})
+            count += 1
+            what = f"{model_name}: {name} = {value!r}"
+            if kind == "Real" and not math.isfinite(value):
+                assert phase == "set" and name in errors[0], (what, phase, errors)
+            elif kind == "Integer":  # every value in BAD_INTEGERS is outside the declared range
+                assert phase == "set" and name in errors[0], (what, phase, errors)
+            elif value <= 0 and any(word in name for word in MUST_BE_POSITIVE):
+                assert phase == "exit" and name in errors[0], (what, phase, errors)
+            elif value < 0 and "Damping" in name:
+                assert phase == "exit" and name in errors[0], (what, phase, errors)
+            if phase in ("set", "exit"):
+                assert status == ERROR and len(errors) == 1, (what, errors)
+                assert phase == "set" or errors[0].startswith("fmi2ExitInitializationMode"), errors
+                # The refusal names the variable, or for a geometry that does not fit, the
+                # quantity that is out of bounds because of it.
+                assert name in errors[0] or "vehicle.initialPosition" in errors[0] or "track.modeCount" in errors[0], (what, errors)
+            elif phase == "step":
+                assert status == ERROR and len(errors) == 1 and "diverged" in errors[0], (what, errors)
+    assert F.proc_status_kib("VmHWM") - peak_before < 50_000
+    # 7 values per Real and 5 per Integer parameter (VehicleTrack: 45 Reals, 3 Integers).
+    assert count == sum(7 if model.variables[n][1] == "Real" else 5 for n in model.names("parameter"))
+    assert count >= 50
+
+
+def parameter_starts(model):
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(model.dir / "modelDescription.xml").getroot()
+    starts = {}
+    for sv in root.find("ModelVariables"):
+        child = next(iter(sv))
+        starts[sv.get("name")] = float(child.get("start", "0"))
+    return starts
