@@ -19,6 +19,7 @@ import shutil
 import struct
 import subprocess
 import threading
+import time
 from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p
 from pathlib import Path
 
@@ -855,3 +856,185 @@ def parameter_starts(model):
         child = next(iter(sv))
         starts[sv.get("name")] = float(child.get("start", "0"))
     return starts
+
+
+# ============================================================================================
+# 4. Non-finite inputs while stepping: refused, and the instance is as if it had never seen them.
+
+
+def outputs(inst):
+    return inst.get_reals(inst.model.names("output"))
+
+
+def run_steps(inst, n, inputs=None):
+    for _ in range(n):
+        if inputs:
+            assert inst.set(inputs) == OK
+        assert inst.step(H) == OK, inst.log.errors_of(inst.name)
+    return outputs(inst)
+
+
+@pytest.mark.parametrize(
+    "model_name,name,value",
+    [
+        ("VehicleTrack", "speed", math.nan),
+        ("VehicleTrack", "speed", math.inf),
+        ("VehicleTrack", "speed", -1.0),  # below min = 0
+        ("Track", "wheel[1].treadDisplacement", math.inf),
+        ("Track", "wheel[2].position", math.nan),
+        ("Vehicle", "wheel[1].contactForce", -math.inf),
+    ],
+)
+def test_bad_input_between_steps_changes_nothing(unzipped, log, model_name, name, value):
+    model = Model(unzipped[model_name])
+    small = SMALL_FOR[model_name]
+    clean = Instance(model, log, fresh_name("clean")).start(small)
+    dirty = Instance(model, log, fresh_name("dirty")).start(small)
+    run_steps(clean, 3)
+    run_steps(dirty, 3)
+    saved = dirty.get_state()
+
+    before = len(log.errors_of(dirty.name))
+    status = dirty.lib.fmi2SetReal(dirty.c, vr_array([model.vr(name)]), 1, real_array([value]))
+    assert status == ERROR
+    errors = log.errors_of(dirty.name)[before:]
+    assert len(errors) == 1 and errors[0][4].startswith("fmi2SetReal") and name in errors[0][4], errors
+    # A non-finite derivative of the same input is refused the same way.
+    if model.can_interpolate_inputs and value != -1.0:
+        status = dirty.lib.fmi2SetRealInputDerivatives(
+            dirty.c, vr_array([model.vr(name)]), 1, int_array([1]), real_array([value])
+        )
+        assert status == ERROR and name in log.errors_of(dirty.name)[-1][4]
+
+    # Good inputs afterwards: the same steps give bit-identical outputs.
+    assert run_steps(dirty, 3) == run_steps(clean, 3)
+    # Rollback to the state saved before the bad input, and the same steps again.
+    assert dirty.lib.fmi2SetFMUstate(dirty.c, saved) == OK
+    dirty.time -= 3 * H
+    assert run_steps(dirty, 3) == outputs(clean)
+    dirty.free_state(saved)
+    clean.free()
+    dirty.free()
+
+
+def test_rollback_after_a_failed_step(vt, log):
+    # The error state after a failed fmi2DoStep (wheel driven off the rail) is left with
+    # fmi2SetFMUstate, and the run continues exactly like one that never failed.
+    clean = Instance(vt, log, fresh_name("clean")).start(SMALL)
+    failing = Instance(vt, log, fresh_name("fail")).start(SMALL)
+    run_steps(clean, 2)
+    run_steps(failing, 2)
+    saved = failing.get_state()
+    data = failing.serialize(saved)
+    assert failing.set({"speed": RUNAWAY_SPEED}) == OK
+    assert failing.lib.fmi2DoStep(failing.c, failing.time, 0.01, 1) == ERROR
+    assert error_lines(log, failing.name, "fmi2DoStep", "outside the modelled rail")
+    assert failing.step(H) == ERROR  # error state
+    assert failing.lib.fmi2SetFMUstate(failing.c, saved) == OK
+    expected = run_steps(clean, 4)
+    assert run_steps(failing, 4) == expected
+    # The same from the serialized bytes, on a third instance that never ran.
+    third = Instance(vt, log, fresh_name("third"))
+    restored = F.fmi2FMUstate()
+    assert vt.lib.fmi2DeSerializeFMUstate(third.c, data, len(data), byref(restored)) == OK
+    assert vt.lib.fmi2SetFMUstate(third.c, restored) == OK
+    third.time = 2 * H
+    assert run_steps(third, 4) == expected
+    third.free_state(restored)
+    failing.free_state(saved)
+    for inst in (clean, failing, third):
+        inst.free()
+
+
+# ============================================================================================
+# 5. Threads and several loads of one binary: no shared mutable state.
+
+THREADS = 8
+THREAD_STEPS = 300
+THREAD_H = 5e-3  # 1.5 s simulated per instance, 20 m/s at most: the wheels stay on the 60.6 m rail
+
+
+def thread_values(k):
+    # Each instance different, so that any crosstalk shows in the numbers.
+    return {"speed": 5.0 + 2.0 * k, "wheel[1].flat[1].depth": 2e-4 * (k + 1), "wheel[1].flat[1].length": 0.04}
+
+
+def run_instance(model, log, k, trace=None):
+    inst = Instance(model, log, fresh_name(f"thread{k}"))
+    inst.start(thread_values(k))
+    history = []
+    started = time.perf_counter()
+    for _ in range(THREAD_STEPS):
+        assert inst.lib.fmi2DoStep(inst.c, inst.time, THREAD_H, 1) == OK
+        inst.time += THREAD_H
+        history.append(inst.get_reals(["wheel[1].contactForce", "monitor.padForce", "bogie.pitch"]))
+    if trace is not None:
+        trace[k] = (started, time.perf_counter())
+    inst.free()
+    return history
+
+
+def test_eight_instances_on_eight_threads_match_sequential_runs(vt, log):
+    sequential = [run_instance(vt, log, k) for k in range(THREADS)]
+    # The flats make the runs differ from each other (else the comparison proves little).
+    assert len({tuple(map(tuple, h)) for h in sequential}) == THREADS
+
+    results, trace, failures = [None] * THREADS, [None] * THREADS, []
+    barrier = threading.Barrier(THREADS)
+
+    def worker(k):
+        try:
+            barrier.wait()
+            results[k] = run_instance(vt, log, k, trace)
+        except BaseException as error:  # reported below: an assert in a thread is not a failure
+            failures.append((k, repr(error)))
+
+    threads = [threading.Thread(target=worker, args=(k,)) for k in range(THREADS)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+    assert not any(t.is_alive() for t in threads), "a thread hangs"
+    assert failures == []
+    for k in range(THREADS):
+        assert results[k] == sequential[k], f"instance {k} differs when run concurrently"
+    # They really ran at the same time: every run overlaps the others (ctypes releases the GIL
+    # in each foreign call).
+    latest_start = max(start for start, _ in trace)
+    earliest_end = min(end for _, end in trace)
+    assert latest_start < earliest_end
+
+
+def test_two_loads_of_one_binary_do_not_share_state(unzipped, vt, log, tmp_path):
+    # Two ctypes.CDLL of the same file (one dlopen handle, counted twice) and a copy of the
+    # binary under another name (a second, separate load of the same code): instances with
+    # different parameters, stepped interleaved, each equal to its solo run.
+    second = Model(unzipped["VehicleTrack"])
+    copy = tmp_path / "VehicleTrackCopy.so"
+    shutil.copy(vt.library_path, copy)
+    third = Model(unzipped["VehicleTrack"], library_path=copy)
+    models = [vt, second, third]
+    setups = [
+        {**SMALL, "speed": 3.0},
+        {**SMALL, "speed": 6.0, "wheel[1].flat[1].depth": 5e-4, "wheel[1].flat[1].length": 0.04},
+        {**SMALL, "speed": 9.0, "vehicle.carBodyMass": 25000.0},
+    ]
+    names = ["wheel[1].contactForce", "wheel[2].contactForce", "monitor.ballastForce"]
+
+    def solo(model, values):
+        inst = Instance(model, log, fresh_name("solo")).start(values)
+        history = [(inst.step(H), inst.get_reals(names))[1] for _ in range(40)]
+        inst.free()
+        return history
+
+    expected = [solo(m, v) for m, v in zip(models, setups)]
+    assert expected[0] != expected[1] != expected[2]
+    instances = [Instance(m, log, fresh_name("mixed")).start(v) for m, v in zip(models, setups)]
+    histories = [[], [], []]
+    for _ in range(40):
+        for inst, history in zip(instances, histories):
+            assert inst.step(H) == OK
+            history.append(inst.get_reals(names))
+    assert histories == expected
+    for inst in instances:
+        inst.free()
