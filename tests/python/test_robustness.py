@@ -1038,3 +1038,70 @@ def test_two_loads_of_one_binary_do_not_share_state(unzipped, vt, log, tmp_path)
     assert histories == expected
     for inst in instances:
         inst.free()
+
+
+# ============================================================================================
+# 6. Many life cycles: no memory growth (resident memory here, valgrind in tests/leaks).
+
+CYCLES = 1000
+
+
+def life_cycle(model, log, k):
+    """One full life: instantiate, initialize, step, FMU state round trip, a failing step, a
+    rollback, free."""
+    inst = Instance(model, log, f"cycle{k % 7}", logging_on=bool(k % 2))
+    inst.start(SMALL)
+    for _ in range(3):
+        assert inst.step(H) == OK
+    state = inst.get_state()
+    data = inst.serialize(state)
+    copy = F.fmi2FMUstate()
+    assert model.lib.fmi2DeSerializeFMUstate(inst.c, data, len(data), byref(copy)) == OK
+    assert inst.set({"speed": RUNAWAY_SPEED}) == OK
+    assert model.lib.fmi2DoStep(inst.c, inst.time, 0.01, 1) == ERROR
+    assert model.lib.fmi2SetFMUstate(inst.c, copy) == OK
+    inst.free_state(state)
+    inst.free_state(copy)
+    inst.free()
+    log.clear()  # the Python-side record list must not count as growth
+
+
+def test_thousand_life_cycles_do_not_grow_resident_memory(vt):
+    log = Log()
+    # What one instance on this track costs, kept alive: the scale a leak per cycle would show.
+    before = F.rss_kib()
+    alive = [Instance(vt, log, f"alive{k}").start(SMALL) for k in range(200)]
+    per_instance_kib = (F.rss_kib() - before) / 200
+    for inst in alive:
+        inst.free()
+    assert per_instance_kib > 1.0  # else the calibration measured nothing
+
+    for k in range(200):  # warm-up: allocator pools, lazily built tables, ctypes caches
+        life_cycle(vt, log, k)
+    start = F.rss_kib()
+    for k in range(CYCLES):
+        life_cycle(vt, log, k)
+    growth = F.rss_kib() - start
+    # 256 KiB of slack (allocator noise) is about 15 instances: leaking one instance (or any
+    # per-cycle buffer of that size) every 60 cycles would already exceed it.
+    slack_kib = 256
+    assert slack_kib < CYCLES * per_instance_kib / 50
+    assert growth < slack_kib, (
+        f"resident memory grew by {growth} KiB over {CYCLES} cycles "
+        f"(one live instance costs {per_instance_kib:.1f} KiB)"
+    )
+
+
+def test_valgrind_finds_no_leak_and_no_invalid_access():
+    # tests/leaks/run.sh: 50 cycles of a C driver under memcheck (about 3 s).
+    for tool in ("valgrind", "gcc", "unzip"):
+        if shutil.which(tool) is None:
+            pytest.skip(f"{tool} is not installed")
+    result = subprocess.run(
+        [str(REPO_ROOT / "tests" / "leaks" / "run.sh"), "50"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "ok: 50 cycles, no memory errors, nothing lost" in result.stdout
