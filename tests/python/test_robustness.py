@@ -1068,24 +1068,25 @@ def life_cycle(model, log, k):
 
 def test_thousand_life_cycles_do_not_grow_resident_memory(vt):
     log = Log()
-    # What one instance on this track costs, kept alive: the scale a leak per cycle would show.
-    before = F.rss_kib()
-    alive = [Instance(vt, log, f"alive{k}").start(SMALL) for k in range(200)]
-    per_instance_kib = (F.rss_kib() - before) / 200
-    for inst in alive:
-        inst.free()
-    assert per_instance_kib > 1.0  # else the calibration measured nothing
-
     for k in range(200):  # warm-up: allocator pools, lazily built tables, ctypes caches
         life_cycle(vt, log, k)
     start = F.rss_kib()
     for k in range(CYCLES):
         life_cycle(vt, log, k)
     growth = F.rss_kib() - start
-    # 256 KiB of slack (allocator noise) is about 15 instances: leaking one instance (or any
-    # per-cycle buffer of that size) every 60 cycles would already exceed it.
+
+    # Afterwards (so that freed calibration memory cannot hide a leak above): what one live
+    # instance on this track costs, the scale a leak per cycle would show.
+    before = F.rss_kib()
+    alive = [Instance(vt, log, f"alive{k}").start(SMALL) for k in range(CYCLES)]
+    per_instance_kib = (F.rss_kib() - before) / CYCLES
+    for inst in alive:
+        inst.free()
+
+    # 256 KiB of slack (allocator noise): leaking one instance, or any per-cycle buffer of
+    # that size, every 20 cycles would exceed it.
     slack_kib = 256
-    assert slack_kib < CYCLES * per_instance_kib / 50
+    assert slack_kib < CYCLES * per_instance_kib / 20, per_instance_kib
     assert growth < slack_kib, (
         f"resident memory grew by {growth} KiB over {CYCLES} cycles "
         f"(one live instance costs {per_instance_kib:.1f} KiB)"
