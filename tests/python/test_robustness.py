@@ -13,14 +13,13 @@ the whole file runs in well under a minute.
 
 import ctypes
 import math
-import os
 import random
 import shutil
 import struct
 import subprocess
 import threading
 import time
-from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p
+from ctypes import byref, c_char_p, c_double, c_int, c_size_t
 from pathlib import Path
 
 import pytest
@@ -30,9 +29,8 @@ from fmi_ctypes import DISCARD, ERROR, OK, Instance, Log, Model, int_array, real
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 
-# A small track: rail (N + 1) * 0.6 m = 6.6 m long; both wheels (2.5 m wheelbase... the rear
-# wheel trails the front one) stay on it for the short runs below. monitor.sleeper must be
-# <= N.
+# A small track: rail (N + 1) * 0.6 m = 6.6 m long, front wheel at 3 m, the rear one 1.25 m
+# behind it; both stay on the rail for the short runs below. monitor.sleeper must be <= N.
 SMALL = {
     "track.sleeperCount": 10,
     "track.modeCount": 10,
@@ -1106,3 +1104,178 @@ def test_valgrind_finds_no_leak_and_no_invalid_access():
     )
     assert result.returncode == 0, result.stdout + result.stderr
     assert "ok: 50 cycles, no memory errors, nothing lost" in result.stdout
+
+
+# ============================================================================================
+# 7. Logging: categories, errors always, '%' passed safely.
+
+
+def events_of(log, name):
+    return [r for r in log.of(name) if r[2] == "logEvents"]
+
+
+def set_debug_logging(inst, on, categories):
+    array = (c_char_p * max(1, len(categories)))(*[c.encode() for c in categories])
+    return inst.lib.fmi2SetDebugLogging(inst.c, 1 if on else 0, len(categories), array)
+
+
+def test_log_categories_follow_set_debug_logging(vt, log):
+    quiet = Instance(vt, log, fresh_name("quiet"), logging_on=False)
+    loud = Instance(vt, log, fresh_name("loud"), logging_on=True)
+    for inst in (quiet, loud):
+        inst.start(SMALL)
+    assert events_of(log, quiet.name) == []
+    assert [r[4] for r in events_of(log, loud.name)] == [
+        "fmi2Instantiate: instance of VehicleTrack created",
+        "entered initialization mode",
+        "initialized at t = 0",
+    ]
+    # Errors are always sent, with loggingOn = false too.
+    assert quiet.lib.fmi2EnterInitializationMode(quiet.c) == ERROR
+    assert [r[1:3] for r in log.of(quiet.name)] == [(ERROR, "logStatusError")]
+
+    # logEvents alone: events yes, warnings (fmi2Discard of fmi2GetStatus) no.
+    assert set_debug_logging(quiet, True, ["logEvents"]) == OK
+    assert quiet.lib.fmi2GetStatus(quiet.c, 0, byref(c_int())) == DISCARD
+    assert [r for r in log.of(quiet.name) if r[2] == "logStatusWarning"] == []
+    assert quiet.lib.fmi2Terminate(quiet.c) == OK
+    assert events_of(log, quiet.name)[-1][4] == "terminated at t = 0"
+    # logStatusWarning on: the Discard is explained.
+    assert set_debug_logging(quiet, True, ["logStatusWarning"]) == OK
+    assert quiet.lib.fmi2GetStatus(quiet.c, 0, byref(c_int())) == DISCARD
+    warnings = [r for r in log.of(quiet.name) if r[2] == "logStatusWarning"]
+    assert len(warnings) == 1 and warnings[0][1] == DISCARD and "fmi2GetStatus" in warnings[0][4]
+
+    # logAll off: nothing but errors.
+    assert set_debug_logging(loud, False, ["logAll"]) == OK
+    count = len(log.of(loud.name))
+    assert loud.lib.fmi2GetStatus(loud.c, 0, byref(c_int())) == DISCARD
+    assert loud.lib.fmi2Reset(loud.c) == OK
+    assert len(log.of(loud.name)) == count
+    assert loud.lib.fmi2DoStep(loud.c, 0.0, H, 1) == ERROR
+    assert len(log.of(loud.name)) == count + 1 and log.of(loud.name)[-1][2] == "logStatusError"
+    # No categories = all of them.
+    assert set_debug_logging(loud, True, []) == OK
+    assert loud.lib.fmi2EnterInitializationMode(loud.c) == OK
+    assert events_of(log, loud.name)[-1][4] == "entered initialization mode"
+
+    # An unknown category: fmi2Error, named, and the settings stay as they were.
+    assert set_debug_logging(loud, False, ["logEvents", "logNoSuchThing"]) == ERROR
+    assert error_lines(log, loud.name, "fmi2SetDebugLogging", 'unknown log category "logNoSuchThing"')
+    # logEvents is still on (the refused call switched nothing off):
+    assert loud.lib.fmi2ExitInitializationMode(loud.c) == OK
+    assert events_of(log, loud.name)[-1][4] == "initialized at t = 0"
+    for inst in (quiet, loud):
+        inst.free()
+
+
+PERCENT_NAME = "%s%n%s%n"
+
+
+def test_percent_signs_are_passed_as_text(vt, log):
+    # The instance name and texts the FMU quotes (a category name, a GUID) with printf
+    # directives: the FMU must send them as the argument of "%s", never as the format.
+    inst = Instance(vt, log, PERCENT_NAME, logging_on=True)
+    assert set_debug_logging(inst, True, ["%n%n%s%x"]) == ERROR
+    assert vt.lib.fmi2Instantiate(PERCENT_NAME.encode(), 1, b"{%n%s%n}", None, byref(log.callbacks), 0, 1) is None
+    records = log.of(PERCENT_NAME)
+    assert records and all(r[3] == "%s" for r in records)
+    assert any('unknown log category "%n%n%s%x"' in r[4] for r in records)
+    assert any("fmuGUID {%n%s%n} matches no model" in r[4] for r in records)
+    inst.free()
+
+
+def test_percent_signs_through_a_printf_logger(vt):
+    # The same through fmpy's native logger proxy, which formats with vsnprintf like a C host:
+    # a message passed as the format would crash or garble here. The proxy keeps one global
+    # callable, so the process-wide capture of fmi_log.py is used.
+    from fmi_log import LOG
+
+    callbacks = ctypes.cast(ctypes.pointer(LOG.callbacks), ctypes.POINTER(F.CallbackFunctions))
+    name = PERCENT_NAME + "-printf"
+    c = vt.lib.fmi2Instantiate(name.encode(), 1, vt.guid.encode(), vt.resource_uri.encode(), callbacks, 0, 1)
+    assert c
+    category = (c_char_p * 1)(b"%n%n%s%x%%")
+    assert vt.lib.fmi2SetDebugLogging(c, 1, 1, category) == ERROR
+    vt.lib.fmi2FreeInstance(c)
+    texts = [r[3] for r in LOG.of(name)]
+    assert "fmi2Instantiate: instance of VehicleTrack created" in texts
+    assert any('unknown log category "%n%n%s%x%%"' in t for t in texts), texts
+
+
+# ============================================================================================
+# 8. fmi2DeSerializeFMUstate with random and corrupted buffers.
+
+
+def fnv1a64(data):
+    h = 0xCBF29CE484222325
+    for byte in data:
+        h = ((h ^ byte) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def with_checksum(body):
+    return body + struct.pack("<Q", fnv1a64(body))
+
+
+FUZZ_RANDOM, FUZZ_MUTATED, FUZZ_RESEALED = 1000, 1000, 2000
+
+
+def test_deserialize_random_buffers_never_crashes(vt, log):
+    rng = random.Random(20240611)
+    inst = reach(vt, log, STEP)
+    state = inst.get_state()
+    valid = inst.serialize(state)
+    inst.free_state(state)
+    assert fnv1a64(valid[:-8]) == struct.unpack("<Q", valid[-8:])[0]  # the format we reseal
+    reference = Instance(vt, log, fresh_name("ref")).start(SMALL)
+    reference.step(H)
+
+    def mutate(data):
+        data = bytearray(data)
+        for _ in range(rng.randint(1, 8)):
+            choice = rng.random()
+            if choice < 0.5 and data:
+                data[rng.randrange(len(data))] = rng.randrange(256)
+            elif choice < 0.7 and data:
+                del data[rng.randrange(len(data)) :]
+            elif choice < 0.85:
+                data[rng.randrange(len(data) + 1) : 0] = rng.randbytes(rng.randint(1, 16))
+            elif len(data) >= 8:  # a plausible-looking count or float at a random place
+                pos = rng.randrange(len(data) - 7)
+                data[pos : pos + 8] = struct.pack(
+                    "<Q", rng.choice([0, 1, 2**31, 2**32 - 1, 2**63, 2**64 - 1, len(valid)])
+                ) if rng.random() < 0.5 else struct.pack("<d", rng.choice([math.nan, math.inf, -1e300, 0.0]))
+        return bytes(data)
+
+    buffers = [rng.randbytes(rng.randint(0, 2 * len(valid))) for _ in range(FUZZ_RANDOM // 2)]
+    buffers += [valid[:8] + rng.randbytes(rng.randint(0, len(valid))) for _ in range(FUZZ_RANDOM // 2)]
+    buffers += [mutate(valid) for _ in range(FUZZ_MUTATED)]
+    # Resealed with a correct checksum, so that the parser gets past it and into the fields.
+    buffers += [with_checksum(mutate(valid[:-8])) for _ in range(FUZZ_RESEALED)]
+    accepted = refused = 0
+    for data in buffers:
+        target = F.fmi2FMUstate()
+        status = vt.lib.fmi2DeSerializeFMUstate(inst.c, data, len(data), byref(target))
+        assert status in (OK, ERROR)
+        if status == OK:
+            accepted += 1
+            # Whatever passed every check is a usable state.
+            assert target.value
+            assert vt.lib.fmi2SetFMUstate(inst.c, target) == OK
+            inst.free_state(target)
+        else:
+            refused += 1
+            assert not target.value  # nothing allocated for a refused buffer
+    assert accepted + refused == FUZZ_RANDOM + FUZZ_MUTATED + FUZZ_RESEALED
+    assert refused > 0.9 * len(buffers)
+    assert accepted > 0  # some resealed buffers pass every check: the deep paths ran
+    # The instance is intact: restored to the valid state, it steps like the reference.
+    restored = F.fmi2FMUstate()
+    assert vt.lib.fmi2DeSerializeFMUstate(inst.c, valid, len(valid), byref(restored)) == OK
+    assert vt.lib.fmi2SetFMUstate(inst.c, restored) == OK
+    inst.time = H
+    assert run_steps(inst, 3) == run_steps(reference, 3)
+    inst.free_state(restored)
+    inst.free()
+    reference.free()
