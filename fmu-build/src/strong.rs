@@ -6,13 +6,22 @@
 //!
 //! 1. Vehicle.fmu steps with its contact-force inputs following the quadratic through the
 //!    forces at `t − h_prev`, `t` and `P_end` (value at `t`, first and second derivative at `t`
-//!    through `fmi2SetRealInputDerivatives`); its end tread is `u_end`;
-//! 2. Track.fmu steps with its tread inputs following the quadratic through the treads at
-//!    `t − h_prev`, `t` and `u_end`; with the end tread and end positions set, its contact-force
-//!    output (direct feedthrough) is the response `G(P_end)`.
+//!    through `fmi2SetRealInputDerivatives`); its end tread is `u_end`, its end tread rate
+//!    `u̇_end` (`fmi2GetRealOutputDerivatives`);
+//! 2. Track.fmu steps with its tread inputs following the quadratic through `u(t)` and `u_end`
+//!    with the slope `u̇_end` at the end; with the end tread and end positions set, its
+//!    contact-force output (direct feedthrough) is the response `G(P_end)`.
 //!
-//! `P_end = G(P_end)` is the fixed point. The first step has no point before `t`: its inputs
-//! follow the line through `t` and `t + h`.
+//! `P_end = G(P_end)` is the fixed point. The first step has no force before `t`: the vehicle's
+//! force input follows the line through `t` and `t + h`.
+//!
+//! Why the tread is not interpolated through three points like the force: the tread is the
+//! wheel displacement minus the flat's depth under the rail, and a flat passes in a few
+//! communication steps (S1's rear flat in 2.7 ms, 8.6 steps of 312 µs). Three points do not
+//! resolve that shape, the Hertz compression is a fraction of the flat depth, and the peak
+//! force at 312 µs came out 2.6 % off on S1 with the three-point tread against 0.6 % with the
+//! vehicle's exact end rate (S4, slower: 0.07 % against 0.02 %). The force, in turn, is better
+//! through three points than with Track's end force rate (S4 at 312 µs: 0.04 % against 0.3 %).
 //!
 //! The update is a per-wheel quasi-Newton step on the residual `r = G(P) − P`:
 //! `P ← P + r / (1 − a)` with `a ≈ ∂G_j/∂P_j`. Once a step has two iterates, `a` is their
@@ -48,8 +57,8 @@ pub struct IterativeMemory {
     /// States of both FMUs at the start of the current step, reused (overwritten) every step.
     pub(crate) vehicle_state: Option<FmuState>,
     pub(crate) track_state: Option<FmuState>,
-    /// Forces and treads at the communication point before the current one, and the length of
-    /// the step since then: the first point of the input quadratics.
+    /// Forces at the communication point before the current one and the length of the step
+    /// since then: the first point of the force quadratic.
     previous: Option<Exchange>,
     /// The vehicle's compliance `∂u_end,j/∂P_end,j` (m/N) from the last secant.
     compliance: [Option<f64>; 2],
@@ -63,7 +72,6 @@ pub struct IterativeMemory {
 #[derive(Clone, Copy)]
 struct Exchange {
     force: [f64; 2],
-    tread: [f64; 2],
     step: f64,
 }
 
@@ -84,6 +92,14 @@ impl IterationStats {
             max,
         })
     }
+}
+
+/// First and second derivative at `t` of the quadratic with value `now` at `t`, `end` at
+/// `t + h` and slope `end_rate` at `t + h`.
+pub fn end_slope_derivatives(now: f64, end: f64, end_rate: f64, h: f64) -> (f64, f64) {
+    let mean_slope = (end - now) / h;
+    let second = 2.0 * (end_rate - mean_slope) / h;
+    (mean_slope - 0.5 * second * h, second)
 }
 
 /// First and second derivative at `t` of the quadratic through `(t − h_prev, past)`,
@@ -147,7 +163,7 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
     memory.vehicle_state = Some(pair.vehicle.get_state(memory.vehicle_state.take())?);
     memory.track_state = Some(pair.track.get_state(memory.track_state.take())?);
     let previous = memory.previous;
-    let past = |pick: fn(&Exchange) -> [f64; 2], j: usize| previous.map(|p| (pick(&p)[j], p.step));
+    let past = |j: usize| previous.map(|p| (p.force[j], p.step));
 
     // (force given, tread obtained, force returned) of the last iterate.
     let mut last: Option<([f64; 2], [f64; 2], [f64; 2])> = None;
@@ -171,7 +187,7 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
         }
 
         let (first, second): (Vec<f64>, Vec<f64>) = (0..2)
-            .map(|j| input_derivatives(past(|p| p.force, j), force_now[j], force[j], h))
+            .map(|j| input_derivatives(past(j), force_now[j], force[j], h))
             .unzip();
         pair.vehicle.set_reals(&pair.vehicle_contact, &force_now)?;
         pair.vehicle
@@ -180,10 +196,14 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
             .set_input_derivatives(&pair.vehicle_contact, 2, &second)?;
         pair.vehicle.do_step_with_rollback(time, h, true)?;
         let tread = pair_of(pair.vehicle.get_reals(&pair.vehicle_tread)?, "tread")?;
+        let tread_rate = pair_of(
+            pair.vehicle.output_rates(&pair.vehicle_tread)?,
+            "tread rate",
+        )?;
         let position_end = pair.vehicle.get_reals(&pair.vehicle_position)?;
 
         let (first, second): (Vec<f64>, Vec<f64>) = (0..2)
-            .map(|j| input_derivatives(past(|p| p.tread, j), tread_now[j], tread[j], h))
+            .map(|j| end_slope_derivatives(tread_now[j], tread[j], tread_rate[j], h))
             .unzip();
         pair.track
             .set_reals(&pair.track_tread, &pair.shifted(&tread_now))?;
@@ -214,7 +234,6 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
             pair.vehicle.set_reals(&pair.vehicle_contact, &response)?;
             memory.previous = Some(Exchange {
                 force: force_now,
-                tread: tread_now,
                 step: h,
             });
             memory.iterations.push(iteration + 1);
@@ -254,7 +273,7 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
 
 #[cfg(test)]
 mod tests {
-    use super::input_derivatives;
+    use super::{end_slope_derivatives, input_derivatives};
 
     #[test]
     fn input_quadratic_passes_through_its_three_points() {
@@ -265,5 +284,9 @@ mod tests {
         assert!((second + 5.0).abs() < 1e-12, "second derivative {second}");
         let (first, second) = input_derivatives(None, 1.0, 1.6, 0.3);
         assert!((first - 2.0).abs() < 1e-12 && second == 0.0);
+        // The same quadratic from its values at 0 and 0.3 and its slope 3 − 5·0.3 at 0.3.
+        let (first, second) = end_slope_derivatives(p(0.0), p(0.3), 3.0 - 1.5, 0.3);
+        assert!((first - 3.0).abs() < 1e-12, "first derivative {first}");
+        assert!((second + 5.0).abs() < 1e-12, "second derivative {second}");
     }
 }

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 
 use fmi_rs::model_description::fmi2::Causality;
 use fmu_build::master::{
-    compare, run_monolithic, run_split, CsFmu, RunSettings, Scheme, SpeedProfile,
+    compare, run_monolithic, run_split, run_split_counted, CsFmu, RunSettings, Scheme,
+    SpeedProfile, SplitPair,
 };
 use fmu_build::package::workspace_root;
 use fmu_build::simulate::Recording;
@@ -94,7 +95,10 @@ fn every_scheme_converges_with_the_communication_step() {
             .expect("monolithic run")
         })
         .collect();
-    for scheme in Scheme::ALL {
+    // The iterative scheme's error at 78 and 39 us is at the level where the two integrations
+    // differ in round-off (a few 1e-5), so a strict decrease is not its property; its own test
+    // below bounds it.
+    for scheme in Scheme::ALL.into_iter().filter(|&s| s != Scheme::Iterative) {
         let errors: Vec<f64> = steps
             .iter()
             .zip(&references)
@@ -326,4 +330,173 @@ fn model_structure_dependencies_match_a_probe_through_fmi() {
     );
     // The start values cover every parameter both FMUs need.
     assert!(start_values(&params).iter().any(|(n, _)| n == "speed"));
+}
+
+#[test]
+fn iterative_scheme_matches_vehicle_track_fmu() {
+    let dir = fmu_dir();
+    // (step, largest peak error allowed for either wheel)
+    let cases = [(78e-6, 1e-3), (156e-6, 1e-2), (312e-6, 1e-2)];
+    let mut table = String::from(
+        "\niterative scheme, peak contact force against VehicleTrack.fmu at the same step\n\
+         | scenario | step (us) | error P1 | error P2 | iterations mean / max | wall (s) |\n\
+         |---|---:|---:|---:|---:|---:|\n",
+    );
+    let mut failures = Vec::new();
+    for scenario in [Scenario::S1, Scenario::S4] {
+        for (h, limit) in cases {
+            let settings = RunSettings::new(&scenario.parameters(), scenario.duration(), h);
+            let start = std::time::Instant::now();
+            let (split, stats) =
+                run_split_counted(&dir, &settings, Scheme::Iterative).expect("iterative run");
+            let wall = start.elapsed().as_secs_f64();
+            let stats = stats.expect("the iterative scheme counts its iterations");
+            let mono =
+                run_monolithic(&dir.join("VehicleTrack.fmu"), &settings).expect("monolithic run");
+            assert_eq!(split.times, mono.times, "different communication points");
+            assert_eq!(stats.steps, split.times.len() - 1, "one count per step");
+            // S1's rear flat and S4's front flat make real impacts, far above the static load:
+            // the peaks compared are those of the impacts.
+            let impact = ["wheel[1].contactForce", "wheel[2].contactForce"]
+                .map(|name| peak(&mono, name).1)
+                .into_iter()
+                .fold(0.0, f64::max);
+            assert!(impact > 1.5 * 102514.5, "{}: no impact", scenario.name());
+            let errors = ["wheel[1].contactForce", "wheel[2].contactForce"]
+                .map(|name| compare(&split, &mono, name).expect("comparable").0);
+            table.push_str(&format!(
+                "| {} | {:.0} | {:.4} % | {:.4} % | {:.2} / {} | {wall:.2} |\n",
+                scenario.name(),
+                h * 1e6,
+                100.0 * errors[0],
+                100.0 * errors[1],
+                stats.mean,
+                stats.max
+            ));
+            for (name, error) in ["P1", "P2"].iter().zip(errors) {
+                // Written so that a NaN error fails too.
+                if error.is_nan() || error > limit {
+                    failures.push(format!(
+                        "{} at {:.0} us: peak {name} off by {:.4} % (limit {:.2} %)",
+                        scenario.name(),
+                        h * 1e6,
+                        100.0 * error,
+                        100.0 * limit
+                    ));
+                }
+            }
+            // The predictor plus one correction settle nearly every step; a scheme that needed
+            // many iterations would cost more than halving the step of the explicit one.
+            if stats.mean >= 4.0 || stats.max > 8 {
+                failures.push(format!(
+                    "{} at {:.0} us: {:.2} iterations per step on average, {} at most",
+                    scenario.name(),
+                    h * 1e6,
+                    stats.mean,
+                    stats.max
+                ));
+            }
+        }
+    }
+    println!("{table}");
+    assert!(failures.is_empty(), "{}\n{table}", failures.join("\n"));
+}
+
+#[test]
+fn iterative_scheme_beats_the_explicit_one_at_a_coarse_step() {
+    // At 312 us the recommended (explicit) scheme is several per cent off on S4's impact; the
+    // iterative one must do far better, or its iterations would be for nothing.
+    let dir = fmu_dir();
+    let params = Scenario::S4.parameters();
+    let settings = RunSettings::new(&params, 0.1, 312e-6);
+    let mono = run_monolithic(&dir.join("VehicleTrack.fmu"), &settings).expect("monolithic run");
+    let error = |scheme| {
+        let run = run_split(&dir, &settings, scheme).expect("split run");
+        compare(&run, &mono, "wheel[1].contactForce")
+            .expect("comparable")
+            .0
+    };
+    let (iterative, recommended) = (error(Scheme::Iterative), error(Scheme::Recommended));
+    assert!(
+        mono.column("wheel[1].contactForce")
+            .expect("recorded")
+            .into_iter()
+            .fold(0.0, f64::max)
+            > 2.0 * 102514.5,
+        "S4's impact is not in the first 0.1 s"
+    );
+    assert!(
+        iterative < recommended / 10.0,
+        "peak error {iterative:.3e} iterative, {recommended:.3e} recommended"
+    );
+}
+
+/// Every output of both FMUs, as bit patterns.
+fn output_bits(pair: &SplitPair) -> Vec<u64> {
+    let mut bits = Vec::new();
+    for fmu in [&pair.vehicle, &pair.track] {
+        let vrs = fmu.vrs(&fmu.names(Causality::Output)).expect("outputs");
+        bits.extend(
+            fmu.get_reals(&vrs)
+                .expect("readable")
+                .iter()
+                .map(|v| v.to_bits()),
+        );
+    }
+    bits
+}
+
+#[test]
+fn restored_fmu_states_continue_bit_identically() {
+    let dir = fmu_dir();
+    let params = Scenario::S4.parameters();
+    let h = 78e-6;
+    let settings = RunSettings::new(&params, 0.1, h);
+    let pair = SplitPair::new(&dir.join("Vehicle.fmu"), &dir.join("Track.fmu"), &settings)
+        .expect("initializes");
+    let step = |n: usize| {
+        pair.step(Scheme::Recommended, n as f64 * h, h, (params.speed, 0.0))
+            .expect("steps")
+    };
+    // N steps to just before S4's impact (0.0727 s), M steps through it: the continuation
+    // leaves and regains contact, where any state left out would show.
+    let (n_before, m) = (920, 40);
+    for n in 0..n_before {
+        step(n);
+    }
+    let vehicle_state = pair.vehicle.get_state(None).expect("vehicle state");
+    let track_state = pair.track.get_state(None).expect("track state");
+    let at_save = output_bits(&pair);
+    let mut first = Vec::new();
+    for n in n_before..n_before + m {
+        step(n);
+        first.push(output_bits(&pair));
+    }
+    assert_ne!(
+        first.last(),
+        Some(&at_save),
+        "the continuation did not move"
+    );
+    // A state of one instance is refused by the other.
+    assert!(pair.track.set_state(&vehicle_state).is_err());
+    pair.vehicle
+        .set_state(&vehicle_state)
+        .expect("vehicle restores");
+    pair.track.set_state(&track_state).expect("track restores");
+    assert_eq!(
+        output_bits(&pair),
+        at_save,
+        "outputs right after the restore"
+    );
+    for (k, n) in (n_before..n_before + m).enumerate() {
+        step(n);
+        let again = output_bits(&pair);
+        assert!(
+            again == first[k],
+            "step {} after the restore differs from the first continuation",
+            k + 1
+        );
+    }
+    pair.vehicle.free_state(vehicle_state).expect("frees");
+    pair.track.free_state(track_state).expect("frees");
 }
