@@ -9,7 +9,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use std::any::Any;
-use std::ffi::{c_char, CStr};
+use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
@@ -192,9 +192,14 @@ unsafe fn instantiate(
         return ptr::null_mut();
     };
     let (callback, environment) = (functions.logger, functions.component_environment);
-    let name = unsafe { c_text(instance_name) }.unwrap_or_default();
+    // The logger gets the host's instance name back byte for byte (also when it is not
+    // UTF-8: hosts tell their instances' messages apart by it); the lossy text is for checks.
+    // SAFETY: NULL or a NUL-terminated string (FMI 2.0 §2.1.2).
+    let c_name: CString = unsafe { instance_name.as_ref() }
+        .map(|_| unsafe { CStr::from_ptr(instance_name) }.to_owned())
+        .unwrap_or_default();
+    let name = c_name.to_string_lossy().into_owned();
     let refuse = |message: &str| {
-        let c_name = super::logging::to_c_string(&name);
         send(
             callback,
             environment,
@@ -225,7 +230,7 @@ unsafe fn instantiate(
             "fmuGUID {guid} matches no model of this binary: modelDescription.xml and the binary do not belong together"
         ));
     };
-    let logger = Logger::new(callback, environment, &name, logging_on != 0);
+    let logger = Logger::new(callback, environment, &c_name, logging_on != 0);
     let resource_dir = match unsafe { c_text(resource_location) } {
         None => {
             logger.event("fmi2Instantiate: no fmuResourceLocation given");

@@ -96,13 +96,13 @@ impl Logger {
     pub fn new(
         callback: Option<LoggerCallback>,
         environment: *mut c_void,
-        instance_name: &str,
+        instance_name: &CStr,
         logging_on: bool,
     ) -> Logger {
         Logger {
             callback,
             environment,
-            instance_name: to_c_string(instance_name),
+            instance_name: instance_name.to_owned(),
             enabled: [logging_on; 3],
         }
     }
