@@ -1279,3 +1279,123 @@ def test_deserialize_random_buffers_never_crashes(vt, log):
     inst.free_state(restored)
     inst.free()
     reference.free()
+
+
+# ============================================================================================
+# Nonsense scalar arguments and foreign FMU states (no NULLs, just wrong values).
+
+
+def test_nonsense_scalar_arguments(vt, log):
+    inst = reach(vt, log, STEP)
+    lib, c = vt.lib, inst.c
+    speed, out = vt.vr("speed"), vt.vr("wheel[1].contactForce")
+    t = inst.time
+    cases = [
+        # (function, args, words of the reason)
+        ("fmi2DoStep", (c, t, math.nan, 1), "communicationStepSize"),
+        ("fmi2DoStep", (c, t, math.inf, 1), "communicationStepSize"),
+        ("fmi2DoStep", (c, t, 0.0, 1), "communicationStepSize"),
+        ("fmi2DoStep", (c, t, -H, 1), "communicationStepSize"),
+        ("fmi2DoStep", (c, math.nan, H, 1), "currentCommunicationPoint"),
+        ("fmi2DoStep", (c, t + 1.0, H, 1), "currentCommunicationPoint"),
+        ("fmi2DoStep", (c, t - H, H, 1), "currentCommunicationPoint"),
+        ("fmi2GetStatus", (c, 99, byref(c_int())), "unknown fmi2StatusKind 99"),
+        ("fmi2GetRealStatus", (c, -1, byref(c_double())), "unknown fmi2StatusKind -1"),
+        ("fmi2GetBooleanStatus", (c, 4, byref(c_int())), "unknown fmi2StatusKind 4"),
+        ("fmi2SetRealInputDerivatives", (c, vr_array([speed]), 1, int_array([0]), real_array([1.0])), "order 0"),
+        ("fmi2SetRealInputDerivatives", (c, vr_array([speed]), 1, int_array([3]), real_array([1.0])), "order 3"),
+        ("fmi2SetRealInputDerivatives", (c, vr_array([out]), 1, int_array([1]), real_array([1.0])), "not an input"),
+        ("fmi2SetRealInputDerivatives", (c, vr_array([speed]), 1, int_array([1]), real_array([math.nan])), "not finite"),
+        (
+            "fmi2GetDirectionalDerivative",
+            (c, vr_array([speed]), 1, vr_array([speed]), 1, real_array([1.0]), real_array([0.0])),
+            "unknowns must be outputs",
+        ),
+        (
+            "fmi2GetDirectionalDerivative",
+            (c, vr_array([out]), 1, vr_array([out]), 1, real_array([1.0]), real_array([0.0])),
+            "knowns must be inputs",
+        ),
+        (
+            "fmi2GetDirectionalDerivative",
+            (c, vr_array([out]), 1, vr_array([speed]), 1, real_array([math.inf]), real_array([0.0])),
+            "not finite",
+        ),
+        ("fmi2SetDebugLogging", (c, 1, 1, (c_char_p * 1)(b"\xff\xfe")), "unknown log category"),
+    ]
+    for function, args, words in cases:
+        before = len(log.errors_of(inst.name))
+        assert getattr(lib, function)(*args) == ERROR, (function, args)
+        errors = log.errors_of(inst.name)[before:]
+        assert len(errors) == 1 and errors[0][4].startswith(function) and words in errors[0][4], errors
+    # None of them changed the instance: it steps from where it was.
+    assert inst.step(H) == OK
+    inst.free()
+
+    fresh = Instance(vt, log, fresh_name("setup"))
+    for start, stop_defined, stop, words in (
+        (math.nan, 0, 0.0, "startTime"),
+        (math.inf, 0, 0.0, "startTime"),
+        (0.0, 1, -1.0, "stopTime"),
+        (0.0, 1, math.nan, "stopTime"),
+    ):
+        assert lib.fmi2SetupExperiment(fresh.c, 0, 0.0, start, stop_defined, stop) == ERROR
+        assert words in log.errors_of(fresh.name)[-1][4]
+    # A step past a declared stop time is refused.
+    assert lib.fmi2SetupExperiment(fresh.c, 0, 0.0, 0.0, 1, 2 * H) == OK
+    fresh.start(SMALL, stop=2 * H)
+    assert fresh.step(H) == OK and fresh.step(H) == OK
+    assert fresh.step(H) == ERROR and "past the stop time" in log.errors_of(fresh.name)[-1][4]
+    fresh.free()
+
+
+def test_odd_resource_locations_are_accepted(vt, log):
+    # A location that is no usable file URI is ignored with a warning: the FMUs need no
+    # resources to run.
+    for uri in (b"", b"http://example.com/x", b"file://%zz", b"not a uri", b"file:///does/not/exist"):
+        name = fresh_name("uri")
+        c = vt.lib.fmi2Instantiate(name.encode(), 1, vt.guid.encode(), uri, byref(log.callbacks), 0, 1)
+        assert c, uri
+        vt.lib.fmi2FreeInstance(c)
+        assert log.errors_of(name) == []
+
+
+def test_states_of_another_model_are_refused(vt, track, log):
+    # One process, one binary, several FMUs: a Track state handed to a VehicleTrack instance.
+    other = Instance(track, log, fresh_name("track")).start(SMALL_FOR["Track"])
+    foreign = other.get_state()
+    data = other.serialize(foreign)
+    inst = reach(vt, log, STEP)
+    lib, c = vt.lib, inst.c
+    for function, args in (
+        ("fmi2SetFMUstate", (c, foreign)),
+        ("fmi2FreeFMUstate", (c, byref(foreign))),
+        ("fmi2SerializedFMUstateSize", (c, foreign, byref(c_size_t()))),
+        ("fmi2SerializeFMUstate", (c, foreign, ctypes.create_string_buffer(len(data)), len(data))),
+        ("fmi2DeSerializeFMUstate", (c, data, len(data), byref(F.fmi2FMUstate()))),
+    ):
+        assert getattr(lib, function)(*args) == ERROR, function
+        assert log.errors_of(inst.name)[-1][4].startswith(function)
+    assert foreign.value  # not freed by the refused fmi2FreeFMUstate
+    # Overwriting a foreign state in place (fmi2GetFMUstate with *FMUstate set) is refused too.
+    assert lib.fmi2GetFMUstate(c, byref(foreign)) == ERROR
+    assert inst.step(H) == OK
+    other.free_state(foreign)
+    other.free()
+    inst.free()
+
+
+def test_instance_name_is_passed_back_byte_for_byte(vt):
+    # Hosts tell their instances' messages apart by the name they gave: it must come back
+    # unchanged, also when it is not UTF-8 (e.g. Latin-1 from an older tool).
+    raw = b"Wagen-\xe4\xf6\xfc-%s"
+    got = []
+    thunk = F.LOGGER_TYPE(lambda env, name, status, category, fmt, message: got.append(name))
+    callbacks = F.CallbackFunctions()
+    callbacks.logger = thunk
+    c = vt.lib.fmi2Instantiate(raw, 1, vt.guid.encode(), None, byref(callbacks), 0, 1)
+    assert c
+    assert vt.lib.fmi2DoStep(c, 0.0, H, 1) == ERROR
+    vt.lib.fmi2FreeInstance(c)
+    assert vt.lib.fmi2Instantiate(raw, 1, b"{wrong}", None, byref(callbacks), 0, 1) is None
+    assert len(got) >= 4 and set(got) == {raw}
