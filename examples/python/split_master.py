@@ -28,10 +28,27 @@ signals are extrapolated inside a communication step decides the accuracy. Three
 ``gauss-seidel`` Plain Gauss-Seidel: Vehicle with the force F_n held, then Track with the new
     tread u_n+1 held (position x_n, moved by Track with the speed).
 ``jacobi``       Both step from the values exchanged at t_n, held (u_n and F_n).
+``iterative``    Strong coupling: the step is repeated from FMU states saved at t_n
+    (fmi2GetFMUstate / fmi2SetFMUstate) until the end forces P_n+1 and treads u_n+1 agree:
+    1. Vehicle steps with its force input along the quadratic through F_n-1, F_n and the
+       current guess P_n+1 (value, first and second derivative at t_n; on the first step the
+       line through F_n and P_n+1); its end tread u_n+1 and end tread rate are read;
+    2. Track steps with its tread input along the quadratic through u_n and u_n+1 with the
+       vehicle's end tread rate as slope at t_n+1 (the tread holds the flat's shape, which
+       three communication points do not resolve at coarse steps); with the end tread and
+       position set, its force output is the response G(P_n+1);
+    3. quasi-Newton per wheel, P <- P + (G - P) / (1 - a), a ~ dG/dP: the secant of the last
+       two iterates, or before that Track's contact stiffness dP/du
+       (fmi2GetDirectionalDerivative) times the vehicle's compliance du/dP estimated from
+       earlier iterates;
+    until |G - P| < 1e-6 x static load and the tread moved by less than what changes the
+    static contact force by as much; more than 20 iterations raise an error.
 
 At the paper's step of 78 us the peak front contact force of scenario S4 comes out about 8 %
-too high with Jacobi, a few per cent too low with plain Gauss-Seidel, and within a few tenths of
-a per cent with the recommended scheme (run this file for the numbers on your machine).
+too high with Jacobi, a few per cent too low with plain Gauss-Seidel, within a few tenths of
+a per cent with the recommended scheme, and within a few thousandths of a per cent with the
+iterative one, at about two Vehicle and two Track steps per communication step (run this
+file for the numbers on your machine).
 
 Initialization (both FMUs from the same dictionary of start values; each takes the names it
 has): Vehicle is initialized first, its calculated parameter wheel[j].staticLoad is given to
@@ -54,7 +71,13 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-SCHEMES = ("recommended", "gauss-seidel", "jacobi")
+# One pass per communication step; the iterative scheme repeats steps from saved FMU states.
+EXPLICIT_SCHEMES = ("recommended", "gauss-seidel", "jacobi")
+SCHEMES = EXPLICIT_SCHEMES + ("iterative",)
+
+# The iterative scheme: iteration cap and force tolerance (fraction of the static wheel load).
+MAX_ITERATIONS = 20
+FORCE_TOLERANCE = 1e-6
 
 # A speed profile: time -> (speed in m/s, its time derivative in m/s^2). None = the start
 # value "speed" (default: the FMUs' own), held for the whole run.
@@ -77,6 +100,8 @@ class Run:
     bearing_force: np.ndarray  # N
     position: np.ndarray  # m
     flat_depth: np.ndarray  # m
+    # Iterative scheme only: fixed-point iterations of each communication step.
+    iterations: Optional[np.ndarray] = None
 
 
 class Slave:
@@ -142,6 +167,153 @@ def _step_times(stop_time: float, step: float) -> np.ndarray:
     return times
 
 
+def _quadratic(past, now, end, h):
+    """First and second derivative at t of the quadratic through (t - h_prev, past),
+    (t, now), (t + h, end); past = (value, h_prev) or None for the line through now and end."""
+    ahead = (end - now) / h
+    if past is None:
+        return ahead, 0.0
+    value, h_prev = past
+    behind = (now - value) / h_prev
+    second = 2 * (ahead - behind) / (h + h_prev)
+    return ahead - 0.5 * second * h, second
+
+
+def _end_slope_quadratic(now, end, end_rate, h):
+    """First and second derivative at t of the quadratic with value now at t, end at t + h and
+    slope end_rate at t + h."""
+    mean_slope = (end - now) / h
+    second = 2 * (end_rate - mean_slope) / h
+    return mean_slope - 0.5 * second * h, second
+
+
+class IterativeCoupling:
+    """The iterative scheme (module docstring): what it keeps between steps, and one step."""
+
+    # dG/dP is physically <= 0 (more force lifts the wheel, which lowers the force): a positive
+    # secant is noise or a contact transition and falls back to a plain fixed-point update;
+    # the lower bound keeps a noisy secant from freezing the update.
+    SLOPE_RANGE = (-10.0, 0.0)
+
+    def __init__(self, v, t, refs, static_loads, tread_offset):
+        self.v, self.t = v, t
+        self.r = refs
+        self.force_tol = [FORCE_TOLERANCE * w for w in static_loads]
+        self.tread_offset = tread_offset
+        self.previous = None  # (forces at the point before t, length of that step)
+        self.compliance = [None, None]  # vehicle's du_end/dP_end per wheel (m/N)
+        self.tread_tol = None  # m, from Track's contact stiffness at the static state
+        self.iterations = []
+
+    def _stiffness(self):
+        # P_j depends on u_j only (ModelStructure): one seed of ones gives both diagonal entries.
+        return self.t.getDirectionalDerivative(self.r["t_force"], self.r["t_tread"], [1.0, 1.0])
+
+    def step(self, tn, h, speed):
+        """Advance both FMUs over [tn, tn + h]; speed = (v, dv/dt) or None (held)."""
+        v, t, r, off = self.v, self.t, self.r, self.tread_offset
+        first = [1, 1]
+        force_now = t.getReal(r["t_force"])  # Track's inputs hold u_n, x_n: its output is F_n
+        tread_now = v.getReal(r["v_tread"])
+        pos_now = v.getReal(r["v_pos"])
+        if self.tread_tol is None:
+            k = self._stiffness()
+            if not all(x > 0 for x in k):
+                raise RuntimeError(f"iterative coupling: no contact stiffness at the start ({k})")
+            self.tread_tol = [tol / kj for tol, kj in zip(self.force_tol, k)]
+        # Predictor: the force extrapolated with Track's force rate, never below zero.
+        rate = t.getRealOutputDerivatives(r["t_force"], first)
+        force = [max(0.0, f + h * d) for f, d in zip(force_now, rate)]
+        v_state, t_state = v.getFMUstate(), t.getFMUstate()
+        try:
+            last = None  # (force given, tread obtained, force returned)
+            for iteration in range(MAX_ITERATIONS):
+                if iteration > 0:
+                    v.setFMUstate(v_state)
+                    t.setFMUstate(t_state)
+                # Every input with its derivatives each iteration: nothing is left to what the
+                # restored state happens to hold.
+                if speed is not None:
+                    for fmu, ref in ((v, r["v_speed"]), (t, r["t_speed"])):
+                        fmu.setReal(ref, [speed[0]])
+                        fmu.setRealInputDerivatives(ref, [1], [speed[1]])
+                        fmu.setRealInputDerivatives(ref, [2], [0.0])
+                d = [
+                    _quadratic(
+                        None if self.previous is None else (self.previous[0][j], self.previous[1]),
+                        force_now[j], force[j], h,
+                    )
+                    for j in range(2)
+                ]
+                v.setReal(r["v_force"], force_now)
+                v.setRealInputDerivatives(r["v_force"], first, [x[0] for x in d])
+                v.setRealInputDerivatives(r["v_force"], [2, 2], [x[1] for x in d])
+                v.doStep(tn, h, noSetFMUStatePriorToCurrentPoint=False)
+                tread = v.getReal(r["v_tread"])
+                tread_rate = v.getRealOutputDerivatives(r["v_tread"], first)
+                pos_end = v.getReal(r["v_pos"])
+
+                d = [
+                    _end_slope_quadratic(tread_now[j], tread[j], tread_rate[j], h)
+                    for j in range(2)
+                ]
+                t.setReal(r["t_tread"], [u + off for u in tread_now])
+                t.setRealInputDerivatives(r["t_tread"], first, [x[0] for x in d])
+                t.setRealInputDerivatives(r["t_tread"], [2, 2], [x[1] for x in d])
+                t.setReal(r["t_pos"], pos_now)  # Track moves the wheels with the speed
+                t.doStep(tn, h, noSetFMUStatePriorToCurrentPoint=False)
+                t.setReal(r["t_tread"], [u + off for u in tread])
+                t.setReal(r["t_pos"], pos_end)
+                response = t.getReal(r["t_force"])
+
+                residual = [g - p for g, p in zip(response, force)]
+                if last is not None:
+                    tread_change = [a - b for a, b in zip(tread, last[1])]
+                else:  # the change the correction would bring, once a compliance is known
+                    tread_change = [
+                        float("inf") if c is None else c * res
+                        for c, res in zip(self.compliance, residual)
+                    ]
+                if all(
+                    abs(residual[j]) <= self.force_tol[j]
+                    and abs(tread_change[j]) <= self.tread_tol[j]
+                    for j in range(2)
+                ):
+                    # The exchange at the new point is the track's force.
+                    v.setReal(r["v_force"], response)
+                    self.previous = (force_now, h)
+                    self.iterations.append(iteration + 1)
+                    return
+
+                stiffness = self._stiffness()
+                new_force = list(force)
+                for j in range(2):
+                    slope = None
+                    if last is not None:
+                        change = force[j] - last[0][j]
+                        if abs(change) > 1e-9 * self.force_tol[j]:  # below: round-off
+                            self.compliance[j] = (tread[j] - last[1][j]) / change
+                            slope = (response[j] - last[2][j]) / change
+                    if slope is None:
+                        c = self.compliance[j]
+                        slope = stiffness[j] * (0.0 if c is None else c)
+                    if not np.isfinite(slope):
+                        slope = 0.0
+                    slope = min(max(slope, self.SLOPE_RANGE[0]), self.SLOPE_RANGE[1])
+                    # With slope <= 0 this lies between the force given and the one returned.
+                    new_force[j] = force[j] + residual[j] / (1.0 - slope)
+                last = (force, tread, response)
+                force = new_force
+            raise RuntimeError(
+                f"iterative coupling: no convergence in {MAX_ITERATIONS} iterations on "
+                f"[{tn}, {tn + h}] s: end-force residuals {residual} N, tolerance "
+                f"{self.force_tol} N"
+            )
+        finally:
+            v.freeFMUstate(v_state)
+            t.freeFMUstate(t_state)
+
+
 def run_split(
     vehicle_fmu,
     track_fmu,
@@ -201,12 +373,20 @@ def run_split(
         v.exitInitializationMode()
         # Track's static equilibrium is computed under the vehicle's static wheel loads, at the
         # vehicle's wheel positions, with the vehicle's tread as datum.
-        t.setReal(t_load, v.getReal(v_load))
+        static_loads = v.getReal(v_load)
+        t.setReal(t_load, static_loads)
         t.enterInitializationMode()
         t.setReal(t_pos, v.getReal(v_pos))
         t.setReal(t_tread, [u + tread_offset for u in v.getReal(v_tread)])
         t.exitInitializationMode()
         v.setReal(v_force, t.getReal(t_force))
+        strong = None
+        if scheme == "iterative":
+            refs = dict(
+                v_force=v_force, v_tread=v_tread, v_pos=v_pos, v_speed=v_speed,
+                t_force=t_force, t_tread=t_tread, t_pos=t_pos, t_speed=t_speed,
+            )
+            strong = IterativeCoupling(v, t, refs, static_loads, tread_offset)
 
         def record():
             return (
@@ -220,6 +400,11 @@ def run_split(
         for n in range(len(times) - 1):
             tn = float(times[n])
             h = float(times[n + 1]) - tn
+            if strong is not None:
+                # Leaves Track's inputs at the end tread and positions, like the code below.
+                strong.step(tn, h, None if speed is None else speed(tn))
+                rows.append(record())
+                continue
             if speed is not None:
                 vel, acc = speed(tn)
                 for fmu, ref in ((v, v_speed), (t, t_speed)):
@@ -267,7 +452,10 @@ def run_split(
     finally:
         track.close()
         vehicle.close()
-    return _as_run(times, rows)
+    run = _as_run(times, rows)
+    if strong is not None:
+        run.iterations = np.array(strong.iterations)
+    return run
 
 
 def run_monolithic(
@@ -354,7 +542,11 @@ def main(argv=None):
         run = run_split(paths["Vehicle"], paths["Track"], S4, S4_STOP, step, scheme)
         peak = run.contact_force[:, 0].max()
         error = (peak - ref_peak) / ref_peak
-        print(f"  {scheme:<16s} {peak / 1e3:9.2f} kN  error {100 * error:+6.2f} %")
+        line = f"  {scheme:<16s} {peak / 1e3:9.2f} kN  error {100 * error:+6.3f} %"
+        if run.iterations is not None:
+            its = run.iterations
+            line += f"  ({its.mean():.2f} iterations per step, at most {its.max()})"
+        print(line)
 
 
 if __name__ == "__main__":

@@ -116,12 +116,14 @@ def test_recommended_scheme_reproduces_s1(paths):
 
 
 def test_every_scheme_converges_with_the_communication_step(paths, capsys):
+    # The iterative scheme is at the round-off level of the comparison from 78 us on, where a
+    # strict decrease is no property of it; test_iterative_scheme_matches_vehicle_track bounds it.
     steps = (312e-6, 156e-6, 78e-6, 39e-6)
-    errors = {scheme: [] for scheme in sm.SCHEMES}
-    seconds = {scheme: 0.0 for scheme in sm.SCHEMES}
+    errors = {scheme: [] for scheme in sm.EXPLICIT_SCHEMES}
+    seconds = {scheme: 0.0 for scheme in sm.EXPLICIT_SCHEMES}
     for h in steps:
         ref = monolithic(paths, S4, S4_IMPACT_STOP, h, ("S4 impact", h))
-        for scheme in sm.SCHEMES:
+        for scheme in sm.EXPLICIT_SCHEMES:
             start = time.perf_counter()
             run = split(paths, S4, S4_IMPACT_STOP, h, scheme)
             seconds[scheme] += time.perf_counter() - start
@@ -130,7 +132,7 @@ def test_every_scheme_converges_with_the_communication_step(paths, capsys):
     lines = ["", "S4 peak front contact force, split vs VehicleTrack.fmu at the same step"]
     header = "".join(f"{h * 1e6:>10.0f} us" for h in steps)
     lines.append(f"{'scheme':<14s}{header}   run time")
-    for scheme in sm.SCHEMES:
+    for scheme in sm.EXPLICIT_SCHEMES:
         lines.append(
             f"{scheme:<14s}"
             + "".join(f"{100 * e:>+12.3f}%" for e in errors[scheme])
@@ -241,3 +243,68 @@ def test_deceleration_keeps_positions_and_flat_phase_consistent(paths):
             )
         assert np.abs(run.flat_depth[:, w] - ref.flat_depth[:, w]).max() <= 1e-9
     assert_matches_monolithic(run, ref, "deceleration 70 -> 30 km/h, recommended, 78 us")
+
+
+def test_iterative_scheme_matches_vehicle_track(paths, capsys):
+    # Strong coupling with state rollback: at the paper's step the peaks of both wheels must
+    # agree with VehicleTrack.fmu within 0.1 %, at four times the step within 1 % (the
+    # explicit recommended scheme is about 5 % off on S4 there). S1 runs its full 0.306 s.
+    limits = {78e-6: 1e-3, 156e-6: 1e-2, 312e-6: 1e-2}
+    lines = [
+        "",
+        "iterative scheme, peak contact force vs VehicleTrack.fmu at the same step",
+        f"{'scenario':<9s}{'step':>8s}{'error P1':>11s}{'error P2':>11s}"
+        f"{'iterations mean / max':>24s}{'run time':>10s}",
+    ]
+    failures = []
+    for name, start, stop in (("S1", S1, S1_STOP), ("S4", S4, S4_STOP)):
+        for h, limit in limits.items():
+            ref = monolithic(paths, start, stop, h, name if h == PAPER_STEP else (name, h))
+            # The flatted wheel's reference peak is an impact, far above the static load.
+            assert ref.contact_force.max() > 1.5 * STATIC_WHEEL_LOAD, name
+            begin = time.perf_counter()
+            run = split(paths, start, stop, h, "iterative")
+            seconds = time.perf_counter() - begin
+            assert np.array_equal(run.time, ref.time)
+            assert run.iterations is not None and len(run.iterations) == len(run.time) - 1
+            errors = [
+                abs(run.contact_force[:, w].max() - ref.contact_force[:, w].max())
+                / ref.contact_force[:, w].max()
+                for w in (0, 1)
+            ]
+            mean, most = run.iterations.mean(), run.iterations.max()
+            lines.append(
+                f"{name:<9s}{h * 1e6:>5.0f} us{100 * errors[0]:>10.4f}%{100 * errors[1]:>10.4f}%"
+                f"{mean:>17.2f} / {most:<4d}{seconds:>9.2f} s"
+            )
+            for wheel_name, error in zip(("P1", "P2"), errors):
+                if not error <= limit:  # NaN fails too
+                    failures.append(
+                        f"{name} at {h * 1e6:.0f} us: peak {wheel_name} off by "
+                        f"{100 * error:.4f} % (limit {100 * limit:.1f} %)"
+                    )
+            # About two passes per step; many more would cost more than a finer explicit step.
+            if not (mean < 4 and most <= 8):
+                failures.append(f"{name} at {h * 1e6:.0f} us: {mean:.2f} / {most} iterations")
+    with capsys.disabled():  # the table is part of the suite's output, also without -s
+        print("\n".join(lines))
+    assert not failures, "\n".join(failures + lines)
+
+
+def test_iterative_scheme_with_decelerating_speed(paths):
+    # The speed and its derivative are given again after every rollback: a master that left
+    # them to the restored state would still agree, one that lost them would move the wheels
+    # at the wrong speed and the flat would hit elsewhere.
+    v0, v1, stop = 70 * KMH, 30 * KMH, 0.25
+    accel = (v1 - v0) / stop
+
+    def speed(t):
+        return v0 + accel * t, accel
+
+    run = split(paths, S1, stop, PAPER_STEP, "iterative", speed=speed)
+    ref = sm.run_monolithic(paths["VehicleTrack"], S1, stop, PAPER_STEP, speed=speed)
+    assert np.abs(run.position - ref.position).max() <= 1e-9
+    assert np.abs(run.flat_depth - ref.flat_depth).max() <= 1e-9
+    for w in (0, 1):
+        peak = ref.contact_force[:, w].max()
+        assert abs(run.contact_force[:, w].max() - peak) / peak <= 1e-3
