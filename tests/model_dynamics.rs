@@ -400,12 +400,13 @@ fn absurdly_long_step_is_refused_without_moving() {
         .expect("goes on");
 }
 
-/// A contact far too stiff for the step makes RK4 blow up: reported as an error with its time,
+/// A wheel far too light for the step (contact and primary suspension then vibrate beyond
+/// RK4's stability limit at 78 µs) makes the run blow up: reported as an error with its time,
 /// never returned as data; the failed call leaves the model as it was.
 #[test]
 fn divergence_is_reported_not_returned() {
     let mut params = Scenario::S4.parameters();
-    params.contact.hertz_coefficient = 1e17;
+    params.vehicle.wheel_mass = 0.5;
     let mut model = Monolithic::new(&params).expect("valid parameters");
     let mut outcome = Ok(());
     let mut before = model.dynamic_state();

@@ -580,3 +580,30 @@ fn tiny_max_step_is_rejected() {
     params.solver.max_step = railvti::model::params::MIN_MAX_STEP;
     params.validate().expect("the bound itself is accepted");
 }
+
+/// Values far beyond any railway vehicle or track are refused by name, before they can make
+/// the run diverge.
+#[test]
+fn implausibly_large_values_are_rejected() {
+    type Mutation = fn(&mut Parameters);
+    let cases: [(&str, Mutation); 5] = [
+        ("vehicle.carBodyMass", |p| p.vehicle.car_body_mass = 1e300),
+        ("vehicle.primaryStiffness", |p| {
+            p.vehicle.primary_stiffness = 1e15
+        }),
+        ("track.padDamping", |p| p.track.pad_damping = 1e12),
+        ("track.railBendingStiffness", |p| {
+            p.track.rail_bending_stiffness = 1e20
+        }),
+        ("contact.hertzCoefficient", |p| {
+            p.contact.hertz_coefficient = 1e17
+        }),
+    ];
+    for (name, mutate) in cases {
+        let mut params = Parameters::default();
+        mutate(&mut params);
+        let error = params.validate().expect_err(name);
+        assert_eq!(error.parameter, name);
+        assert!(error.to_string().contains("beyond any railway"), "{error}");
+    }
+}

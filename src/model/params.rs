@@ -194,6 +194,67 @@ pub(crate) fn positive(name: &str, value: f64) -> Result<(), ParameterError> {
     }
 }
 
+/// Upper plausibility limits: orders of magnitude beyond any railway vehicle or track, so
+/// that an absurd value is refused early, by name, instead of surfacing later as a divergence.
+pub mod limits {
+    /// kg (any single mass of the model).
+    pub const MASS: f64 = 1e6;
+    /// kg·m².
+    pub const INERTIA: f64 = 1e6;
+    /// N/m (suspension, pad, ballast, shear, subgrade).
+    pub const STIFFNESS: f64 = 1e11;
+    /// N·s/m.
+    pub const DAMPING: f64 = 1e8;
+    /// m (wheel distances from the bogie centre, sleeper spacing).
+    pub const LENGTH: f64 = 20.0;
+    /// m.
+    pub const WHEEL_RADIUS: f64 = 2.0;
+    /// kg/m.
+    pub const RAIL_MASS_PER_LENGTH: f64 = 1e4;
+    /// N·m².
+    pub const BENDING_STIFFNESS: f64 = 1e10;
+    /// N/m^1.5.
+    pub const HERTZ_COEFFICIENT: f64 = 1e13;
+    /// N (a static wheel load).
+    pub const WHEEL_LOAD: f64 = 1e7;
+}
+
+/// `value ≤ max` (after the sign check), with the limit and its unit in the message.
+pub(crate) fn at_most(name: &str, value: f64, max: f64, unit: &str) -> Result<(), ParameterError> {
+    if value <= max {
+        Ok(())
+    } else {
+        Err(reject(
+            name,
+            format!(
+                "{value} {unit} is beyond any railway vehicle or track (at most {max:e} {unit})"
+            ),
+        ))
+    }
+}
+
+/// `0 < value ≤ max`.
+pub(crate) fn positive_at_most(
+    name: &str,
+    value: f64,
+    max: f64,
+    unit: &str,
+) -> Result<(), ParameterError> {
+    positive(name, value)?;
+    at_most(name, value, max, unit)
+}
+
+/// `0 ≤ value ≤ max`.
+pub(crate) fn non_negative_at_most(
+    name: &str,
+    value: f64,
+    max: f64,
+    unit: &str,
+) -> Result<(), ParameterError> {
+    non_negative(name, value)?;
+    at_most(name, value, max, unit)
+}
+
 /// `value ≥ 0` and finite.
 pub(crate) fn non_negative(name: &str, value: f64) -> Result<(), ParameterError> {
     finite(name, value)?;
@@ -236,17 +297,53 @@ impl VehicleParams {
 
     /// Checks every vehicle parameter except the position on the track (see `Parameters`).
     pub fn validate(&self) -> Result<(), ParameterError> {
-        positive("vehicle.carBodyMass", self.car_body_mass)?;
-        positive("vehicle.bogieMass", self.bogie_mass)?;
-        positive("vehicle.wheelMass", self.wheel_mass)?;
-        positive("vehicle.bogiePitchInertia", self.bogie_pitch_inertia)?;
-        positive("vehicle.primaryStiffness", self.primary_stiffness)?;
-        non_negative("vehicle.primaryDamping", self.primary_damping)?;
-        positive("vehicle.secondaryStiffness", self.secondary_stiffness)?;
-        non_negative("vehicle.secondaryDamping", self.secondary_damping)?;
-        positive("vehicle.frontWheelDistance", self.front_wheel_distance)?;
-        positive("vehicle.rearWheelDistance", self.rear_wheel_distance)?;
-        positive("vehicle.wheelRadius", self.wheel_radius)?;
+        use limits::*;
+        positive_at_most("vehicle.carBodyMass", self.car_body_mass, MASS, "kg")?;
+        positive_at_most("vehicle.bogieMass", self.bogie_mass, MASS, "kg")?;
+        positive_at_most("vehicle.wheelMass", self.wheel_mass, MASS, "kg")?;
+        positive_at_most(
+            "vehicle.bogiePitchInertia",
+            self.bogie_pitch_inertia,
+            INERTIA,
+            "kg.m2",
+        )?;
+        positive_at_most(
+            "vehicle.primaryStiffness",
+            self.primary_stiffness,
+            STIFFNESS,
+            "N/m",
+        )?;
+        non_negative_at_most(
+            "vehicle.primaryDamping",
+            self.primary_damping,
+            DAMPING,
+            "N.s/m",
+        )?;
+        positive_at_most(
+            "vehicle.secondaryStiffness",
+            self.secondary_stiffness,
+            STIFFNESS,
+            "N/m",
+        )?;
+        non_negative_at_most(
+            "vehicle.secondaryDamping",
+            self.secondary_damping,
+            DAMPING,
+            "N.s/m",
+        )?;
+        positive_at_most(
+            "vehicle.frontWheelDistance",
+            self.front_wheel_distance,
+            LENGTH,
+            "m",
+        )?;
+        positive_at_most(
+            "vehicle.rearWheelDistance",
+            self.rear_wheel_distance,
+            LENGTH,
+            "m",
+        )?;
+        positive_at_most("vehicle.wheelRadius", self.wheel_radius, WHEEL_RADIUS, "m")?;
         finite("vehicle.initialPosition", self.initial_position)
     }
 }
@@ -276,19 +373,52 @@ impl Default for TrackParams {
 impl TrackParams {
     /// Checks every track parameter on its own (the step-size limit is checked by `Parameters`).
     pub fn validate(&self) -> Result<(), ParameterError> {
-        positive("track.railMassPerLength", self.rail_mass_per_length)?;
-        positive("track.railBendingStiffness", self.rail_bending_stiffness)?;
-        positive("track.sleeperMass", self.sleeper_mass)?;
-        positive("track.ballastMass", self.ballast_mass)?;
-        positive("track.padStiffness", self.pad_stiffness)?;
-        non_negative("track.padDamping", self.pad_damping)?;
-        positive("track.ballastStiffness", self.ballast_stiffness)?;
-        non_negative("track.ballastDamping", self.ballast_damping)?;
-        positive("track.ballastShearStiffness", self.ballast_shear_stiffness)?;
-        non_negative("track.ballastShearDamping", self.ballast_shear_damping)?;
-        positive("track.subgradeStiffness", self.subgrade_stiffness)?;
-        non_negative("track.subgradeDamping", self.subgrade_damping)?;
-        positive("track.sleeperSpacing", self.sleeper_spacing)?;
+        use limits::*;
+        let (rail_mass, bending) = (RAIL_MASS_PER_LENGTH, BENDING_STIFFNESS);
+        positive_at_most(
+            "track.railMassPerLength",
+            self.rail_mass_per_length,
+            rail_mass,
+            "kg/m",
+        )?;
+        positive_at_most(
+            "track.railBendingStiffness",
+            self.rail_bending_stiffness,
+            bending,
+            "N.m2",
+        )?;
+        positive_at_most("track.sleeperMass", self.sleeper_mass, MASS, "kg")?;
+        positive_at_most("track.ballastMass", self.ballast_mass, MASS, "kg")?;
+        positive_at_most("track.padStiffness", self.pad_stiffness, STIFFNESS, "N/m")?;
+        non_negative_at_most("track.padDamping", self.pad_damping, DAMPING, "N.s/m")?;
+        positive_at_most(
+            "track.ballastStiffness",
+            self.ballast_stiffness,
+            STIFFNESS,
+            "N/m",
+        )?;
+        non_negative_at_most(
+            "track.ballastDamping",
+            self.ballast_damping,
+            DAMPING,
+            "N.s/m",
+        )?;
+        let (shear_k, shear_c) = (self.ballast_shear_stiffness, self.ballast_shear_damping);
+        positive_at_most("track.ballastShearStiffness", shear_k, STIFFNESS, "N/m")?;
+        non_negative_at_most("track.ballastShearDamping", shear_c, DAMPING, "N.s/m")?;
+        positive_at_most(
+            "track.subgradeStiffness",
+            self.subgrade_stiffness,
+            STIFFNESS,
+            "N/m",
+        )?;
+        non_negative_at_most(
+            "track.subgradeDamping",
+            self.subgrade_damping,
+            DAMPING,
+            "N.s/m",
+        )?;
+        positive_at_most("track.sleeperSpacing", self.sleeper_spacing, LENGTH, "m")?;
         if self.sleeper_count == 0 || self.sleeper_count > MAX_SLEEPERS {
             return Err(reject(
                 "track.sleeperCount",
@@ -434,7 +564,7 @@ impl Parameters {
     pub fn validate(&self) -> Result<(), ParameterError> {
         self.vehicle.validate()?;
         self.track.validate()?;
-        positive("contact.hertzCoefficient", self.contact.hertz_coefficient)?;
+        validate_hertz_coefficient(self.contact.hertz_coefficient)?;
         non_negative("speed", self.speed)?;
         validate_max_step(self.solver.max_step)?;
         self.track.validate_step(self.solver.max_step)?;
@@ -449,6 +579,16 @@ impl Parameters {
             self.track.rail_length(),
         )
     }
+}
+
+/// `contact.hertzCoefficient`: positive and plausible.
+pub fn validate_hertz_coefficient(value: f64) -> Result<(), ParameterError> {
+    positive_at_most(
+        "contact.hertzCoefficient",
+        value,
+        limits::HERTZ_COEFFICIENT,
+        "N/m1.5",
+    )
 }
 
 /// `solver.maxStep`: positive and not below `MIN_MAX_STEP`.

@@ -14,7 +14,7 @@ use super::defects::WheelProfile;
 use super::error::ModelError;
 use super::integrator::{integrate, InputSignal, OdeSystem, Rk4};
 use super::outputs::BodyOutputs;
-use super::params::{positive, ContactParams, Flat, TrackParams, VehicleParams};
+use super::params::{ContactParams, Flat, TrackParams, VehicleParams};
 use super::system::{
     body_outputs, check_dynamic_state, check_finite, check_on_track, check_span, check_speed,
     WheelRailContacts,
@@ -305,16 +305,16 @@ impl TrackSubsystem {
         tread_datum: Option<[f64; 2]>,
     ) -> Result<Self, ModelError> {
         track_params.validate()?;
-        positive("contact.hertzCoefficient", contact.hertz_coefficient)?;
+        super::params::validate_hertz_coefficient(contact.hertz_coefficient)?;
         super::params::validate_max_step(max_step)?;
         track_params.validate_step(max_step)?;
         for (j, load) in static_loads.iter().enumerate() {
-            if !(load.is_finite() && *load > 0.0) {
-                return Err(ModelError::Parameter(super::params::ParameterError {
-                    parameter: format!("wheel[{}].staticLoad", j + 1),
-                    message: format!("must be positive, got {load}"),
-                }));
-            }
+            super::params::positive_at_most(
+                &format!("wheel[{}].staticLoad", j + 1),
+                *load,
+                super::params::limits::WHEEL_LOAD,
+                "N",
+            )?;
         }
         check_speed(&InputSignal::held(speed), 0.0)?;
         let track = Track::new(track_params);

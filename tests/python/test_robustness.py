@@ -737,18 +737,7 @@ def attempt(model, log, values, h=H):
         ("vehicle.carBodyMass", math.inf, "set", "fmi2SetReal"),
         ("vehicle.carBodyMass", -1.0, "exit", "fmi2ExitInitializationMode"),
         ("vehicle.carBodyMass", 0.0, "exit", "fmi2ExitInitializationMode"),
-        pytest.param(
-            "vehicle.carBodyMass",
-            1e300,
-            "exit",
-            "fmi2ExitInitializationMode",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="no upper plausibility bound on masses: initialization accepts 1e300 kg and "
-                "the first fmi2DoStep fails with 'the solution diverged' without naming the "
-                "variable (see test_huge_mass_fails_at_the_first_step_and_reset_recovers)",
-            ),
-        ),
+        ("vehicle.carBodyMass", 1e300, "exit", "fmi2ExitInitializationMode"),
     ],
 )
 def test_absurd_parameter_is_refused_with_its_name(vt, log, name, value, phase, function):
@@ -760,14 +749,21 @@ def test_absurd_parameter_is_refused_with_its_name(vt, log, name, value, phase, 
     assert F.proc_status_kib("VmHWM") - peak_before < 50_000
 
 
-def test_huge_mass_fails_at_the_first_step_and_reset_recovers(vt, log):
-    # What 1e300 kg does today: a clear divergence error at the first step, instance in the
-    # error state, and fmi2Reset + sane values give a working instance again.
-    inst = Instance(vt, log, fresh_name("mass"))
-    assert inst.set({**SMALL, "vehicle.carBodyMass": 1e300}) == OK
+def test_divergence_fails_the_step_and_reset_recovers(vt, log):
+    # A plausible but far too light wheel (0.5 kg: contact and primary suspension vibrate beyond
+    # RK4's stability limit at solver.maxStep) passes initialization and diverges: a clear
+    # error within the first steps, the instance in the error state, and fmi2Reset + sane
+    # values give a working instance again.
+    inst = Instance(vt, log, fresh_name("light"))
+    assert inst.set({**SMALL, "vehicle.wheelMass": 0.5}) == OK
     assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK
     assert inst.lib.fmi2ExitInitializationMode(inst.c) == OK
-    assert inst.step(H) == ERROR
+    status = OK
+    for _ in range(200):
+        status = inst.step(H)
+        if status != OK:
+            break
+    assert status == ERROR
     assert error_lines(log, inst.name, "fmi2DoStep", "diverged")
     assert inst.step(H) == ERROR  # error state: fmi2DoStep is not allowed any more
     assert error_lines(log, inst.name, "fmi2DoStep is not allowed in state error")
