@@ -6,21 +6,30 @@ use fmu_build::master::{self, RunSettings, Scheme};
 use fmu_build::{main_job, package, ssp};
 use railvti::model::Scenario;
 
-/// `run [scenario] [step]`.
-fn main_job(root: &std::path::Path) -> Result<(), String> {
-    let mut args = std::env::args().skip(2);
-    let scenario = match args.next() {
-        Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}"))?,
-        None => Scenario::S1,
-    };
-    let step = match args.next() {
+/// The optional `[scenario]` argument at `position` (S1–S4).
+fn scenario_arg(position: usize, default: Scenario) -> Result<Scenario, String> {
+    match std::env::args().nth(position) {
+        Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}")),
+        None => Ok(default),
+    }
+}
+
+/// The optional `[step_s]` argument at `position`: a positive communication step in seconds.
+fn step_arg(position: usize) -> Result<f64, String> {
+    match std::env::args().nth(position) {
         Some(text) => text
             .parse::<f64>()
             .ok()
             .filter(|h| h.is_finite() && *h > 0.0)
-            .ok_or(format!("bad communication step {text}"))?,
-        None => 78e-6,
-    };
+            .ok_or(format!("bad communication step {text}")),
+        None => Ok(78e-6),
+    }
+}
+
+/// `run [scenario] [step]`.
+fn main_job(root: &std::path::Path) -> Result<(), String> {
+    let scenario = scenario_arg(2, Scenario::S1)?;
+    let step = step_arg(3)?;
     let fmu = root.join("target").join("fmu").join("VehicleTrack.fmu");
     let start = std::time::Instant::now();
     let (table, csv) = main_job::run(scenario, &fmu, step, &root.join("out"))?;
@@ -37,20 +46,9 @@ fn main_job(root: &std::path::Path) -> Result<(), String> {
 
 /// `split [scenario] [step] [scheme]`: the scenario through Vehicle.fmu + Track.fmu.
 fn split_job(root: &std::path::Path) -> Result<(), String> {
-    let mut args = std::env::args().skip(2);
-    let scenario = match args.next() {
-        Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}"))?,
-        None => Scenario::S1,
-    };
-    let step = match args.next() {
-        Some(text) => text
-            .parse::<f64>()
-            .ok()
-            .filter(|h| h.is_finite() && *h > 0.0)
-            .ok_or(format!("bad communication step {text}"))?,
-        None => 78e-6,
-    };
-    let scheme = match args.next() {
+    let scenario = scenario_arg(2, Scenario::S1)?;
+    let step = step_arg(3)?;
+    let scheme = match std::env::args().nth(4) {
         Some(name) => parse_scheme(&name)?,
         None => Scheme::Recommended,
     };
@@ -89,10 +87,7 @@ fn parse_scheme(name: &str) -> Result<Scheme, String> {
 
 /// `convergence [scenario] [scheme]`: every scheme (or one) and step against VehicleTrack.fmu.
 fn convergence_job(root: &std::path::Path) -> Result<(), String> {
-    let scenario = match std::env::args().nth(2) {
-        Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}"))?,
-        None => Scenario::S4,
-    };
+    let scenario = scenario_arg(2, Scenario::S4)?;
     let schemes = match std::env::args().nth(3) {
         Some(name) => vec![parse_scheme(&name)?],
         None => Scheme::ALL.to_vec(),
