@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{687cd58a-dbea-0916-6ab5-0c340a38e931}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{fe149f56-3f6d-6e5a-a5e0-9a3e3651dc51}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -199,7 +199,7 @@
       <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="36" description="Tread displacement: wheel centre minus defect depth at the contact point, from the static equilibrium (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="36" description="Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 38 -->
@@ -207,7 +207,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="wheel[1].displacement" valueReference="38" description="Wheel centre displacement from the static equilibrium (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].displacement" valueReference="38" description="Wheel centre displacement (downward), in the vehicle datum where the treads are 0 in the static equilibrium at t = 0, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 40 -->
@@ -219,7 +219,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="41" description="Tread displacement: wheel centre minus defect depth at the contact point, from the static equilibrium (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="41" description="Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0, rear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 43 -->
@@ -227,7 +227,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="wheel[2].displacement" valueReference="43" description="Wheel centre displacement from the static equilibrium (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].displacement" valueReference="43" description="Wheel centre displacement (downward), in the vehicle datum where the treads are 0 in the static equilibrium at t = 0, rear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 45 -->
@@ -239,11 +239,11 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="carBody.displacement" valueReference="46" description="Car body displacement w_c from the static equilibrium (downward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carBody.displacement" valueReference="46" description="Car body displacement w_c (downward), in the vehicle datum" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="bogie.displacement" valueReference="47" description="Bogie displacement w_t from the static equilibrium (downward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie.displacement" valueReference="47" description="Bogie displacement w_t (downward), in the vehicle datum" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 49 -->

@@ -18,9 +18,9 @@ use crate::model::Parameters;
 pub struct Vehicle;
 
 const WHEEL_OUTPUTS: [(&str, &str, &str, Option<&str>); 5] = [
-    ("treadDisplacement", "Tread displacement: wheel centre minus defect depth at the contact point, from the static equilibrium (downward)", "m", Some("mm")),
+    ("treadDisplacement", "Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0", "m", Some("mm")),
     ("position", "Position of the wheel along the rail x_j", "m", None),
-    ("displacement", "Wheel centre displacement from the static equilibrium (downward)", "m", Some("mm")),
+    ("displacement", "Wheel centre displacement (downward), in the vehicle datum where the treads are 0 in the static equilibrium at t = 0", "m", Some("mm")),
     ("flatDepth", "Defect depth at the contact point r_j(s)", "m", Some("mm")),
     ("bearingForce", "Primary suspension (bearing) force, compression positive", "N", Some("kN")),
 ];
@@ -28,13 +28,13 @@ const WHEEL_OUTPUTS: [(&str, &str, &str, Option<&str>); 5] = [
 const BODY_OUTPUTS: [(&str, &str, &str, Option<&str>); 3] = [
     (
         "carBody.displacement",
-        "Car body displacement w_c from the static equilibrium (downward)",
+        "Car body displacement w_c (downward), in the vehicle datum",
         "m",
         Some("mm"),
     ),
     (
         "bogie.displacement",
-        "Bogie displacement w_t from the static equilibrium (downward)",
+        "Bogie displacement w_t (downward), in the vehicle datum",
         "m",
         Some("mm"),
     ),
