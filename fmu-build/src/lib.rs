@@ -5,3 +5,4 @@ pub mod master;
 pub mod package;
 pub mod simulate;
 pub mod ssp;
+pub mod strong;

@@ -24,10 +24,7 @@ use railvti::model::params::Parameters;
 
 use crate::simulate::Recording;
 
-// The iterative scheme lives in its own file next to this one (src/strong.rs).
-#[path = "strong.rs"]
-pub mod strong;
-use strong::{IterationStats, IterativeMemory};
+use crate::strong::{self, IterationStats, IterativeMemory};
 
 unsafe extern "C" {
     /// fmi-rs's C shim (linked with fmi-rs): swaps the logger for a variadic C function that
@@ -837,7 +834,8 @@ impl SplitPair {
                 self.vehicle.do_step(time, h)?;
                 self.track.do_step(time, h)?;
             }
-            Scheme::Iterative => unreachable!("returned to strong::step above"),
+            // Handled by strong::step at the top.
+            Scheme::Iterative => return Err("the iterative scheme has its own step".into()),
         }
         // Exchange at the new point: Track's contact force reacts to the new tread at once.
         let new_tread = self.vehicle.get_reals(&self.vehicle_tread)?;
