@@ -462,20 +462,9 @@ impl FmuDescription {
             .enumerate()
             .filter(|(_, variable)| variable.causality == Causality::Output)
             .collect();
-        if !outputs.is_empty() {
-            // §2.2.8: every output; `dependencies=""` states that the output does not react
-            // to any input in the same instant (omitting it would mean "depends on all").
-            let _ = writeln!(xml, "    <Outputs>");
-            for (index, variable) in &outputs {
-                let _ = writeln!(
-                    xml,
-                    r#"      <Unknown index="{}" dependencies="{}"/>"#,
-                    index + 1,
-                    self.dependency_indices(variable)
-                );
-            }
-            let _ = writeln!(xml, "    </Outputs>");
-        }
+        // §2.2.8: every output; `dependencies=""` states that the output does not react to
+        // any input in the same instant (omitting it would mean "depends on all").
+        self.write_unknowns(&mut xml, "Outputs", &outputs);
         // §2.2.8: exactly the outputs with initial calculated/approx and all calculated
         // parameters, sorted by index. Parameters do not count as dependencies there; the
         // inputs an output reacts to do.
@@ -491,21 +480,28 @@ impl FmuDescription {
                 _ => false,
             })
             .collect();
-        if !initial_unknowns.is_empty() {
-            let _ = writeln!(xml, "    <InitialUnknowns>");
-            for (index, variable) in &initial_unknowns {
-                let _ = writeln!(
-                    xml,
-                    r#"      <Unknown index="{}" dependencies="{}"/>"#,
-                    index + 1,
-                    self.dependency_indices(variable)
-                );
-            }
-            let _ = writeln!(xml, "    </InitialUnknowns>");
-        }
+        self.write_unknowns(&mut xml, "InitialUnknowns", &initial_unknowns);
         let _ = writeln!(xml, "  </ModelStructure>");
         let _ = writeln!(xml, "</fmiModelDescription>");
         xml
+    }
+
+    /// One `<ModelStructure>` list (`Outputs`, `InitialUnknowns`) with 1-based indices and the
+    /// inputs each unknown depends on; nothing when the list is empty.
+    fn write_unknowns(&self, xml: &mut String, element: &str, unknowns: &[(usize, &Variable)]) {
+        if unknowns.is_empty() {
+            return;
+        }
+        let _ = writeln!(xml, "    <{element}>");
+        for (index, variable) in unknowns {
+            let _ = writeln!(
+                xml,
+                r#"      <Unknown index="{}" dependencies="{}"/>"#,
+                index + 1,
+                self.dependency_indices(variable)
+            );
+        }
+        let _ = writeln!(xml, "    </{element}>");
     }
 }
 
