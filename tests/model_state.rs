@@ -104,3 +104,61 @@ fn subsystems_restore_bit_identically() {
     assert_eq!(track.dynamic_state(), track2.dynamic_state());
     assert_eq!(vehicle.dynamic_state(), vehicle2.dynamic_state());
 }
+
+/// The AVX2 build of the RK4 step (chosen at run time where the CPU has it) and the baseline
+/// build give the same bits: no fused multiply–add, no reordering, only wider vectors.
+#[test]
+fn every_code_path_gives_the_same_bits() {
+    use railvti::model::integrator::{integrate, OdeSystem, Rk4};
+    use railvti::model::params::TrackParams;
+    use railvti::model::track::{PointLoad, Track};
+
+    struct LoadedTrack(Track);
+    impl OdeSystem for LoadedTrack {
+        // Inlined into the stepper, so the track's loops are built for each code path too.
+        #[inline(always)]
+        fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+            let shapes = [3.0 + 20.0 * t, 1.75 + 20.0 * t].map(|x| self.0.mode_shape_at(x));
+            let loads = [
+                PointLoad {
+                    force: 1.0e5,
+                    shape: &shapes[0],
+                },
+                PointLoad {
+                    force: 0.9e5,
+                    shape: &shapes[1],
+                },
+            ];
+            self.0.derivative(y, &loads, dy);
+        }
+    }
+    let params = TrackParams {
+        sleeper_count: 37,
+        mode_count: 41,
+        ..TrackParams::default()
+    };
+    let run = |mut stepper: Rk4| {
+        let mut system = LoadedTrack(Track::new(&params));
+        let mut state = system.0.static_state(&[(3.0, 1.0e5), (1.75, 0.9e5)]);
+        let mut time = 0.0;
+        let ok = |_: f64, _: &[f64]| -> Result<(), ()> { Ok(()) };
+        integrate(
+            &mut stepper,
+            &mut system,
+            &mut time,
+            &mut state,
+            0.02,
+            78e-6,
+            ok,
+        )
+        .ok();
+        state
+    };
+    let len = Track::new(&params).state_len();
+    let fastest = run(Rk4::new(len));
+    let baseline = run(Rk4::baseline(len));
+    assert!(fastest
+        .iter()
+        .zip(&baseline)
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
+}

@@ -17,53 +17,97 @@ pub struct Rk4 {
     stage_rate: Vec<f64>,
     stage_state: Vec<f64>,
     increment: Vec<f64>,
+    /// Whether this CPU runs the AVX2 build of the step.
+    avx2: bool,
 }
 
 impl Rk4 {
+    /// RK4 for a state of `len` values, on the fastest code path this CPU has.
     pub fn new(len: usize) -> Self {
+        Rk4 {
+            avx2: cpu_has_avx2(),
+            ..Rk4::baseline(len)
+        }
+    }
+
+    /// RK4 on the baseline code path only (to check that every path gives the same bits).
+    pub fn baseline(len: usize) -> Self {
         Rk4 {
             stage_rate: vec![0.0; len],
             stage_state: vec![0.0; len],
             increment: vec![0.0; len],
+            avx2: false,
         }
     }
 }
 
 impl Stepper for Rk4 {
     fn step<S: OdeSystem>(&mut self, system: &mut S, time: f64, state: &mut [f64], step: f64) {
-        if self.stage_rate.len() != state.len() {
-            *self = Rk4::new(state.len());
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is set only where `is_x86_feature_detected!("avx2")` said so.
+            unsafe { rk4_step_avx2(self, system, time, state, step) };
+            return;
         }
-        let half = 0.5 * step;
-        let Rk4 {
-            stage_rate: k,
-            stage_state: y,
-            increment: sum,
-        } = self;
-        // k1
-        system.derivative(time, state, k);
-        for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
-            *sum = *k;
-            *y = y0 + half * k;
-        }
-        // k2
-        system.derivative(time + half, y, k);
-        for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
-            *sum += 2.0 * k;
-            *y = y0 + half * k;
-        }
-        // k3
-        system.derivative(time + half, y, k);
-        for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
-            *sum += 2.0 * k;
-            *y = y0 + step * k;
-        }
-        // k4
-        system.derivative(time + step, y, k);
-        let sixth = step / 6.0;
-        for ((y0, sum), k) in state.iter_mut().zip(sum.iter()).zip(k.iter()) {
-            *y0 += sixth * (sum + k);
-        }
+        rk4_step(self, system, time, state, step);
+    }
+}
+
+/// The same code compiled for AVX2 (4-wide vectors for the stage updates and the track's
+/// block loops, inlined into it). No fused multiply–add is enabled, so the results are
+/// bit-identical to the baseline build: only the speed differs.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn rk4_step_avx2<S: OdeSystem>(
+    rk4: &mut Rk4,
+    system: &mut S,
+    time: f64,
+    state: &mut [f64],
+    step: f64,
+) {
+    rk4_step(rk4, system, time, state, step);
+}
+
+/// One classical RK4 step.
+#[inline(always)]
+fn rk4_step<S: OdeSystem>(rk4: &mut Rk4, system: &mut S, time: f64, state: &mut [f64], step: f64) {
+    if rk4.stage_rate.len() != state.len() {
+        // Keep the code path chosen for this stepper; only the storage changes.
+        *rk4 = Rk4 {
+            avx2: rk4.avx2,
+            ..Rk4::baseline(state.len())
+        };
+    }
+    let half = 0.5 * step;
+    let Rk4 {
+        stage_rate: k,
+        stage_state: y,
+        increment: sum,
+        ..
+    } = rk4;
+    // k1
+    system.derivative(time, state, k);
+    for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
+        *sum = *k;
+        *y = y0 + half * k;
+    }
+    // k2
+    system.derivative(time + half, y, k);
+    for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
+        *sum += 2.0 * k;
+        *y = y0 + half * k;
+    }
+    // k3
+    system.derivative(time + half, y, k);
+    for (((sum, y), k), y0) in sum.iter_mut().zip(y.iter_mut()).zip(k.iter()).zip(&*state) {
+        *sum += 2.0 * k;
+        *y = y0 + step * k;
+    }
+    // k4
+    system.derivative(time + step, y, k);
+    let sixth = step / 6.0;
+    for ((y0, sum), k) in state.iter_mut().zip(sum.iter()).zip(k.iter()) {
+        *y0 += sixth * (sum + k);
     }
 }
 
@@ -147,4 +191,14 @@ impl InputSignal {
     pub fn is_finite(&self) -> bool {
         self.value.is_finite() && self.first.is_finite() && self.second.is_finite()
     }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn cpu_has_avx2() -> bool {
+    std::is_x86_feature_detected!("avx2")
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn cpu_has_avx2() -> bool {
+    false
 }

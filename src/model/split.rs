@@ -33,6 +33,7 @@ struct VehicleEquations {
 }
 
 impl OdeSystem for VehicleEquations {
+    #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
         let forces = [self.contact[0].at(tau), self.contact[1].at(tau)];
@@ -259,6 +260,7 @@ struct TrackEquations {
 }
 
 impl OdeSystem for TrackEquations {
+    #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
         let positions = [self.positions[0].at(tau), self.positions[1].at(tau)];

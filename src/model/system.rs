@@ -42,6 +42,7 @@ impl ModeShapeCache {
     }
 
     /// Index of the slot holding the shape at `x`, computing it if needed.
+    #[inline(always)]
     pub(crate) fn slot(&mut self, track: &Track, x: f64) -> usize {
         for slot in 0..2 {
             if self.positions[slot].to_bits() == x.to_bits() {
@@ -86,6 +87,7 @@ impl WheelRailContacts {
 
     /// The contact forces for wheel treads at `tread` (wheel centre minus defect depth) over
     /// `positions`, and the track's rate of change under them into `track_rate`.
+    #[inline(always)]
     pub(crate) fn track_derivative(
         &mut self,
         track: &mut Track,
@@ -182,6 +184,7 @@ impl CoupledSystem {
 }
 
 impl OdeSystem for CoupledSystem {
+    #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let rolled = self.rolled_at(time);
         let positions = self.positions(rolled);

@@ -186,6 +186,7 @@ impl Track {
     /// `sin(kπx/l)` for k = 1..K into `shape`, by rotation: four interleaved chains
     /// `sin((k+4)θ) = sin(kθ)cos 4θ + cos(kθ)sin 4θ` (independent, so they pipeline), seeded
     /// with exact values; the rounding error grows only linearly along a chain.
+    #[inline(always)]
     pub fn mode_shape(&self, x: f64, shape: &mut [f64]) {
         const LANES: usize = 4;
         let theta = PI * x / self.rail_length;
@@ -239,6 +240,7 @@ impl Track {
     }
 
     /// `w_r(x) = Σ_k sin(kπx/l) q_k` for the mode shape of `x`.
+    #[inline(always)]
     pub fn rail_displacement(&self, state: &[f64], shape: &[f64]) -> f64 {
         dot(&state[..self.modes], shape)
     }
@@ -251,6 +253,7 @@ impl Track {
 
     /// Time derivative of the track state under the point loads (MODEL.md "Track": the rail
     /// modal equation, eq. 7, the sleeper and the ballast equations), in the block basis.
+    #[inline(always)]
     pub fn derivative(&mut self, state: &[f64], loads: &[PointLoad], rate: &mut [f64]) {
         let (k_modes, n) = (self.modes, self.sleepers);
         let p = &self.params;
@@ -484,6 +487,7 @@ impl Track {
 }
 
 /// `Σ a_i b_i` with independent partial sums, so it vectorises.
+#[inline(always)]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     const LANES: usize = 8;
     let len = a.len().min(b.len());

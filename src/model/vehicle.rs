@@ -36,6 +36,7 @@ impl Vehicle {
     }
 
     /// `F_2`, `F_1`, `F_r` of MODEL.md "Vehicle".
+    #[inline(always)]
     pub fn suspension_forces(&self, state: &[f64]) -> SuspensionForces {
         let p = &self.params;
         let (w, v) = state.split_at(RATES);
@@ -54,6 +55,7 @@ impl Vehicle {
 
     /// Time derivative of the vehicle state under the contact forces `contact` (MODEL.md
     /// "Vehicle", the five equations of motion).
+    #[inline(always)]
     pub fn derivative(&self, state: &[f64], contact: [f64; 2], rate: &mut [f64]) {
         let p = &self.params;
         let f = self.suspension_forces(state);
