@@ -109,7 +109,8 @@ fn convergence_job(root: &std::path::Path) -> Result<(), String> {
 }
 
 const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4] [step_s]
-                 | split [S1|S2|S3|S4] [step_s] [recommended|gauss-seidel|jacobi|iterative]
+                 | split [S1|S2|S3|S4] [step_s] [recommended|gauss-seidel|jacobi|iterative
+                                           |iterative-three-point]
                  | convergence [S4] [scheme] | ssp>
   xml      write modelDescription/<ModelIdentifier>.xml for every FMU
   package  build the release binary and write target/fmu/<ModelIdentifier>.fmu
@@ -117,7 +118,8 @@ const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4] [step_s
            target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv
   split    package, then run the scenario through Vehicle.fmu + Track.fmu coupled by a
            master (default recommended scheme; iterative = strong coupling with state
-           rollback, prints its fixed-point iterations per step);
+           rollback, prints its fixed-point iterations per step; iterative-three-point =
+           the same with the tread input also through three points);
            writes out/<scenario>-split-<scheme>.csv
   convergence  package, then compare every scheme (or the one given) at 312, 156, 78,
            39 us with VehicleTrack.fmu at the same step (default S4)

@@ -24,7 +24,7 @@ use railvti::model::params::Parameters;
 
 use crate::simulate::Recording;
 
-use crate::strong::{self, IterationStats, IterativeMemory};
+use crate::strong::{self, IterationStats, IterativeMemory, TreadInput};
 
 unsafe extern "C" {
     /// fmi-rs's C shim (linked with fmi-rs): swaps the logger for a variadic C function that
@@ -493,14 +493,19 @@ pub enum Scheme {
     /// and treads at its end agree (quasi-Newton on the end forces, inputs interpolated by
     /// quadratics through the last three exchanges; see [`strong`]).
     Iterative,
+    /// [`Scheme::Iterative`] with Track's tread input also on the quadratic through the
+    /// previous, current and new treads (instead of the vehicle's end tread rate as slope):
+    /// the literal three-point scheme, kept for comparison.
+    IterativeThreePoint,
 }
 
 impl Scheme {
-    pub const ALL: [Scheme; 4] = [
+    pub const ALL: [Scheme; 5] = [
         Scheme::Recommended,
         Scheme::GaussSeidel,
         Scheme::Jacobi,
         Scheme::Iterative,
+        Scheme::IterativeThreePoint,
     ];
 
     pub fn name(self) -> &'static str {
@@ -509,6 +514,7 @@ impl Scheme {
             Scheme::GaussSeidel => "gauss-seidel",
             Scheme::Jacobi => "jacobi",
             Scheme::Iterative => "iterative",
+            Scheme::IterativeThreePoint => "iterative-three-point",
         }
     }
 
@@ -791,8 +797,12 @@ impl SplitPair {
 
     /// One communication step `[time, time + h]` with `speed` (value at `time`, rate).
     pub fn step(&self, scheme: Scheme, time: f64, h: f64, speed: (f64, f64)) -> Result<(), String> {
-        if scheme == Scheme::Iterative {
-            return strong::step(self, time, h, speed);
+        match scheme {
+            Scheme::Iterative => return strong::step(self, TreadInput::EndSlope, time, h, speed),
+            Scheme::IterativeThreePoint => {
+                return strong::step(self, TreadInput::ThreePoint, time, h, speed)
+            }
+            _ => {}
         }
         for (fmu, vr) in [
             (&self.vehicle, &self.vehicle_speed),
@@ -835,7 +845,9 @@ impl SplitPair {
                 self.track.do_step(time, h)?;
             }
             // Handled by strong::step at the top.
-            Scheme::Iterative => return Err("the iterative scheme has its own step".into()),
+            Scheme::Iterative | Scheme::IterativeThreePoint => {
+                return Err("the iterative scheme has its own step".into())
+            }
         }
         // Exchange at the new point: Track's contact force reacts to the new tread at once.
         let new_tread = self.vehicle.get_reals(&self.vehicle_tread)?;

@@ -23,6 +23,10 @@
 //! vehicle's exact end rate (S4, slower: 0.07 % against 0.02 %). The force, in turn, is better
 //! through three points than with Track's end force rate (S4 at 312 µs: 0.04 % against 0.3 %).
 //!
+//! The literal scheme, with both inputs on the quadratic through the previous, current and new
+//! coupling values, is kept as [`TreadInput::ThreePoint`] (`iterative-three-point`) so that
+//! the two can be compared on the same code path: only Track's tread derivatives differ.
+//!
 //! The update is a per-wheel quasi-Newton step on the residual `r = G(P) − P`:
 //! `P ← P + r / (1 − a)` with `a ≈ ∂G_j/∂P_j`. Once a step has two iterates, `a` is their
 //! secant. Before that, `a = k_H · c`: Track's contact stiffness `k_H = ∂P_j/∂u_j` (exact, from
@@ -51,14 +55,25 @@ pub const FORCE_TOLERANCE: f64 = 1e-6;
 /// to a plain fixed-point step. The lower bound keeps a noisy secant from freezing the update.
 const SLOPE_RANGE: (f64, f64) = (-10.0, 0.0);
 
+/// How Track's tread input follows the step `[t, t + h]`; the vehicle's force input always
+/// follows the three-point quadratic.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TreadInput {
+    /// The quadratic through `u(t)` and `u_end` with the vehicle's end tread rate as slope.
+    EndSlope,
+    /// The quadratic through `u(t − h_prev)`, `u(t)` and `u_end`; on the first step, the line
+    /// through `u(t)` and `u_end`.
+    ThreePoint,
+}
+
 /// What the scheme keeps between steps.
 #[derive(Default)]
 pub struct IterativeMemory {
     /// States of both FMUs at the start of the current step, reused (overwritten) every step.
     pub(crate) vehicle_state: Option<FmuState>,
     pub(crate) track_state: Option<FmuState>,
-    /// Forces at the communication point before the current one and the length of the step
-    /// since then: the first point of the force quadratic.
+    /// Forces and treads at the communication point before the current one and the length of
+    /// the step since then: the first point of the input quadratics.
     previous: Option<Exchange>,
     /// The vehicle's compliance `∂u_end,j/∂P_end,j` (m/N) from the last secant.
     compliance: [Option<f64>; 2],
@@ -72,6 +87,7 @@ pub struct IterativeMemory {
 #[derive(Clone, Copy)]
 struct Exchange {
     force: [f64; 2],
+    tread: [f64; 2],
     step: f64,
 }
 
@@ -130,9 +146,15 @@ fn contact_stiffness(pair: &SplitPair) -> Result<[f64; 2], String> {
     )
 }
 
-/// One communication step `[time, time + h]` of the iterative scheme; `speed` = (value at
-/// `time`, rate).
-pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Result<(), String> {
+/// One communication step `[time, time + h]` of the iterative scheme with Track's tread input
+/// following `tread_input`; `speed` = (value at `time`, rate).
+pub(crate) fn step(
+    pair: &SplitPair,
+    tread_input: TreadInput,
+    time: f64,
+    h: f64,
+    speed: (f64, f64),
+) -> Result<(), String> {
     let mut memory = pair.iterative.borrow_mut();
     let memory = &mut *memory;
     // The exchange at `time`: Track's inputs hold the vehicle's tread and positions there, so
@@ -163,7 +185,8 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
     memory.vehicle_state = Some(pair.vehicle.get_state(memory.vehicle_state.take())?);
     memory.track_state = Some(pair.track.get_state(memory.track_state.take())?);
     let previous = memory.previous;
-    let past = |j: usize| previous.map(|p| (p.force[j], p.step));
+    let past_force = |j: usize| previous.map(|p| (p.force[j], p.step));
+    let past_tread = |j: usize| previous.map(|p| (p.tread[j], p.step));
 
     // (force given, tread obtained, force returned) of the last iterate.
     let mut last: Option<([f64; 2], [f64; 2], [f64; 2])> = None;
@@ -187,7 +210,7 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
         }
 
         let (first, second): (Vec<f64>, Vec<f64>) = (0..2)
-            .map(|j| input_derivatives(past(j), force_now[j], force[j], h))
+            .map(|j| input_derivatives(past_force(j), force_now[j], force[j], h))
             .unzip();
         pair.vehicle.set_reals(&pair.vehicle_contact, &force_now)?;
         pair.vehicle
@@ -203,7 +226,14 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
         let position_end = pair.vehicle.get_reals(&pair.vehicle_position)?;
 
         let (first, second): (Vec<f64>, Vec<f64>) = (0..2)
-            .map(|j| end_slope_derivatives(tread_now[j], tread[j], tread_rate[j], h))
+            .map(|j| match tread_input {
+                TreadInput::EndSlope => {
+                    end_slope_derivatives(tread_now[j], tread[j], tread_rate[j], h)
+                }
+                TreadInput::ThreePoint => {
+                    input_derivatives(past_tread(j), tread_now[j], tread[j], h)
+                }
+            })
             .unzip();
         pair.track
             .set_reals(&pair.track_tread, &pair.shifted(&tread_now))?;
@@ -234,6 +264,7 @@ pub(crate) fn step(pair: &SplitPair, time: f64, h: f64, speed: (f64, f64)) -> Re
             pair.vehicle.set_reals(&pair.vehicle_contact, &response)?;
             memory.previous = Some(Exchange {
                 force: force_now,
+                tread: tread_now,
                 step: h,
             });
             memory.iterations.push(iteration + 1);

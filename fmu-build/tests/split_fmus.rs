@@ -403,6 +403,64 @@ fn iterative_scheme_matches_vehicle_track_fmu() {
 }
 
 #[test]
+fn three_point_iterative_scheme_matches_vehicle_track_fmu() {
+    // The literal scheme (the tread through three points too) against the one with the
+    // vehicle's end tread rate: both tabulated at every step, only the three-point variant at
+    // 78 us asserted here (the end-slope one is bounded by its own test above). At 312 us the
+    // three-point tread does not resolve a flat's passage, so there it is reported, not held
+    // to a bound.
+    let dir = fmu_dir();
+    let limit = 1e-3;
+    let mut table = String::from(
+        "\nboth iterative variants, peak contact force against VehicleTrack.fmu at the same step\n\
+         | scenario | step (us) | scheme | error P1 | error P2 | iterations mean / max |\n\
+         |---|---:|---|---:|---:|---:|\n",
+    );
+    let mut failures = Vec::new();
+    for scenario in [Scenario::S1, Scenario::S4] {
+        for h in [78e-6, 156e-6, 312e-6] {
+            let settings = RunSettings::new(&scenario.parameters(), scenario.duration(), h);
+            let mono =
+                run_monolithic(&dir.join("VehicleTrack.fmu"), &settings).expect("monolithic run");
+            for scheme in [Scheme::Iterative, Scheme::IterativeThreePoint] {
+                let (split, stats) =
+                    run_split_counted(&dir, &settings, scheme).expect("iterative run");
+                let stats = stats.expect("the iterative schemes count their iterations");
+                assert_eq!(split.times, mono.times, "different communication points");
+                let errors = ["wheel[1].contactForce", "wheel[2].contactForce"]
+                    .map(|name| compare(&split, &mono, name).expect("comparable").0);
+                table.push_str(&format!(
+                    "| {} | {:.0} | {} | {:.4} % | {:.4} % | {:.2} / {} |\n",
+                    scenario.name(),
+                    h * 1e6,
+                    scheme.name(),
+                    100.0 * errors[0],
+                    100.0 * errors[1],
+                    stats.mean,
+                    stats.max
+                ));
+                if scheme != Scheme::IterativeThreePoint || h != 78e-6 {
+                    continue;
+                }
+                for (name, error) in ["P1", "P2"].iter().zip(errors) {
+                    // Written so that a NaN error fails too.
+                    if error.is_nan() || error > limit {
+                        failures.push(format!(
+                            "{} at 78 us: peak {name} off by {:.4} % (limit {:.2} %)",
+                            scenario.name(),
+                            100.0 * error,
+                            100.0 * limit
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    println!("{table}");
+    assert!(failures.is_empty(), "{}\n{table}", failures.join("\n"));
+}
+
+#[test]
 fn iterative_scheme_beats_the_explicit_one_at_a_coarse_step() {
     // At 312 us the recommended (explicit) scheme is several per cent off on S4's impact; the
     // iterative one must do far better, or its iterations would be for nothing.
