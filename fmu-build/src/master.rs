@@ -490,8 +490,9 @@ pub enum Scheme {
     /// Both step from the old exchanged values, held.
     Jacobi,
     /// Strong coupling: each step is repeated from saved FMU states until the contact forces
-    /// and treads at its end agree (quasi-Newton on the end forces, inputs interpolated by
-    /// quadratics through the last three exchanges; see [`strong`]).
+    /// and treads at its end agree (quasi-Newton on the end forces; the force input on the
+    /// quadratic through the last three exchanges, the tread input on the quadratic through
+    /// its start and end values with the vehicle's end tread rate as slope; see [`strong`]).
     Iterative,
     /// [`Scheme::Iterative`] with Track's tread input also on the quadratic through the
     /// previous, current and new treads (instead of the vehicle's end tread rate as slope):
