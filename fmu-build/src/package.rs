@@ -146,31 +146,12 @@ pub fn documentation_html(description: &FmuDescription) -> String {
          <th>Unit (display unit)</th><th>Start</th><th>Min</th><th>Max</th><th>Description</th></tr>"
     );
     for (index, variable) in description.variables.iter().enumerate() {
-        let (unit, start, min, max) = match &variable.kind {
-            VariableKind::Real {
-                start,
-                unit,
-                display_unit,
-                min,
-                max,
-            } => (
-                match (unit, display_unit) {
-                    (Some(unit), Some(display)) => format!("{unit} ({display})"),
-                    (Some(unit), None) => (*unit).to_owned(),
-                    _ => String::new(),
-                },
-                start.filter(|_| variable.needs_start()).map(format_real),
-                min.map(format_real),
-                max.map(format_real),
-            ),
-            VariableKind::Integer { start, min, max } => (
-                String::new(),
-                start
-                    .filter(|_| variable.needs_start())
-                    .map(|v| v.to_string()),
-                min.map(|v| v.to_string()),
-                max.map(|v| v.to_string()),
-            ),
+        let (unit, start) = (variable.unit_label(), variable.start_text());
+        let (min, max) = match &variable.kind {
+            VariableKind::Real { min, max, .. } => (min.map(format_real), max.map(format_real)),
+            VariableKind::Integer { min, max, .. } => {
+                (min.map(|v| v.to_string()), max.map(|v| v.to_string()))
+            }
         };
         let _ = writeln!(
             html,

@@ -76,6 +76,29 @@ fn combination_problem(variable: &Variable) -> Option<String> {
     })
 }
 
+/// `min ≤ max` and `start` within them, for a Real or an Integer variable.
+fn bound_problems<T: PartialOrd>(
+    name: &str,
+    start: Option<T>,
+    min: Option<T>,
+    max: Option<T>,
+) -> Vec<String> {
+    let mut problems = Vec::new();
+    if let (Some(lower), Some(upper)) = (&min, &max) {
+        if lower > upper {
+            problems.push(format!("{name}: min > max"));
+        }
+    }
+    if let Some(start) = &start {
+        if min.as_ref().is_some_and(|lower| start < lower)
+            || max.as_ref().is_some_and(|upper| start > upper)
+        {
+            problems.push(format!("{name}: start outside [min, max]"));
+        }
+    }
+    problems
+}
+
 /// A number as xs:double that reads back to the same f64.
 pub fn format_real(value: f64) -> String {
     let magnitude = value.abs();
@@ -187,18 +210,7 @@ impl FmuDescription {
                             problems.push(format!("{}: non-finite start or bound", variable.name));
                         }
                     }
-                    if let (Some(lower), Some(upper)) = (min, max) {
-                        if lower > upper {
-                            problems.push(format!("{}: min > max", variable.name));
-                        }
-                    }
-                    if let Some(start) = start {
-                        if min.is_some_and(|lower| *start < lower)
-                            || max.is_some_and(|upper| *start > upper)
-                        {
-                            problems.push(format!("{}: start outside [min, max]", variable.name));
-                        }
-                    }
+                    problems.extend(bound_problems(&variable.name, *start, *min, *max));
                     match (unit, display_unit) {
                         (None, Some(_)) => {
                             problems.push(format!("{}: displayUnit without unit", variable.name))
@@ -241,18 +253,7 @@ impl FmuDescription {
                             variable.causality.as_str()
                         ));
                     }
-                    if let (Some(lower), Some(upper)) = (min, max) {
-                        if lower > upper {
-                            problems.push(format!("{}: min > max", variable.name));
-                        }
-                    }
-                    if let Some(start) = start {
-                        if min.is_some_and(|lower| *start < lower)
-                            || max.is_some_and(|upper| *start > upper)
-                        {
-                            problems.push(format!("{}: start outside [min, max]", variable.name));
-                        }
-                    }
+                    problems.extend(bound_problems(&variable.name, *start, *min, *max));
                 }
             }
             if !variable.dependencies.is_empty() && !matches!(variable.causality, Causality::Output)

@@ -232,6 +232,32 @@ impl Variable {
     pub fn is_real(&self) -> bool {
         matches!(self.kind, VariableKind::Real { .. })
     }
+
+    /// `unit (display unit)` for tables of variables ("" without a unit).
+    pub fn unit_label(&self) -> String {
+        match &self.kind {
+            VariableKind::Real {
+                unit: Some(unit),
+                display_unit,
+                ..
+            } => match display_unit {
+                Some(display) => format!("{unit} ({display})"),
+                None => (*unit).to_owned(),
+            },
+            _ => String::new(),
+        }
+    }
+
+    /// The start value as modelDescription.xml writes it, if it writes one.
+    pub fn start_text(&self) -> Option<String> {
+        if !self.needs_start() {
+            return None;
+        }
+        match &self.kind {
+            VariableKind::Real { start, .. } => start.map(super::description::format_real),
+            VariableKind::Integer { start, .. } => start.map(|v| v.to_string()),
+        }
+    }
 }
 
 /// A display unit: `display = factor · value + offset` (FMI 2.0 §2.2.2).

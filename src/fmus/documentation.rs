@@ -98,33 +98,13 @@ pub fn readme_markers(model_identifier: &str) -> (String, String) {
 
 /// The variable table of one FMU as Markdown, from the same table as its modelDescription.
 pub fn markdown_variables(description: &crate::fmi::FmuDescription) -> String {
-    use crate::fmi::VariableKind;
     let mut text = String::from(
         "| name | causality | variability | type | unit (display) | start | description |\n\
          |---|---|---|---|---|---|---|\n",
     );
     for v in &description.variables {
-        let (kind, unit, start) = match &v.kind {
-            VariableKind::Real {
-                start,
-                unit,
-                display_unit,
-                ..
-            } => (
-                "Real",
-                match (unit, display_unit) {
-                    (Some(u), Some(d)) => format!("{u} ({d})"),
-                    (Some(u), None) => (*u).to_owned(),
-                    _ => String::new(),
-                },
-                start.map(|s| format!("{s}")).unwrap_or_default(),
-            ),
-            VariableKind::Integer { start, .. } => (
-                "Integer",
-                String::new(),
-                start.map(|s| s.to_string()).unwrap_or_default(),
-            ),
-        };
+        let kind = if v.is_real() { "Real" } else { "Integer" };
+        let (unit, start) = (v.unit_label(), v.start_text().unwrap_or_default());
         text.push_str(&format!(
             "| `{}` | {} | {} | {kind} | {unit} | {start} | {} |\n",
             v.name,

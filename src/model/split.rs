@@ -553,13 +553,6 @@ impl TrackSubsystem {
         [hertz_stiffness(ch, c[0]), hertz_stiffness(ch, c[1])]
     }
 
-    /// `∂P_j/∂x_j = −k_H·∂w_r/∂x` at the current state.
-    pub fn contact_position_sensitivity(&self) -> [f64; 2] {
-        let k = self.contact_stiffness();
-        let slope = self.rail_slopes();
-        [-k[0] * slope[0], -k[1] * slope[1]]
-    }
-
     /// `∂w_r/∂x` under each wheel.
     pub fn rail_slopes(&self) -> [f64; 2] {
         self.rail_slopes_at(self.positions_now)
