@@ -51,6 +51,289 @@ fn input_signal(
     })
 }
 
+/// A Real output bound to the model quantity it reports. Declared once, it gives the variable
+/// of the table, its value reference (returned by the table build) and its value at every
+/// communication point (`value` over the model's output struct `T`), and, where the FMU
+/// provides one, its first derivative (`rate` over `R`, FMI 2.0 §4.2.1
+/// `fmi2GetRealOutputDerivatives`).
+///
+/// A per-wheel output is named `wheel[j].<name>`; its description may say `{j}` (1 or 2)
+/// and `{which}` (front or rear).
+pub struct Output<T: 'static, R: 'static = T> {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub unit: &'static str,
+    pub display_unit: Option<&'static str>,
+    pub value: fn(&T) -> f64,
+    pub rate: Option<fn(&R) -> f64>,
+    /// Per-wheel outputs: the same wheel's inputs it reacts to in the same instant (direct
+    /// feedthrough, `<ModelStructure>` dependencies).
+    pub depends_on: &'static [&'static str],
+}
+
+/// A Real input. A per-wheel input is named `wheel[j].<name>` like a per-wheel output.
+pub struct Input {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub unit: &'static str,
+    pub display_unit: Option<&'static str>,
+    pub min: Option<f64>,
+}
+
+/// The `speed` input every FMU has.
+pub const SPEED: Input = Input {
+    name: "speed",
+    description: "Vehicle speed along the rail (pure rolling); >= 0",
+    unit: "m/s",
+    display_unit: Some("km/h"),
+    min: Some(0.0),
+};
+
+/// The monitored sleeper (`monitor.sleeper`), reported by VehicleTrack.fmu and Track.fmu.
+pub const MONITOR: &[Output<crate::model::SleeperResponse>] = &[
+    Output {
+        name: "monitor.padForce",
+        description: "Rail pad force at the monitored sleeper (MODEL.md eq. 7)",
+        unit: "N",
+        display_unit: Some("kN"),
+        value: |r| r.pad_force,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "monitor.ballastForce",
+        description: "Ballast force F_b + S at the monitored sleeper (MODEL.md eq. 10)",
+        unit: "N",
+        display_unit: Some("kN"),
+        value: |r| r.ballast_force,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "monitor.railDisplacement",
+        description: "Rail displacement above the monitored sleeper",
+        unit: "m",
+        display_unit: Some("mm"),
+        value: |r| r.rail_displacement,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "monitor.sleeperDisplacement",
+        description: "Displacement of the monitored sleeper",
+        unit: "m",
+        display_unit: Some("mm"),
+        value: |r| r.sleeper_displacement,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "monitor.ballastDisplacement",
+        description: "Displacement of the ballast block under the monitored sleeper",
+        unit: "m",
+        display_unit: Some("mm"),
+        value: |r| r.ballast_displacement,
+        rate: None,
+        depends_on: &[],
+    },
+];
+
+/// The name of a per-wheel variable (`wheel` 1-based).
+pub(crate) fn wheel_name(wheel: usize, field: &str) -> String {
+    format!("wheel[{wheel}].{field}")
+}
+
+fn wheel_description(template: &str, wheel: usize) -> String {
+    let which = if wheel == 1 { "front" } else { "rear" };
+    template
+        .replace("{j}", &wheel.to_string())
+        .replace("{which}", which)
+}
+
+/// Outputs bound in a row of value references, written together.
+pub struct OutputBlock<T: 'static, R: 'static = T> {
+    first: usize,
+    outputs: &'static [Output<T, R>],
+}
+
+impl<T, R> Clone for OutputBlock<T, R> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T, R> Copy for OutputBlock<T, R> {}
+
+impl<T, R> OutputBlock<T, R> {
+    /// Writes every output of the block from `source`.
+    pub fn write(&self, values: &mut crate::fmi::Values, source: &T) {
+        for (offset, output) in self.outputs.iter().enumerate() {
+            let _ = values.set_real_at(self.first + offset, (output.value)(source));
+        }
+    }
+
+    /// The output at value reference `index`, if it is in this block.
+    pub fn find(&self, index: usize) -> Option<&'static Output<T, R>> {
+        index
+            .checked_sub(self.first)
+            .and_then(|offset| self.outputs.get(offset))
+    }
+}
+
+/// The first derivative of the output at `index` among `blocks`, each with the rates of its
+/// source; `what` names the outputs that have one, for the message of a refused request.
+fn output_rate<T, R>(
+    blocks: &[OutputBlock<T, R>],
+    rates: impl Fn(usize) -> R,
+    index: usize,
+    order: i32,
+    what: &str,
+) -> Result<f64, String> {
+    if order != 1 {
+        return Err(format!(
+            "only first derivatives are provided, not order {order}"
+        ));
+    }
+    for (block_index, block) in blocks.iter().enumerate() {
+        if let Some(rate) = block.find(index).and_then(|output| output.rate) {
+            return Ok(rate(&rates(block_index)));
+        }
+    }
+    Err(format!("a derivative is provided for {what} only"))
+}
+
+/// An FMU's variable table while it is built: each push returns the value reference of what
+/// it pushed (its position in the table, FMI 2.0 §2.2.7), which the adapter keeps, so no
+/// adapter ever looks a variable up by name.
+#[derive(Default)]
+pub(crate) struct Table {
+    variables: Vec<crate::fmi::Variable>,
+}
+
+impl Table {
+    pub(crate) fn push(&mut self, variable: crate::fmi::Variable) -> usize {
+        self.variables.push(variable);
+        self.variables.len() - 1
+    }
+
+    pub(crate) fn extend(&mut self, variables: impl IntoIterator<Item = crate::fmi::Variable>) {
+        self.variables.extend(variables);
+    }
+
+    /// A Real input (`wheel`: `Some(j)` for `wheel[j].<name>`) starting at `start`.
+    pub(crate) fn input(&mut self, input: &Input, wheel: Option<usize>, start: f64) -> usize {
+        let (name, description) = match wheel {
+            Some(j) => (
+                wheel_name(j, input.name),
+                wheel_description(input.description, j),
+            ),
+            None => (input.name.to_owned(), input.description.to_owned()),
+        };
+        self.push(
+            crate::fmi::Variable::real(
+                name,
+                description,
+                crate::fmi::Causality::Input,
+                crate::fmi::Variability::Continuous,
+            )
+            .unit(input.unit, input.display_unit)
+            .bounds(input.min, None)
+            .start(start),
+        )
+    }
+
+    /// The same input for wheel 1 and wheel 2.
+    pub(crate) fn wheel_inputs(&mut self, input: &Input, start: [f64; 2]) -> [usize; 2] {
+        [1, 2].map(|j| self.input(input, Some(j), start[j - 1]))
+    }
+
+    /// One output (`wheel` as for `input`).
+    pub(crate) fn output<T, R>(&mut self, output: &Output<T, R>, wheel: Option<usize>) -> usize {
+        let (name, description, depends_on) = match wheel {
+            Some(j) => (
+                wheel_name(j, output.name),
+                wheel_description(output.description, j),
+                output
+                    .depends_on
+                    .iter()
+                    .map(|input| wheel_name(j, input))
+                    .collect(),
+            ),
+            None => (
+                output.name.to_owned(),
+                output.description.to_owned(),
+                output.depends_on.iter().map(|s| (*s).to_owned()).collect(),
+            ),
+        };
+        let mut variable = crate::fmi::Variable::real(
+            name,
+            description,
+            crate::fmi::Causality::Output,
+            crate::fmi::Variability::Continuous,
+        )
+        .unit(output.unit, output.display_unit);
+        variable.dependencies = depends_on;
+        self.push(variable)
+    }
+
+    /// A block of outputs in a row (`wheel` as for `input`).
+    pub(crate) fn outputs<T, R>(
+        &mut self,
+        outputs: &'static [Output<T, R>],
+        wheel: Option<usize>,
+    ) -> OutputBlock<T, R> {
+        let first = self.variables.len();
+        for output in outputs {
+            self.output(output, wheel);
+        }
+        OutputBlock { first, outputs }
+    }
+
+    /// The same block for wheel 1, then for wheel 2.
+    pub(crate) fn wheel_outputs<T, R>(
+        &mut self,
+        outputs: &'static [Output<T, R>],
+    ) -> [OutputBlock<T, R>; 2] {
+        [1, 2].map(|j| self.outputs(outputs, Some(j)))
+    }
+
+    pub(crate) fn into_variables(self) -> Vec<crate::fmi::Variable> {
+        self.variables
+    }
+}
+
+/// The monitored sleeper: its probe and the `monitor.*` outputs it feeds.
+#[derive(Clone)]
+pub(crate) struct Monitor {
+    probe: crate::model::SleeperProbe,
+    outputs: OutputBlock<crate::model::SleeperResponse>,
+}
+
+impl Monitor {
+    /// The probe of the sleeper `monitor.sleeper` names, from the model's `probe`.
+    pub(crate) fn new<E: std::fmt::Display>(
+        values: &crate::fmi::Values,
+        outputs: OutputBlock<crate::model::SleeperResponse>,
+        probe: impl FnOnce(usize) -> Result<crate::model::SleeperProbe, E>,
+    ) -> Result<Monitor, String> {
+        let sleeper = parameters::read_monitor(values)?;
+        let probe = probe(sleeper).map_err(|e| format!("monitor.sleeper: {e}"))?;
+        Ok(Monitor { probe, outputs })
+    }
+
+    pub(crate) fn probe(&self) -> &crate::model::SleeperProbe {
+        &self.probe
+    }
+
+    pub(crate) fn write(
+        &self,
+        values: &mut crate::fmi::Values,
+        response: &crate::model::SleeperResponse,
+    ) {
+        self.outputs.write(values, response);
+    }
+}
+
 /// The FMUs that are packaged and shipped.
 pub fn adapters() -> &'static [&'static dyn FmuAdapter] {
     &[

@@ -6,166 +6,173 @@ use std::sync::OnceLock;
 
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
-use super::vehicle_track::{output, speed_input, wheel_output_name, MONITOR_OUTPUTS};
+use super::{Input, Monitor, Output, OutputBlock, Table, MONITOR, SPEED};
 use crate::fmi::{
     Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
 };
 use crate::model::split::TrackSubsystem;
 use crate::model::vehicle::Vehicle;
-use crate::model::{InputSignal, Parameters, SleeperProbe};
+use crate::model::{ContactOutputs, InputSignal, Parameters, SleeperResponse};
 
 pub struct Track;
 
-fn build() -> FmuDescription {
+/// `wheel[j].treadDisplacement`, the input from the vehicle.
+const TREAD_DISPLACEMENT: Input = Input {
+    name: "treadDisplacement",
+    description: "Tread displacement of wheel {j} (wheel centre minus defect depth, downward); \
+                  its value at initialization is the equilibrium datum",
+    unit: "m",
+    display_unit: Some("mm"),
+    min: None,
+};
+
+/// `wheel[j].position`, the input from the vehicle.
+const POSITION: Input = Input {
+    name: "position",
+    description: "Position of wheel {j} along the rail",
+    unit: "m",
+    display_unit: None,
+    min: None,
+};
+
+/// `wheel[j].contactForce`: reacts at once to the same wheel's tread and position (its rate is
+/// `output_derivative`'s, its partial derivatives `partial_derivative`'s).
+const CONTACT_FORCE: Output<ContactOutputs> = Output {
+    name: "contactForce",
+    description: "Wheel-rail contact force on wheel {j} (>= 0)",
+    unit: "N",
+    display_unit: Some("kN"),
+    value: |c| c.contact_force,
+    rate: None,
+    depends_on: &["treadDisplacement", "position"],
+};
+
+/// `wheel[j].railDisplacement`: reacts at once to the same wheel's position.
+const RAIL_DISPLACEMENT: Output<ContactOutputs> = Output {
+    name: "railDisplacement",
+    description: "Rail displacement under wheel {j} (downward)",
+    unit: "m",
+    display_unit: Some("mm"),
+    value: |c| c.rail_displacement,
+    rate: None,
+    depends_on: &["position"],
+};
+
+/// Where the parameters, inputs and outputs sit in the table (value references).
+#[derive(Clone, Copy)]
+struct Layout {
+    static_load: [usize; 2],
+    tread: [usize; 2],
+    position: [usize; 2],
+    speed: usize,
+    contact_force: [usize; 2],
+    rail_displacement: [usize; 2],
+    monitor: OutputBlock<SleeperResponse>,
+}
+
+fn build() -> (FmuDescription, Layout) {
     let defaults = Parameters::default();
     let loads = Vehicle::new(&defaults.vehicle).static_wheel_loads();
     let x0 = defaults.vehicle.initial_position;
     let start_positions = [x0, x0 - defaults.vehicle.wheelbase()];
-    let mut variables = Vec::new();
-    variables.extend(parameters::real_variables(TRACK));
-    variables.extend(parameters::track_integer_variables());
-    variables.extend(parameters::real_variables(CONTACT));
-    for wheel in 1..=2 {
-        variables.push(
+    let mut table = Table::default();
+    table.extend(parameters::real_variables(TRACK));
+    table.extend(parameters::track_integer_variables());
+    table.extend(parameters::real_variables(CONTACT));
+    let static_load = [1, 2].map(|wheel| {
+        table.push(
             Variable::real(
-                wheel_output_name(wheel, "staticLoad"),
+                super::wheel_name(wheel, "staticLoad"),
                 format!("Static load of wheel {wheel}: the track starts in equilibrium under it"),
                 Causality::Parameter,
                 Variability::Fixed,
             )
             .unit("N", Some("kN"))
             .start(loads[wheel - 1]),
-        );
-    }
-    variables.push(parameters::monitor_variable());
-    variables.extend(parameters::real_variables(SOLVER));
+        )
+    });
+    table.push(parameters::monitor_variable());
+    table.extend(parameters::real_variables(SOLVER));
+    let mut tread = [0; 2];
+    let mut position = [0; 2];
     for wheel in 1..=2 {
-        variables.push(
-            Variable::real(
-                wheel_output_name(wheel, "treadDisplacement"),
-                format!(
-                    "Tread displacement of wheel {wheel} (wheel centre minus defect depth, \
-                     downward); its value at initialization is the equilibrium datum"
-                ),
-                Causality::Input,
-                Variability::Continuous,
-            )
-            .unit("m", Some("mm"))
-            .start(0.0),
-        );
-        variables.push(
-            Variable::real(
-                wheel_output_name(wheel, "position"),
-                format!("Position of wheel {wheel} along the rail"),
-                Causality::Input,
-                Variability::Continuous,
-            )
-            .unit("m", None)
-            .start(start_positions[wheel - 1]),
-        );
+        tread[wheel - 1] = table.input(&TREAD_DISPLACEMENT, Some(wheel), 0.0);
+        position[wheel - 1] = table.input(&POSITION, Some(wheel), start_positions[wheel - 1]);
     }
-    variables.push(speed_input(defaults.speed));
+    let speed = table.input(&SPEED, None, defaults.speed);
+    let mut contact_force = [0; 2];
+    let mut rail_displacement = [0; 2];
     for wheel in 1..=2 {
-        let tread = wheel_output_name(wheel, "treadDisplacement");
-        let position = wheel_output_name(wheel, "position");
-        variables.push(
-            output(
-                &wheel_output_name(wheel, "contactForce"),
-                &format!("Wheel-rail contact force on wheel {wheel} (>= 0)"),
-                "N",
-                Some("kN"),
-            )
-            .depends_on(&[tread.as_str(), position.as_str()]),
-        );
-        variables.push(
-            output(
-                &wheel_output_name(wheel, "railDisplacement"),
-                &format!("Rail displacement under wheel {wheel} (downward)"),
-                "m",
-                Some("mm"),
-            )
-            .depends_on(&[position.as_str()]),
-        );
+        contact_force[wheel - 1] = table.output(&CONTACT_FORCE, Some(wheel));
+        rail_displacement[wheel - 1] = table.output(&RAIL_DISPLACEMENT, Some(wheel));
     }
-    for (name, description, unit, display) in MONITOR_OUTPUTS {
-        variables.push(output(name, description, unit, display));
-    }
-    super::fmu_description(
+    let monitor = table.outputs(MONITOR, None);
+    let description = super::fmu_description(
         "Track",
         "Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, \
                       subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel \
                       positions, gives contact forces",
-        variables,
+        table.into_variables(),
         1,
         documentation::track(),
-    )
+    );
+    let layout = Layout {
+        static_load,
+        tread,
+        position,
+        speed,
+        contact_force,
+        rail_displacement,
+        monitor,
+    };
+    (description, layout)
 }
 
-static DESCRIPTION: OnceLock<FmuDescription> = OnceLock::new();
+static DESCRIPTION: OnceLock<(FmuDescription, Layout)> = OnceLock::new();
+
+fn described() -> &'static (FmuDescription, Layout) {
+    DESCRIPTION.get_or_init(build)
+}
 
 impl FmuAdapter for Track {
     fn description(&self) -> &FmuDescription {
-        DESCRIPTION.get_or_init(build)
+        &described().0
     }
 
     fn initialize(&self, values: &Values, start_time: f64) -> Result<Box<dyn Simulation>, String> {
+        let layout = described().1;
         let mut params = Parameters::default();
         parameters::read_reals(TRACK, values, &mut params)?;
         parameters::read_reals(CONTACT, values, &mut params)?;
         parameters::read_reals(SOLVER, values, &mut params)?;
         parameters::read_track_integers(values, &mut params)?;
-        let index = |name: String| values.index_of(&name);
-        let tread = [
-            index(wheel_output_name(1, "treadDisplacement"))?,
-            index(wheel_output_name(2, "treadDisplacement"))?,
-        ];
-        let position = [
-            index(wheel_output_name(1, "position"))?,
-            index(wheel_output_name(2, "position"))?,
-        ];
-        let speed = values.index_of("speed")?;
-        let static_loads = [
-            values.real(&wheel_output_name(1, "staticLoad"))?,
-            values.real(&wheel_output_name(2, "staticLoad"))?,
-        ];
-        let positions = [values.real_at(position[0])?, values.real_at(position[1])?];
-        let datum = [values.real_at(tread[0])?, values.real_at(tread[1])?];
+        let read = |indices: [usize; 2]| -> Result<[f64; 2], String> {
+            Ok([values.real_at(indices[0])?, values.real_at(indices[1])?])
+        };
+        let static_loads = read(layout.static_load)?;
+        let positions = read(layout.position)?;
+        let datum = read(layout.tread)?;
+        let speed = values.real_at(layout.speed)?;
         let model = TrackSubsystem::new(
             &params.track,
             &params.contact,
             params.solver.max_step,
             static_loads,
             positions,
-            values.real_at(speed)?,
+            speed,
             Some(datum),
         )
         .map_err(|e| e.to_string())?;
-        let sleeper = parameters::read_monitor(values)?;
-        let probe = model
-            .sleeper_probe(sleeper)
-            .map_err(|e| format!("monitor.sleeper: {e}"))?;
-        let mut monitor_outputs = [0; 5];
-        for (slot, (name, ..)) in monitor_outputs.iter_mut().zip(MONITOR_OUTPUTS) {
-            *slot = values.index_of(name)?;
-        }
+        let monitor = Monitor::new(values, layout.monitor, |sleeper| {
+            model.sleeper_probe(sleeper)
+        })?;
         Ok(Box::new(TrackSimulation {
             model,
-            probe,
+            monitor,
             start_time,
-            tread,
-            position,
-            speed,
-            contact_force: [
-                index(wheel_output_name(1, "contactForce"))?,
-                index(wheel_output_name(2, "contactForce"))?,
-            ],
-            rail_displacement: [
-                index(wheel_output_name(1, "railDisplacement"))?,
-                index(wheel_output_name(2, "railDisplacement"))?,
-            ],
-            monitor_outputs,
+            layout,
             tread_rates: [0.0; 2],
-            speed_now: values.real_at(speed)?,
+            speed_now: speed,
         }))
     }
 }
@@ -173,14 +180,9 @@ impl FmuAdapter for Track {
 #[derive(Clone)]
 struct TrackSimulation {
     model: TrackSubsystem,
-    probe: SleeperProbe,
+    monitor: Monitor,
     start_time: f64,
-    tread: [usize; 2],
-    position: [usize; 2],
-    speed: usize,
-    contact_force: [usize; 2],
-    rail_displacement: [usize; 2],
-    monitor_outputs: [usize; 5],
+    layout: Layout,
     /// Tread rates and speed at the end of the last step (Taylor polynomial of the inputs),
     /// for the contact-force rate.
     tread_rates: [f64; 2],
@@ -190,14 +192,14 @@ struct TrackSimulation {
 impl Simulation for TrackSimulation {
     fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String> {
         let tread = [
-            super::input_signal(inputs, self.tread[0])?,
-            super::input_signal(inputs, self.tread[1])?,
+            super::input_signal(inputs, self.layout.tread[0])?,
+            super::input_signal(inputs, self.layout.tread[1])?,
         ];
-        let speed = super::input_signal(inputs, self.speed)?;
+        let speed = super::input_signal(inputs, self.layout.speed)?;
         // The wheels advance with the speed inside the step: x_j(τ) = x_j + ∫ v dτ.
         let positions = [0, 1].map(|j| -> Result<InputSignal, String> {
             Ok(InputSignal {
-                value: inputs.real_at(self.position[j])?,
+                value: inputs.real_at(self.layout.position[j])?,
                 first: speed.value,
                 second: speed.first,
             })
@@ -247,22 +249,25 @@ impl Simulation for TrackSimulation {
         input: usize,
     ) -> Result<f64, String> {
         let tread = [
-            values.real_at(self.tread[0])?,
-            values.real_at(self.tread[1])?,
+            values.real_at(self.layout.tread[0])?,
+            values.real_at(self.layout.tread[1])?,
         ];
         let positions = [
-            values.real_at(self.position[0])?,
-            values.real_at(self.position[1])?,
+            values.real_at(self.layout.position[0])?,
+            values.real_at(self.layout.position[1])?,
         ];
         for j in 0..2 {
-            let (force, rail) = (self.contact_force[j], self.rail_displacement[j]);
+            let (force, rail) = (
+                self.layout.contact_force[j],
+                self.layout.rail_displacement[j],
+            );
             if output != force && output != rail {
                 continue;
             }
-            if input == self.tread[j] && output == force {
+            if input == self.layout.tread[j] && output == force {
                 return Ok(self.model.contact_stiffness_at(tread, positions)[j]);
             }
-            if input == self.position[j] {
+            if input == self.layout.position[j] {
                 let slope = self.model.rail_slopes_at(positions)[j];
                 if output == rail {
                     return Ok(slope);
@@ -276,25 +281,19 @@ impl Simulation for TrackSimulation {
     fn write_outputs(&self, values: &mut Values) {
         // The contact forces react to the inputs as they are now (direct feedthrough).
         let read = |index: usize| values.real_at(index).unwrap_or(f64::NAN);
-        let tread = [read(self.tread[0]), read(self.tread[1])];
-        let positions = [read(self.position[0]), read(self.position[1])];
-        let forces = self.model.contact_forces_at(tread, positions);
-        let rail = self.model.rail_displacements_at(positions);
-        for j in 0..2 {
-            let _ = values.set_real_at(self.contact_force[j], forces[j]);
-            let _ = values.set_real_at(self.rail_displacement[j], rail[j]);
+        let tread = [read(self.layout.tread[0]), read(self.layout.tread[1])];
+        let positions = [read(self.layout.position[0]), read(self.layout.position[1])];
+        let contacts = self.model.contact_outputs_at(tread, positions);
+        for (j, contact) in contacts.iter().enumerate() {
+            for (output, index) in [
+                (&CONTACT_FORCE, self.layout.contact_force[j]),
+                (&RAIL_DISPLACEMENT, self.layout.rail_displacement[j]),
+            ] {
+                let _ = values.set_real_at(index, (output.value)(contact));
+            }
         }
-        let r = self.model.sleeper_response(&self.probe);
-        let monitor = [
-            r.pad_force,
-            r.ballast_force,
-            r.rail_displacement,
-            r.sleeper_displacement,
-            r.ballast_displacement,
-        ];
-        for (&index, value) in self.monitor_outputs.iter().zip(monitor) {
-            let _ = values.set_real_at(index, value);
-        }
+        let response = self.model.sleeper_response(self.monitor.probe());
+        self.monitor.write(values, &response);
     }
 
     /// Contact-force rate `k_H (u̇ − ẇ_r − v ∂w_r/∂x)` with the inputs' rates at the end of the
@@ -308,7 +307,7 @@ impl Simulation for TrackSimulation {
         let rates = self
             .model
             .contact_force_rates(self.tread_rates, self.speed_now);
-        for (&output, rate) in self.contact_force.iter().zip(rates) {
+        for (&output, rate) in self.layout.contact_force.iter().zip(rates) {
             if index == output {
                 return Ok(rate);
             }

@@ -1,4 +1,7 @@
-//! Nonlinear Hertz wheel–rail contact with loss of contact (MODEL.md "Wheel–rail contact").
+//! Nonlinear Hertz wheel–rail contact with loss of contact (MODEL.md "Wheel–rail contact"),
+//! and the two contacts as moving point loads on the rail.
+
+use super::track::{PointLoad, Track};
 
 /// Contact force `P = C_H·max(0, δ)^{3/2}` for the compression `δ = w_w − w_r − r` (m).
 pub fn hertz_force(hertz_coefficient: f64, compression: f64) -> f64 {
@@ -25,5 +28,116 @@ pub fn hertz_compression(hertz_coefficient: f64, force: f64) -> f64 {
         (force / hertz_coefficient).powf(2.0 / 3.0)
     } else {
         0.0
+    }
+}
+
+/// Mode shapes at the last two positions of one wheel: RK4 evaluates each position twice
+/// (stages 2 and 3) and the end of one step is the start of the next.
+#[derive(Debug, Clone)]
+pub(crate) struct ModeShapeCache {
+    positions: [f64; 2],
+    shapes: [Vec<f64>; 2],
+    newest: usize,
+}
+
+impl ModeShapeCache {
+    pub(crate) fn new(modes: usize) -> Self {
+        ModeShapeCache {
+            positions: [f64::NAN; 2],
+            shapes: [vec![0.0; modes], vec![0.0; modes]],
+            newest: 0,
+        }
+    }
+
+    /// Index of the slot holding the shape at `x`, computing it if needed.
+    #[inline(always)]
+    pub(crate) fn slot(&mut self, track: &Track, x: f64) -> usize {
+        for slot in 0..2 {
+            if self.positions[slot].to_bits() == x.to_bits() {
+                return slot;
+            }
+        }
+        let slot = 1 - self.newest;
+        track.mode_shape(x, &mut self.shapes[slot]);
+        self.positions[slot] = x;
+        self.newest = slot;
+        slot
+    }
+
+    /// The shape at `x` if it is cached.
+    pub(crate) fn find(&self, x: f64) -> Option<&[f64]> {
+        (0..2)
+            .find(|&slot| self.positions[slot].to_bits() == x.to_bits())
+            .map(|slot| self.shapes[slot].as_slice())
+    }
+
+    pub(crate) fn shape(&self, slot: usize) -> &[f64] {
+        &self.shapes[slot]
+    }
+}
+
+/// The two wheel–rail contacts acting on the track: the Hertz law at each wheel and the
+/// moving point loads it puts on the rail (MODEL.md "Wheel–rail contact"), shared by the
+/// monolithic model and the track subsystem.
+#[derive(Debug, Clone)]
+pub(crate) struct WheelRailContacts {
+    pub(crate) hertz_coefficient: f64,
+    shapes: [ModeShapeCache; 2],
+}
+
+impl WheelRailContacts {
+    pub(crate) fn new(hertz_coefficient: f64, modes: usize) -> Self {
+        WheelRailContacts {
+            hertz_coefficient,
+            shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
+        }
+    }
+
+    /// The contact forces for wheel treads at `tread` (wheel centre minus defect depth) over
+    /// `positions`, and the track's rate of change under them into `track_rate`.
+    #[inline(always)]
+    pub(crate) fn track_derivative(
+        &mut self,
+        track: &mut Track,
+        track_state: &[f64],
+        positions: [f64; 2],
+        tread: [f64; 2],
+        track_rate: &mut [f64],
+    ) -> [f64; 2] {
+        let slots = [
+            self.shapes[0].slot(track, positions[0]),
+            self.shapes[1].slot(track, positions[1]),
+        ];
+        let mut forces = [0.0; 2];
+        for j in 0..2 {
+            let rail = track.rail_displacement(track_state, self.shapes[j].shape(slots[j]));
+            forces[j] = hertz_force(self.hertz_coefficient, tread[j] - rail);
+        }
+        let loads = [
+            PointLoad {
+                force: forces[0],
+                shape: self.shapes[0].shape(slots[0]),
+            },
+            PointLoad {
+                force: forces[1],
+                shape: self.shapes[1].shape(slots[1]),
+            },
+        ];
+        track.derivative(track_state, &loads, track_rate);
+        forces
+    }
+
+    /// `w_r(x)` under wheel `wheel` at `x`, from the cached mode shape when there is one.
+    pub(crate) fn rail_displacement(
+        &self,
+        track: &Track,
+        track_state: &[f64],
+        wheel: usize,
+        x: f64,
+    ) -> f64 {
+        match self.shapes.get(wheel).and_then(|cache| cache.find(x)) {
+            Some(shape) => track.rail_displacement(track_state, shape),
+            None => track.rail_displacement(track_state, &track.mode_shape_at(x)),
+        }
     }
 }

@@ -1,5 +1,9 @@
 //! Time integration: the classical fourth-order Runge–Kutta scheme behind a small interface,
-//! and the sub-stepping that never exceeds `max_step` and lands exactly on the requested time.
+//! the sub-stepping that never exceeds `max_step` and lands exactly on the requested time, and
+//! the transactional `Trajectory` every runner steps with.
+
+use super::error::ModelError;
+use super::guards::{check_finite, check_span, Watched};
 
 /// A first-order system `ẏ = f(t, y)`. `&mut self` lets a system keep work space and caches.
 pub trait OdeSystem {
@@ -143,6 +147,94 @@ where
         check(*time, state)?;
         if last {
             return Ok(());
+        }
+    }
+}
+
+/// A state vector with its clock, stepped as a transaction: a call of `advance` either reaches
+/// its end with every step checked, or fails and leaves state and clock as they were (so a host
+/// may retry or roll back, FMI 2.0 §4.2.2 `fmi2DoStep` returning `fmi2Error`). The runners of the
+/// monolithic model and of both subsystems step through it.
+#[derive(Debug, Clone)]
+pub struct Trajectory {
+    state: Vec<f64>,
+    time: f64,
+    stepper: Rk4,
+    max_step: f64,
+    /// The state at the start of the running call, restored if it fails (kept to reuse its
+    /// storage: no allocation per call).
+    backup: Vec<f64>,
+}
+
+impl Trajectory {
+    /// `state` at t = 0, stepped in RK4 steps of at most `max_step`.
+    pub fn new(state: Vec<f64>, max_step: f64) -> Self {
+        Trajectory {
+            stepper: Rk4::new(state.len()),
+            backup: Vec::with_capacity(state.len()),
+            state,
+            time: 0.0,
+            max_step,
+        }
+    }
+
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// The state, for a caller that replaces it whole (same length, checked by the caller).
+    pub fn state_mut(&mut self) -> &mut [f64] {
+        &mut self.state
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
+    pub fn max_step(&self) -> f64 {
+        self.max_step
+    }
+
+    /// The span from now to `end`, if the integrator can cover it in one call.
+    pub fn span_to(&self, end: f64) -> Result<f64, ModelError> {
+        check_span(self.time, end, self.max_step)
+    }
+
+    /// Steps `system` from now to exactly `end`, checking after every step that the state is
+    /// finite and the `watched` values physical. Returns the span covered; on error the state
+    /// and the clock are those of the start of the call.
+    pub fn advance<S: OdeSystem>(
+        &mut self,
+        system: &mut S,
+        end: f64,
+        watched: &[Watched],
+    ) -> Result<f64, ModelError> {
+        self.span_to(end)?;
+        self.backup.clear();
+        self.backup.extend_from_slice(&self.state);
+        let (start, mut time) = (self.time, self.time);
+        let result = integrate(
+            &mut self.stepper,
+            system,
+            &mut time,
+            &mut self.state,
+            end,
+            self.max_step,
+            |t, state| check_finite(t, state, watched),
+        );
+        match result {
+            Ok(()) => {
+                self.time = time;
+                Ok(time - start)
+            }
+            Err(error) => {
+                self.state.copy_from_slice(&self.backup);
+                Err(error)
+            }
         }
     }
 }

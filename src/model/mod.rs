@@ -8,6 +8,8 @@
 pub mod contact;
 pub mod defects;
 pub mod error;
+pub mod guards;
+pub(crate) mod initial;
 pub mod integrator;
 pub mod outputs;
 pub mod params;
@@ -19,7 +21,7 @@ pub mod vehicle;
 
 pub use error::ModelError;
 pub use integrator::InputSignal;
-pub use outputs::{BodyOutputs, Outputs, WheelOutputs};
+pub use outputs::{BodyOutputs, ContactOutputs, Outputs, VehicleWheelOutputs, WheelOutputs};
 pub use params::{Flat, ParameterError, Parameters};
 pub use scenarios::Scenario;
 pub use system::Monolithic;

@@ -34,3 +34,31 @@ pub struct Outputs {
     pub wheels: [WheelOutputs; 2],
     pub body: BodyOutputs,
 }
+
+/// One wheel of the vehicle on its own (`split::VehicleSubsystem`), in the vehicle's datum.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VehicleWheelOutputs {
+    /// Tread displacement `w_wj − r_j(s)` (m, downward).
+    pub tread_displacement: f64,
+    /// Its rate `ẇ_wj − v·dr_j/ds` (m/s).
+    pub tread_velocity: f64,
+    /// Position along the rail `x_j` (m).
+    pub position: f64,
+    /// Its rate, the speed `v` (m/s).
+    pub speed: f64,
+    /// Wheel centre displacement `w_wj` (m, downward).
+    pub displacement: f64,
+    /// Defect depth at the contact point `r_j(s)` (m).
+    pub flat_depth: f64,
+    /// Primary suspension ("bearing") force (N, compression positive).
+    pub bearing_force: f64,
+}
+
+/// One wheel's contact as the track on its own reports it (`split::TrackSubsystem`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactOutputs {
+    /// Wheel–rail contact force `P_j` (N, ≥ 0).
+    pub contact_force: f64,
+    /// Rail displacement under the wheel `w_r(x_j)` (m, downward).
+    pub rail_displacement: f64,
+}

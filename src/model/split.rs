@@ -9,18 +9,24 @@
 //!
 //! Over a step every input is the polynomial of an `InputSignal`: held, linear, or quadratic.
 
-use super::contact::{hertz_compression, hertz_force, hertz_stiffness};
+use super::contact::{hertz_compression, hertz_force, hertz_stiffness, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::integrator::{integrate, InputSignal, OdeSystem, Rk4};
-use super::outputs::BodyOutputs;
+use super::guards::{check_dynamic_state, check_input, check_on_track, check_speed, Watched};
+use super::initial::moving_start;
+use super::integrator::{InputSignal, OdeSystem, Trajectory};
+use super::outputs::{BodyOutputs, ContactOutputs, VehicleWheelOutputs};
 use super::params::{ContactParams, Flat, TrackParams, VehicleParams};
-use super::system::{
-    body_outputs, check_dynamic_state, check_finite, check_on_track, check_span, check_speed,
-    WheelRailContacts,
-};
+use super::system::{body_outputs, WATCHED_WHEELS};
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
+
+/// The track subsystem's value watched for divergence: the first rail mode, which carries
+/// most of the rail's static deflection.
+const WATCHED_RAIL: [Watched; 1] = [Watched {
+    index: 0,
+    name: "rail mode amplitude q1",
+}];
 
 // ---------------------------------------------------------------------------------------------
 // Vehicle
@@ -47,12 +53,9 @@ pub struct VehicleSubsystem {
     equations: VehicleEquations,
     profiles: [WheelProfile; 2],
     initial_position: f64,
-    state: Vec<f64>,
-    time: f64,
+    trajectory: Trajectory,
     rolled: f64,
     speed: f64,
-    stepper: Rk4,
-    max_step: f64,
 }
 
 impl VehicleSubsystem {
@@ -105,12 +108,9 @@ impl VehicleSubsystem {
                 WheelProfile::new(&flats[1], params.wheel_radius),
             ],
             initial_position: params.initial_position,
-            stepper: Rk4::new(state.len()),
-            state,
-            time: 0.0,
+            trajectory: Trajectory::new(state, max_step),
             rolled: 0.0,
             speed,
-            max_step,
         })
     }
 
@@ -119,11 +119,11 @@ impl VehicleSubsystem {
     }
 
     pub fn time(&self) -> f64 {
-        self.time
+        self.trajectory.time()
     }
 
     pub fn state(&self) -> &[f64] {
-        &self.state
+        self.trajectory.state()
     }
 
     pub fn rolled(&self) -> f64 {
@@ -137,56 +137,36 @@ impl VehicleSubsystem {
         contact: [InputSignal; 2],
         speed: InputSignal,
     ) -> Result<(), ModelError> {
-        let span = check_span(self.time, end, self.max_step)?;
+        let span = self.trajectory.span_to(end)?;
         check_speed(&speed, span)?;
         for (j, force) in contact.iter().enumerate() {
-            if !force.is_finite() {
-                return Err(ModelError::Input(format!(
-                    "wheel[{}].contactForce must be finite, got {} N",
-                    j + 1,
-                    force.value
-                )));
-            }
+            check_input(&format!("wheel[{}].contactForce", j + 1), force, "N")?;
         }
         self.equations.contact = contact;
-        self.equations.step_start = self.time;
-        let saved = self.state.clone();
-        let (start, mut time) = (self.time, self.time);
-        let result = integrate(
-            &mut self.stepper,
-            &mut self.equations,
-            &mut time,
-            &mut self.state,
-            end,
-            self.max_step,
-            |t, state| check_finite(t, state, WHEEL[0], WHEEL[1]),
-        );
-        if result.is_err() {
-            // A failed call leaves the vehicle where it was.
-            self.state = saved;
-            return result;
-        }
-        self.rolled += speed.integral(time - start);
-        self.speed = speed.at(time - start);
-        self.time = time;
+        self.equations.step_start = self.trajectory.time();
+        let covered = self
+            .trajectory
+            .advance(&mut self.equations, end, &WATCHED_WHEELS)?;
+        self.rolled += speed.integral(covered);
+        self.speed = speed.at(covered);
         Ok(())
     }
 
     /// Everything that changes during a run: time, rolled distance, speed and the state.
     pub fn dynamic_state(&self) -> Vec<f64> {
-        let mut values = vec![self.time, self.rolled, self.speed];
-        values.extend_from_slice(&self.state);
+        let mut values = vec![self.time(), self.rolled, self.speed];
+        values.extend_from_slice(self.trajectory.state());
         values
     }
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 3, self.state.len())?;
-        self.time = values[0];
+        let state = check_dynamic_state(values, 3, self.trajectory.state().len())?;
+        self.trajectory.set_time(values[0]);
         self.rolled = values[1];
         self.speed = values[2];
-        self.equations.step_start = self.time;
-        self.state.copy_from_slice(state);
+        self.equations.step_start = values[0];
+        self.trajectory.state_mut().copy_from_slice(state);
         Ok(())
     }
 
@@ -205,15 +185,18 @@ impl VehicleSubsystem {
     }
 
     pub fn wheel_displacements(&self) -> [f64; 2] {
-        [self.state[WHEEL[0]], self.state[WHEEL[1]]]
+        [
+            self.trajectory.state()[WHEEL[0]],
+            self.trajectory.state()[WHEEL[1]],
+        ]
     }
 
     /// Tread displacement `w_wj − r_j(s)` (absolute, as the wheel centres).
     pub fn tread_displacements(&self) -> [f64; 2] {
         let depth = self.flat_depths();
         [
-            self.state[WHEEL[0]] - depth[0],
-            self.state[WHEEL[1]] - depth[1],
+            self.trajectory.state()[WHEEL[0]] - depth[0],
+            self.trajectory.state()[WHEEL[1]] - depth[1],
         ]
     }
 
@@ -221,8 +204,8 @@ impl VehicleSubsystem {
     pub fn tread_velocities(&self) -> [f64; 2] {
         let mut rates = [0.0; 2];
         for j in 0..2 {
-            rates[j] =
-                self.state[RATES + WHEEL[j]] - self.speed * self.profiles[j].slope(self.rolled);
+            rates[j] = self.trajectory.state()[RATES + WHEEL[j]]
+                - self.speed * self.profiles[j].slope(self.rolled);
         }
         rates
     }
@@ -231,12 +214,31 @@ impl VehicleSubsystem {
     pub fn bearing_forces(&self) -> [f64; 2] {
         self.equations
             .vehicle
-            .suspension_forces(&self.state)
+            .suspension_forces(self.trajectory.state())
             .bearing
     }
 
+    /// Every wheel quantity of the vehicle at the current instant (index 0: front wheel).
+    pub fn wheel_outputs(&self) -> [VehicleWheelOutputs; 2] {
+        let tread = self.tread_displacements();
+        let tread_velocity = self.tread_velocities();
+        let positions = self.wheel_positions();
+        let displacement = self.wheel_displacements();
+        let depth = self.flat_depths();
+        let bearing = self.bearing_forces();
+        [0, 1].map(|j| VehicleWheelOutputs {
+            tread_displacement: tread[j],
+            tread_velocity: tread_velocity[j],
+            position: positions[j],
+            speed: self.speed,
+            displacement: displacement[j],
+            flat_depth: depth[j],
+            bearing_force: bearing[j],
+        })
+    }
+
     pub fn body(&self) -> BodyOutputs {
-        body_outputs(&self.state[..VEHICLE_STATES])
+        body_outputs(&self.trajectory.state()[..VEHICLE_STATES])
     }
 
     /// The speed at the current instant.
@@ -277,19 +279,11 @@ impl OdeSystem for TrackEquations {
 #[derive(Debug, Clone)]
 pub struct TrackSubsystem {
     equations: TrackEquations,
-    state: Vec<f64>,
-    time: f64,
-    stepper: Rk4,
-    max_step: f64,
+    trajectory: Trajectory,
     /// Inputs at the current instant.
     tread_now: [f64; 2],
     positions_now: [f64; 2],
-    /// The state at the start of `advance`, restored if the call fails.
-    backup: Vec<f64>,
 }
-
-/// Step of the central difference of the quasi-static moving start (m).
-const MOVING_START_STEP: f64 = 1e-4;
 
 impl TrackSubsystem {
     /// The track in static equilibrium under `static_loads` at `positions` (front, rear), with
@@ -321,22 +315,12 @@ impl TrackSubsystem {
         check_speed(&InputSignal::held(speed), 0.0)?;
         let track = Track::new(track_params);
         check_on_track(0.0, positions, track.rail_length())?;
-        let static_at = |shift: f64| {
+        let state = moving_start(speed, positions, track.rail_length(), &[0], |shift| {
             track.static_state(&[
                 (positions[0] + shift, static_loads[0]),
                 (positions[1] + shift, static_loads[1]),
             ])
-        };
-        let mut state = static_at(0.0);
-        if speed != 0.0 {
-            let margin = positions[1].min(track.rail_length() - positions[0]);
-            let eps = MOVING_START_STEP.min(0.5 * margin);
-            let (ahead, behind) = (static_at(eps), static_at(-eps));
-            let half = state.len() / 2;
-            for i in 0..half {
-                state[half + i] = speed * (ahead[i] - behind[i]) / (2.0 * eps);
-            }
-        }
+        });
         let mut tread_offset = [0.0; 2];
         let mut tread_now = [0.0; 2];
         for j in 0..2 {
@@ -351,7 +335,6 @@ impl TrackSubsystem {
             }
         }
         Ok(TrackSubsystem {
-            stepper: Rk4::new(state.len()),
             equations: TrackEquations {
                 contacts: WheelRailContacts::new(contact.hertz_coefficient, track.mode_count()),
                 track,
@@ -366,21 +349,18 @@ impl TrackSubsystem {
                 tread_offset,
                 step_start: 0.0,
             },
-            state,
-            time: 0.0,
-            max_step,
+            trajectory: Trajectory::new(state, max_step),
             tread_now,
             positions_now: positions,
-            backup: Vec::new(),
         })
     }
 
     pub fn time(&self) -> f64 {
-        self.time
+        self.trajectory.time()
     }
 
     pub fn state(&self) -> &[f64] {
-        &self.state
+        self.trajectory.state()
     }
 
     pub fn track(&self) -> &Track {
@@ -405,7 +385,7 @@ impl TrackSubsystem {
         let mut rates = [0.0; 2];
         for j in 0..2 {
             let shape = track.mode_shape_at(self.positions_now[j]);
-            rates[j] = track.rail_velocity(&self.state, &shape) + speed * slope[j];
+            rates[j] = track.rail_velocity(self.trajectory.state(), &shape) + speed * slope[j];
         }
         rates
     }
@@ -417,26 +397,18 @@ impl TrackSubsystem {
         tread: [InputSignal; 2],
         positions: [InputSignal; 2],
     ) -> Result<(), ModelError> {
-        let span = check_span(self.time, end, self.max_step)?;
+        let span = self.trajectory.span_to(end)?;
         for j in 0..2 {
-            if !tread[j].is_finite() {
-                return Err(ModelError::Input(format!(
-                    "wheel[{}].treadDisplacement must be finite, got {} m",
-                    j + 1,
-                    tread[j].value
-                )));
-            }
-            if !positions[j].is_finite() {
-                return Err(ModelError::Input(format!(
-                    "wheel[{}].position must be finite, got {} m",
-                    j + 1,
-                    positions[j].value
-                )));
-            }
+            check_input(
+                &format!("wheel[{}].treadDisplacement", j + 1),
+                &tread[j],
+                "m",
+            )?;
+            check_input(&format!("wheel[{}].position", j + 1), &positions[j], "m")?;
         }
         let rail_length = self.equations.track.rail_length();
         check_on_track(
-            self.time,
+            self.time(),
             [positions[0].value, positions[1].value],
             rail_length,
         )?;
@@ -447,51 +419,35 @@ impl TrackSubsystem {
         )?;
         self.equations.tread = tread;
         self.equations.positions = positions;
-        self.equations.step_start = self.time;
-        self.backup.clear();
-        self.backup.extend_from_slice(&self.state);
-        let (start, mut time) = (self.time, self.time);
-        let result = integrate(
-            &mut self.stepper,
-            &mut self.equations,
-            &mut time,
-            &mut self.state,
-            end,
-            self.max_step,
-            |t, state| check_finite(t, state, 0, 0),
-        );
-        if result.is_err() {
-            // A failed call leaves the track where it was.
-            self.state.copy_from_slice(&self.backup);
-            return result;
-        }
-        let tau = time - start;
+        self.equations.step_start = self.trajectory.time();
+        let tau = self
+            .trajectory
+            .advance(&mut self.equations, end, &WATCHED_RAIL)?;
         self.tread_now = [tread[0].at(tau), tread[1].at(tau)];
         self.positions_now = [positions[0].at(tau), positions[1].at(tau)];
-        self.time = time;
         Ok(())
     }
 
     /// Everything that changes during a run: time, inputs of the current instant, the tread
     /// datum offset and the state vector.
     pub fn dynamic_state(&self) -> Vec<f64> {
-        let mut values = vec![self.time];
+        let mut values = vec![self.time()];
         values.extend_from_slice(&self.tread_now);
         values.extend_from_slice(&self.positions_now);
         values.extend_from_slice(&self.equations.tread_offset);
-        values.extend_from_slice(&self.state);
+        values.extend_from_slice(self.trajectory.state());
         values
     }
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 7, self.state.len())?;
-        self.time = values[0];
+        let state = check_dynamic_state(values, 7, self.trajectory.state().len())?;
+        self.trajectory.set_time(values[0]);
         self.tread_now = [values[1], values[2]];
         self.positions_now = [values[3], values[4]];
         self.equations.tread_offset = [values[5], values[6]];
-        self.equations.step_start = self.time;
-        self.state.copy_from_slice(state);
+        self.equations.step_start = values[0];
+        self.trajectory.state_mut().copy_from_slice(state);
         Ok(())
     }
 
@@ -515,7 +471,7 @@ impl TrackSubsystem {
         let eq = &self.equations;
         [0, 1].map(|j| {
             eq.contacts
-                .rail_displacement(&eq.track, &self.state, j, positions[j])
+                .rail_displacement(&eq.track, self.trajectory.state(), j, positions[j])
         })
     }
 
@@ -538,6 +494,16 @@ impl TrackSubsystem {
         let c = self.compressions(tread, positions);
         let ch = self.equations.contacts.hertz_coefficient;
         [hertz_force(ch, c[0]), hertz_force(ch, c[1])]
+    }
+
+    /// Contact force and rail displacement under each wheel for the given inputs.
+    pub fn contact_outputs_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [ContactOutputs; 2] {
+        let forces = self.contact_forces_at(tread, positions);
+        let rail = self.rail_displacements_at(positions);
+        [0, 1].map(|j| ContactOutputs {
+            contact_force: forces[j],
+            rail_displacement: rail[j],
+        })
     }
 
     /// `∂P_j/∂u_j`: the contact stiffness (the only direct dependence of a contact force on
@@ -564,7 +530,7 @@ impl TrackSubsystem {
         let mut slope_shape = vec![0.0; track.mode_count()];
         positions.map(|x| {
             track.mode_slope(x, &mut slope_shape);
-            track.rail_displacement(&self.state, &slope_shape)
+            track.rail_displacement(self.trajectory.state(), &slope_shape)
         })
     }
 
@@ -576,7 +542,7 @@ impl TrackSubsystem {
         let mut rates = [0.0; 2];
         for j in 0..2 {
             let shape = track.mode_shape_at(self.positions_now[j]);
-            let rail_rate = track.rail_velocity(&self.state, &shape);
+            let rail_rate = track.rail_velocity(self.trajectory.state(), &shape);
             rates[j] = k[j] * (tread_rates[j] - rail_rate - speed * slope[j]);
         }
         rates
@@ -593,6 +559,8 @@ impl TrackSubsystem {
     }
 
     pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
-        self.equations.track.sleeper_response(&self.state, probe)
+        self.equations
+            .track
+            .sleeper_response(self.trajectory.state(), probe)
     }
 }

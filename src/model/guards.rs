@@ -1,0 +1,177 @@
+//! The checks every runner makes before and while it steps: a forward span the integrator can
+//! cover, a usable speed, wheels on the modelled rail, a finite and physical state, a saved
+//! state of the right shape. Each names what it checks, so a refused call says which value was
+//! wrong.
+
+use super::error::ModelError;
+use super::integrator::InputSignal;
+
+/// Largest displacement of a watched state value taken as physical (m): beyond it the run
+/// has diverged.
+pub const ABSURD_DISPLACEMENT: f64 = 1.0;
+
+/// Most RK4 steps one call may take: 10⁷ steps (about 20 s of computing, 780 s simulated at
+/// 78 µs). A longer call is refused at once instead of hanging its host.
+pub const MAX_STEPS_PER_CALL: f64 = 1e7;
+
+/// A state value watched for divergence, with the name a message gives it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Watched {
+    pub index: usize,
+    pub name: &'static str,
+}
+
+/// The span from `time` to `end`, if it is a forward span the integrator can cover.
+pub fn check_span(time: f64, end: f64, max_step: f64) -> Result<f64, ModelError> {
+    let span = end - time;
+    if !(end.is_finite() && span >= 0.0) {
+        return Err(ModelError::Input(format!(
+            "cannot advance from t = {time} s to t = {end} s"
+        )));
+    }
+    if span / max_step > MAX_STEPS_PER_CALL {
+        return Err(ModelError::Input(format!(
+            "a step of {span} s needs {:.3e} RK4 steps of at most solver.maxStep = {max_step} s; \
+             at most {MAX_STEPS_PER_CALL:e} are taken in one call: use shorter communication steps",
+            (span / max_step).ceil()
+        )));
+    }
+    Ok(span)
+}
+
+/// A finite speed that is not negative at the start nor at the end of a step of `span`.
+pub fn check_speed(speed: &InputSignal, span: f64) -> Result<(), ModelError> {
+    if !speed.is_finite() {
+        return Err(ModelError::Input(format!(
+            "speed must be finite, got {} m/s (rate {}, {})",
+            speed.value, speed.first, speed.second
+        )));
+    }
+    let end_speed = speed.at(span);
+    if speed.value < 0.0 || end_speed < 0.0 {
+        return Err(ModelError::Input(format!(
+            "speed must not be negative (the vehicle runs towards +x), got {} m/s at the start \
+             and {end_speed} m/s at the end of the step",
+            speed.value
+        )));
+    }
+    Ok(())
+}
+
+/// An input signal that is finite over the step; `name` and `unit` go into the message.
+pub fn check_input(name: &str, signal: &InputSignal, unit: &str) -> Result<(), ModelError> {
+    if signal.is_finite() {
+        return Ok(());
+    }
+    Err(ModelError::Input(format!(
+        "{name} must be finite, got {} {unit}",
+        signal.value
+    )))
+}
+
+/// Both wheels strictly between the rail's simply supported ends at `time`.
+pub fn check_on_track(time: f64, positions: [f64; 2], rail_length: f64) -> Result<(), ModelError> {
+    for (j, &x) in positions.iter().enumerate() {
+        if !(x > 0.0 && x < rail_length) {
+            return Err(ModelError::LeftTrack {
+                time,
+                wheel: j + 1,
+                position: x,
+                rail_length,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Every state value finite and each watched value within `ABSURD_DISPLACEMENT`.
+pub fn check_finite(time: f64, state: &[f64], watched: &[Watched]) -> Result<(), ModelError> {
+    if !all_finite(state) {
+        return Err(ModelError::Diverged {
+            time,
+            what: "a state became NaN or infinite".into(),
+        });
+    }
+    for watch in watched {
+        let value = state.get(watch.index).copied().unwrap_or(0.0);
+        if value.abs() > ABSURD_DISPLACEMENT {
+            return Err(ModelError::Diverged {
+                time,
+                what: format!("{} reached {value:.3} m", watch.name),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// `0·v` is 0 for a finite `v` and NaN otherwise; summed in independent lanes this checks a
+/// whole state at vector speed.
+pub fn all_finite(values: &[f64]) -> bool {
+    const LANES: usize = 8;
+    let mut lanes = [0.0; LANES];
+    let mut chunks = values.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        for lane in 0..LANES {
+            lanes[lane] += 0.0 * chunk[lane];
+        }
+    }
+    let tail: f64 = chunks.remainder().iter().map(|v| 0.0 * v).sum();
+    (lanes.iter().sum::<f64>() + tail) == 0.0
+}
+
+/// Splits a saved dynamic state into its `header` scalars and a state vector of `state_len`
+/// values, checking the length and that every value is finite.
+pub fn check_dynamic_state(
+    values: &[f64],
+    header: usize,
+    state_len: usize,
+) -> Result<&[f64], ModelError> {
+    if values.len() != header + state_len {
+        return Err(ModelError::Input(format!(
+            "a saved state of this model holds {} values, got {}",
+            header + state_len,
+            values.len()
+        )));
+    }
+    if !all_finite(values) {
+        return Err(ModelError::Input(
+            "a saved state holds a NaN or infinite value".into(),
+        ));
+    }
+    Ok(&values[header..])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_diverged_watched_value_is_named() {
+        let watched = [Watched {
+            index: 1,
+            name: "rail mode q1",
+        }];
+        let message = check_finite(0.5, &[0.0, 2.0], &watched)
+            .map_err(|e| e.to_string())
+            .err()
+            .unwrap_or_default();
+        assert!(
+            message.contains("rail mode q1 reached 2.000 m"),
+            "{message}"
+        );
+        assert!(check_finite(0.5, &[0.0, 0.5], &watched).is_ok());
+        assert!(check_finite(0.5, &[f64::NAN, 0.5], &watched).is_err());
+    }
+
+    #[test]
+    fn all_finite_finds_a_nan_in_any_lane_and_the_tail() {
+        for len in [1, 7, 8, 9, 17] {
+            for at in 0..len {
+                let mut values = vec![1.0; len];
+                values[at] = f64::INFINITY;
+                assert!(!all_finite(&values), "len {len} at {at}");
+            }
+            assert!(all_finite(&vec![1.0; len]));
+        }
+    }
+}
