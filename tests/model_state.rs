@@ -42,7 +42,7 @@ fn restore_refuses_wrong_length_and_non_finite_values() {
 #[test]
 fn subsystems_restore_bit_identically() {
     let params = Scenario::S4.parameters();
-    let loads = Vehicle::new(&params.vehicle).static_wheel_loads();
+    let loads = Vehicle::new(&params.vehicle).static_wheel_loads(0.0);
     let positions = [10.0, 8.75];
     let new_track = || {
         TrackSubsystem::new(

@@ -72,7 +72,7 @@ struct Layout {
 
 fn build() -> (FmuDescription, Layout) {
     let defaults = Parameters::default();
-    let loads = Vehicle::new(&defaults.vehicle).static_wheel_loads();
+    let loads = Vehicle::new(&defaults.vehicle).static_wheel_loads(0.0);
     let x0 = defaults.vehicle.initial_position;
     let start_positions = [x0, x0 - defaults.vehicle.wheelbase()];
     let mut table = Table::default();

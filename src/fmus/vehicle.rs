@@ -119,7 +119,7 @@ struct Layout {
 
 fn build() -> (FmuDescription, Layout) {
     let defaults = Parameters::default();
-    let loads = VehicleEquations::new(&defaults.vehicle).static_wheel_loads();
+    let loads = VehicleEquations::new(&defaults.vehicle).static_wheel_loads(0.0);
     let mut table = Table::default();
     table.extend(parameters::real_variables(VEHICLE));
     table.extend(parameters::flat_variables());

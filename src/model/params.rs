@@ -57,6 +57,13 @@ pub struct VehicleParams {
     pub wheel_radius: f64,
     /// `x_0`, position of the front wheel at t = 0 (m).
     pub initial_position: f64,
+    /// `h_p`, height of the car body's pivot on the bogie above the axles (m); 0 = no load
+    /// transfer (MODEL.md "Longitudinal load transfer").
+    #[serde(default)]
+    pub pivot_height: f64,
+    /// `h_t`, height of the bogie's centre of mass above the axles (m).
+    #[serde(default)]
+    pub bogie_centre_height: f64,
 }
 
 /// Track parameters (MODEL.md "Track", Table 1).
@@ -147,6 +154,10 @@ pub struct Parameters {
     pub wheel_flats: [Vec<Flat>; 2],
     /// Speed at t = 0 (m/s), used for the quasi-static moving start.
     pub speed: f64,
+    /// Forward acceleration at t = 0 (m/s², negative when braking): the static equilibrium
+    /// and the moving start hold the load transfer of a constant acceleration.
+    #[serde(default)]
+    pub acceleration: f64,
     pub solver: SolverParams,
 }
 
@@ -209,6 +220,10 @@ pub mod limits {
     pub const LENGTH: f64 = 20.0;
     /// m.
     pub const WHEEL_RADIUS: f64 = 2.0;
+    /// m (pivot and bogie centre heights above the axles).
+    pub const HEIGHT: f64 = 5.0;
+    /// m/s² (a forward acceleration: ten times anything adhesion allows).
+    pub const ACCELERATION: f64 = 30.0;
     /// kg/m.
     pub const RAIL_MASS_PER_LENGTH: f64 = 1e4;
     /// N·m².
@@ -280,6 +295,8 @@ impl Default for VehicleParams {
             rear_wheel_distance: 0.625,
             wheel_radius: 0.42,
             initial_position: 10.0,
+            pivot_height: 0.0,
+            bogie_centre_height: 0.0,
         }
     }
 }
@@ -344,6 +361,14 @@ impl VehicleParams {
             "m",
         )?;
         positive_at_most("vehicle.wheelRadius", self.wheel_radius, WHEEL_RADIUS, "m")?;
+        // Heights above the axles: a pivot below the axles is no railway bogie.
+        non_negative_at_most("vehicle.pivotHeight", self.pivot_height, HEIGHT, "m")?;
+        non_negative_at_most(
+            "vehicle.bogieCentreHeight",
+            self.bogie_centre_height,
+            HEIGHT,
+            "m",
+        )?;
         finite("vehicle.initialPosition", self.initial_position)
     }
 }
@@ -566,6 +591,7 @@ impl Parameters {
         self.track.validate()?;
         validate_hertz_coefficient(self.contact.hertz_coefficient)?;
         non_negative("speed", self.speed)?;
+        validate_acceleration(self.acceleration)?;
         validate_max_step(self.solver.max_step)?;
         self.track.validate_step(self.solver.max_step)?;
         let circumference = self.vehicle.wheel_circumference();
@@ -579,6 +605,12 @@ impl Parameters {
             self.track.rail_length(),
         )
     }
+}
+
+/// `acceleration`: finite and within what adhesion could ever give, either sign.
+pub fn validate_acceleration(value: f64) -> Result<(), ParameterError> {
+    finite("acceleration", value)?;
+    at_most("acceleration", value.abs(), limits::ACCELERATION, "m/s2")
 }
 
 /// `contact.hertzCoefficient`: positive and plausible.

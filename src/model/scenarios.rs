@@ -76,6 +76,7 @@ impl Scenario {
                         }],
                     ],
                     speed: 70.0 * KMH,
+                    acceleration: 0.0,
                     solver: SolverParams::default(),
                 }
             }
@@ -92,6 +93,7 @@ impl Scenario {
                     vec![],
                 ],
                 speed: 27.0 * KMH,
+                acceleration: 0.0,
                 solver: SolverParams::default(),
             },
         }

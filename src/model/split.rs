@@ -43,7 +43,7 @@ impl OdeSystem for VehicleEquations {
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
         let forces = [self.contact[0].at(tau), self.contact[1].at(tau)];
-        self.vehicle.derivative(state, forces, rate);
+        self.vehicle.derivative(state, forces, 0.0, rate);
     }
 }
 
@@ -86,7 +86,7 @@ impl VehicleSubsystem {
             ));
         }
         let vehicle = Vehicle::new(params);
-        let mut state = vehicle.static_state(wheel_centres).to_vec();
+        let mut state = vehicle.static_state(wheel_centres, 0.0).to_vec();
         for j in 0..2 {
             state[RATES + WHEEL[j]] = wheel_rates[j];
         }
@@ -96,7 +96,7 @@ impl VehicleSubsystem {
         state[RATES + super::vehicle::PITCH] = pitch_rate;
         state[RATES + super::vehicle::BOGIE] = wheel_rates[0] - lf * pitch_rate;
         state[RATES + super::vehicle::CAR_BODY] = state[RATES + super::vehicle::BOGIE];
-        let loads = vehicle.static_wheel_loads();
+        let loads = vehicle.static_wheel_loads(0.0);
         Ok(VehicleSubsystem {
             equations: VehicleEquations {
                 vehicle,
@@ -115,7 +115,7 @@ impl VehicleSubsystem {
     }
 
     pub fn static_wheel_loads(&self) -> [f64; 2] {
-        self.equations.vehicle.static_wheel_loads()
+        self.equations.vehicle.static_wheel_loads(0.0)
     }
 
     pub fn time(&self) -> f64 {

@@ -42,6 +42,9 @@ struct CoupledSystem {
     profiles: [WheelProfile; 2],
     initial_position: f64,
     wheelbase: f64,
+    /// Forward acceleration over the current call of `advance` (MODEL.md "Longitudinal load
+    /// transfer"), a polynomial in the time since `step_start`.
+    acceleration: InputSignal,
     /// Speed over the current call of `advance`, its start time and the distance rolled then.
     speed: InputSignal,
     step_start: f64,
@@ -63,7 +66,8 @@ impl CoupledSystem {
     /// state"): the wheel loads follow from the vehicle's statics, the track is linear, and the
     /// Hertz law is inverted exactly, so the equilibrium holds to round-off.
     fn static_state(&self, front: f64, rolled: f64) -> Vec<f64> {
-        let loads = self.vehicle.static_wheel_loads();
+        let acceleration = self.acceleration.value;
+        let loads = self.vehicle.static_wheel_loads(acceleration);
         let positions = [front, front - self.wheelbase];
         let track_state = self
             .track
@@ -76,7 +80,7 @@ impl CoupledSystem {
                 + hertz_compression(self.contacts.hertz_coefficient, loads[j]);
         }
         let mut state = Vec::with_capacity(TRACK + track_state.len());
-        state.extend_from_slice(&self.vehicle.static_state(centres));
+        state.extend_from_slice(&self.vehicle.static_state(centres, acceleration));
         state.extend_from_slice(&track_state);
         state
     }
@@ -100,7 +104,11 @@ impl OdeSystem for CoupledSystem {
             tread,
             track_rate,
         );
-        self.vehicle.derivative(vehicle_state, forces, vehicle_rate);
+        let moment = self
+            .vehicle
+            .pitch_moment(self.acceleration.at(time - self.step_start));
+        self.vehicle
+            .derivative(vehicle_state, forces, moment, vehicle_rate);
     }
 }
 
@@ -128,6 +136,7 @@ impl Monolithic {
             ],
             initial_position: params.vehicle.initial_position,
             wheelbase: params.vehicle.wheelbase(),
+            acceleration: InputSignal::held(params.acceleration),
             speed: InputSignal::held(params.speed),
             step_start: 0.0,
             rolled_start: 0.0,

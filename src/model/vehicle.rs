@@ -53,51 +53,81 @@ impl Vehicle {
         }
     }
 
-    /// Time derivative of the vehicle state under the contact forces `contact` (MODEL.md
-    /// "Vehicle", the five equations of motion).
+    /// Pitch moment on the bogie from a forward acceleration `acceleration` (m/s², negative
+    /// when braking): `M_a = −a (M_c h_p + M_t h_t)` (MODEL.md "Longitudinal load transfer").
+    /// The car body's inertia acts at the pivot, the bogie's at its centre; both heights are
+    /// measured above the axles, where the wheelsets pull. With both heights 0 it is 0.
     #[inline(always)]
-    pub fn derivative(&self, state: &[f64], contact: [f64; 2], rate: &mut [f64]) {
+    pub fn pitch_moment(&self, acceleration: f64) -> f64 {
+        let p = &self.params;
+        -acceleration * (p.car_body_mass * p.pivot_height + p.bogie_mass * p.bogie_centre_height)
+    }
+
+    /// Time derivative of the vehicle state under the contact forces `contact` and the pitch
+    /// moment `pitch_moment` of the load transfer (MODEL.md "Vehicle", the five equations of
+    /// motion, with `M_a` added to the bogie's pitch equation).
+    #[inline(always)]
+    pub fn derivative(
+        &self,
+        state: &[f64],
+        contact: [f64; 2],
+        pitch_moment: f64,
+        rate: &mut [f64],
+    ) {
         let p = &self.params;
         let f = self.suspension_forces(state);
         rate[..RATES].copy_from_slice(&state[RATES..VEHICLE_STATES]);
         let a = &mut rate[RATES..VEHICLE_STATES];
         a[CAR_BODY] = GRAVITY - f.secondary / p.car_body_mass;
         a[BOGIE] = GRAVITY + (f.secondary - f.bearing[0] - f.bearing[1]) / p.bogie_mass;
-        a[PITCH] = (-p.front_wheel_distance * f.bearing[0] + p.rear_wheel_distance * f.bearing[1])
+        // `x + 0.0 == x` for every non-zero `x`: with no load transfer the result is the
+        // paper's equation bit for bit.
+        a[PITCH] = (-p.front_wheel_distance * f.bearing[0]
+            + p.rear_wheel_distance * f.bearing[1]
+            + pitch_moment)
             / p.bogie_pitch_inertia;
         a[WHEEL[0]] = GRAVITY + (f.bearing[0] - contact[0]) / p.wheel_mass;
         a[WHEEL[1]] = GRAVITY + (f.bearing[1] - contact[1]) / p.wheel_mass;
     }
 
-    /// Static suspension forces: the bogie on two supports is statically determinate, so
-    /// `F_2 = M_c g`, `l_f F_1 = l_r F_r`, `F_1 + F_r = (M_c + M_t) g`.
-    pub fn static_forces(&self) -> SuspensionForces {
+    /// Static suspension forces under a constant forward acceleration `acceleration` (m/s²):
+    /// the bogie on two supports is statically determinate, so `F_2 = M_c g`,
+    /// `F_1 + F_r = (M_c + M_t) g` and `l_f F_1 − l_r F_r = M_a` (the pitch equation at rest,
+    /// MODEL.md "Longitudinal load transfer"): braking (`a < 0`, `M_a > 0`) loads the front wheel
+    /// by `M_a/(l_f + l_r)` and unloads the rear one by as much.
+    pub fn static_forces(&self, acceleration: f64) -> SuspensionForces {
         let p = &self.params;
         let secondary = p.car_body_mass * GRAVITY;
         let above_primary = (p.car_body_mass + p.bogie_mass) * GRAVITY;
         let wheelbase = p.wheelbase();
+        let transfer = self.pitch_moment(acceleration) / wheelbase;
         SuspensionForces {
             secondary,
             bearing: [
-                above_primary * p.rear_wheel_distance / wheelbase,
-                above_primary * p.front_wheel_distance / wheelbase,
+                above_primary * p.rear_wheel_distance / wheelbase + transfer,
+                above_primary * p.front_wheel_distance / wheelbase - transfer,
             ],
         }
     }
 
-    /// Static wheel loads `P_j = M_w g + F_j` (MODEL.md: `W = ((M_c + M_t)/2 + M_w) g` for
-    /// `l_f = l_r`).
-    pub fn static_wheel_loads(&self) -> [f64; 2] {
-        let f = self.static_forces();
+    /// Static wheel loads `P_j = M_w g + F_j` under a constant forward acceleration (MODEL.md:
+    /// `W = ((M_c + M_t)/2 + M_w) g` for `l_f = l_r` and no load transfer).
+    pub fn static_wheel_loads(&self, acceleration: f64) -> [f64; 2] {
+        let f = self.static_forces(acceleration);
         let wheel_weight = self.params.wheel_mass * GRAVITY;
         [wheel_weight + f.bearing[0], wheel_weight + f.bearing[1]]
     }
 
     /// Static displacements of the vehicle whose wheel centres sit at `wheel_centres`
-    /// (rates zero): the suspension deflections follow from the static forces.
-    pub fn static_state(&self, wheel_centres: [f64; 2]) -> [f64; VEHICLE_STATES] {
+    /// (rates zero) under a constant forward acceleration: the suspension deflections follow
+    /// from the static forces.
+    pub fn static_state(
+        &self,
+        wheel_centres: [f64; 2],
+        acceleration: f64,
+    ) -> [f64; VEHICLE_STATES] {
         let p = &self.params;
-        let f = self.static_forces();
+        let f = self.static_forces(acceleration);
         // w_t + l_f ψ = w_w1 + F_1/K_s1 and w_t − l_r ψ = w_w2 + F_r/K_s1.
         let front_top = wheel_centres[0] + f.bearing[0] / p.primary_stiffness;
         let rear_top = wheel_centres[1] + f.bearing[1] / p.primary_stiffness;

@@ -108,7 +108,7 @@ pub fn run_split(
 ) -> Result<SplitRun, ModelError> {
     params.validate()?;
     let speed = params.speed;
-    let loads = Vehicle::new(&params.vehicle).static_wheel_loads();
+    let loads = Vehicle::new(&params.vehicle).static_wheel_loads(0.0);
     let x0 = params.vehicle.initial_position;
     let positions = [x0, x0 - params.vehicle.wheelbase()];
     let mut track = TrackSubsystem::new(
