@@ -6,3 +6,10 @@
 pub mod fmi;
 pub mod fmus;
 pub mod model;
+
+// The FMI layer serves the FMUs of `fmus` (the toy oscillator too in test builds and with the
+// `toy-fmu` feature): the registry is handed to it here, never looked up from inside it.
+export_fmus!(crate::fmus::instantiable_adapters);
+
+#[cfg(test)]
+mod tests;

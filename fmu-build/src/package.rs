@@ -8,7 +8,7 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use railvti::fmi::description::{escape_xml, format_real};
+use railvti::fmi::xml::{escape_xml, format_real};
 use railvti::fmi::{FmuAdapter, FmuDescription, VariableKind};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipArchive, ZipWriter};

@@ -3,8 +3,10 @@
 
 use std::fmt::Write as _;
 
+use super::hash::{fnv1a64, fnv1a64_from};
 use super::logging::LOG_CATEGORIES;
 use super::variables::{Causality, UnitDefinition, Variability, Variable, VariableKind};
+use super::xml::{escape_xml, format_real};
 
 /// `<DefaultExperiment>` (FMI 2.0 §2.2.5); `step_size` is the preferred communication step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -99,43 +101,6 @@ fn bound_problems<T: PartialOrd>(
     problems
 }
 
-/// A number as xs:double that reads back to the same f64.
-pub fn format_real(value: f64) -> String {
-    let magnitude = value.abs();
-    if value == 0.0 || (1e-5..1e16).contains(&magnitude) {
-        format!("{value}")
-    } else {
-        format!("{value:e}")
-    }
-}
-
-/// Escapes the five XML special characters (attributes and text alike).
-pub fn escape_xml(text: &str) -> String {
-    let mut escaped = String::with_capacity(text.len());
-    for character in text.chars() {
-        match character {
-            '&' => escaped.push_str("&amp;"),
-            '<' => escaped.push_str("&lt;"),
-            '>' => escaped.push_str("&gt;"),
-            '"' => escaped.push_str("&quot;"),
-            '\'' => escaped.push_str("&apos;"),
-            '\n' => escaped.push_str("&#10;"),
-            '\t' => escaped.push_str("&#9;"),
-            '\r' => escaped.push_str("&#13;"),
-            other => escaped.push(other),
-        }
-    }
-    escaped
-}
-
-const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
-
-fn fnv1a64(seed: u64, bytes: &[u8]) -> u64 {
-    bytes.iter().fold(seed, |hash, &byte| {
-        (hash ^ u64::from(byte)).wrapping_mul(FNV_PRIME)
-    })
-}
-
 impl FmuDescription {
     /// Position of the variable named `name` in the table.
     pub fn index_of(&self, name: &str) -> Option<usize> {
@@ -149,8 +114,8 @@ impl FmuDescription {
     /// interface changes it, so a host can never pair an archive with a stale binary.
     pub fn guid(&self) -> String {
         let canonical = self.write_xml(None);
-        let high = fnv1a64(0xcbf2_9ce4_8422_2325, canonical.as_bytes());
-        let low = fnv1a64(0x6c62_272e_07bb_0142, canonical.as_bytes());
+        let high = fnv1a64(canonical.as_bytes());
+        let low = fnv1a64_from(0x6c62_272e_07bb_0142, canonical.as_bytes());
         let hex = format!("{high:016x}{low:016x}");
         format!(
             "{{{}-{}-{}-{}-{}}}",

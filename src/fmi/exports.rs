@@ -1,6 +1,7 @@
 //! The C entry points of FMI 2.0 Co-Simulation (§2.1 common functions, §4.2 co-simulation
-//! functions), exported with their plain names. One binary serves every FMU of the registry:
-//! `fmi2Instantiate` picks the adapter by GUID.
+//! functions), exported with their plain names. One binary serves every FMU of its registry:
+//! `fmi2Instantiate`, exported by `export_fmus!` with the registry of the crate using this
+//! layer, picks the adapter by GUID (`instantiate` here).
 //!
 //! Every function catches panics (no unwinding into C), checks every pointer and the state
 //! table of §4.2.4, and logs why it refused. The safety contract of each function is the one
@@ -18,9 +19,12 @@ use super::types::{
     fmi2String, fmi2ValueReference,
 };
 
-use super::instance::{allowed, Instance, Snapshot, State, StatusKind};
+use super::instance::Instance;
 use super::logging::{send, CallbackFunctions, LogCategory, Logger};
+use super::machine::{Call, State, StatusKind};
+use super::registry::Registry;
 use super::state::FmuState;
+use super::state::Snapshot;
 use super::uri::file_uri_to_path;
 
 /// `fmi2CoSimulation` in `fmi2Type`; taken as a plain C int so that any value is legal.
@@ -38,7 +42,7 @@ fn panic_message(payload: &(dyn Any + Send)) -> String {
 
 /// Runs `body` on the instance behind `c` after the state check, turning `Err` into a logged
 /// `fmi2Error` and a panic into a logged `fmi2Error` with the instance in the error state.
-fn call<F>(c: fmi2Component, function: &str, mask: u16, body: F) -> fmi2Status
+fn call<F>(c: fmi2Component, function: Call, body: F) -> fmi2Status
 where
     F: FnOnce(&mut Instance) -> Result<fmi2Status, String>,
 {
@@ -51,7 +55,7 @@ where
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: checked above; the importer does not share one instance between threads.
         let instance = unsafe { &mut *instance_ptr };
-        instance.check_state(function, mask)?;
+        function.check(instance.state())?;
         body(instance)
     }));
     // SAFETY: as above; the closure's borrow has ended.
@@ -59,12 +63,18 @@ where
     match outcome {
         Ok(Ok(status)) => status,
         Ok(Err(message)) => {
-            instance.logger.error(&format!("{function}: {message}"));
+            instance
+                .logger
+                .error(&format!("{}: {message}", function.name()));
             fmi2Status::Error
         }
         Err(payload) => {
             instance.set_state(State::Error);
-            let message = format!("{function}: internal error: {}", panic_message(&*payload));
+            let message = format!(
+                "{}: internal error: {}",
+                function.name(),
+                panic_message(&*payload)
+            );
             let _ = catch_unwind(AssertUnwindSafe(|| instance.logger.error(&message)));
             fmi2Status::Error
         }
@@ -136,50 +146,95 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    call(
-        c,
-        "fmi2SetDebugLogging",
-        allowed::SET_DEBUG_LOGGING,
-        |instance| {
-            let pointers = unsafe { input_slice(categories, nCategories, "categories") }?;
-            let mut names = Vec::with_capacity(pointers.len());
-            for (position, pointer) in pointers.iter().enumerate() {
-                let name = unsafe { c_text(*pointer) }
-                    .ok_or_else(|| format!("categories[{position}] is NULL"))?;
-                names.push(name);
-            }
-            instance.logger.set_debug_logging(loggingOn != 0, &names)?;
-            Ok(fmi2Status::Ok)
-        },
-    )
+    call(c, Call::SetDebugLogging, |instance| {
+        let pointers = unsafe { input_slice(categories, nCategories, "categories") }?;
+        let mut names = Vec::with_capacity(pointers.len());
+        for (position, pointer) in pointers.iter().enumerate() {
+            let name = unsafe { c_text(*pointer) }
+                .ok_or_else(|| format!("categories[{position}] is NULL"))?;
+            names.push(name);
+        }
+        instance.logger.set_debug_logging(loggingOn != 0, &names)?;
+        Ok(fmi2Status::Ok)
+    })
 }
 
 // ---- §2.1.5 creation and destruction --------------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
-    instanceName: fmi2String,
-    fmuType: i32,
-    fmuGUID: fmi2String,
-    fmuResourceLocation: fmi2String,
+/// Exports `fmi2Instantiate` over the adapters that `$adapters` (a path to a
+/// `fn() -> &'static [&'static dyn FmuAdapter]`) returns; every other FMI function works on
+/// the instance it is given and is exported by `fmi::exports`. In the style of rust-fmi's
+/// `export_fmu!`: the FMUs come in from the crate that uses this layer.
+#[macro_export]
+macro_rules! export_fmus {
+    ($adapters:path) => {
+        /// FMI 2.0 §2.1.5 `fmi2Instantiate` (see `fmi::exports::instantiate`).
+        ///
+        /// # Safety
+        /// The importer's contract of FMI 2.0: NULL or valid NUL-terminated strings, a NULL or
+        /// valid callback structure.
+        #[no_mangle]
+        #[allow(non_snake_case, unsafe_code)]
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instanceName: $crate::fmi::types::fmi2String,
+            fmuType: i32,
+            fmuGUID: $crate::fmi::types::fmi2String,
+            fmuResourceLocation: $crate::fmi::types::fmi2String,
+            functions: *const $crate::fmi::logging::CallbackFunctions,
+            visible: $crate::fmi::types::fmi2Boolean,
+            loggingOn: $crate::fmi::types::fmi2Boolean,
+        ) -> $crate::fmi::types::fmi2Component {
+            static REGISTRY: $crate::fmi::registry::Registry =
+                $crate::fmi::registry::Registry::new($adapters);
+            // SAFETY: the caller's contract, passed on unchanged.
+            unsafe {
+                $crate::fmi::exports::instantiate(
+                    &REGISTRY,
+                    instanceName,
+                    fmuType,
+                    fmuGUID,
+                    fmuResourceLocation,
+                    functions,
+                    visible,
+                    loggingOn,
+                )
+            }
+        }
+    };
+}
+
+/// `fmi2Instantiate` over the FMUs of `registry` (exported by `export_fmus!`, which hands the
+/// registry in): catches every panic, returns NULL on any refusal.
+///
+/// # Safety
+/// As `fmi2Instantiate`: NULL or valid NUL-terminated strings and callback structure.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate(
+    registry: &Registry,
+    instance_name: fmi2String,
+    fmu_type: i32,
+    guid: fmi2String,
+    resource_location: fmi2String,
     functions: *const CallbackFunctions,
     _visible: fmi2Boolean,
-    loggingOn: fmi2Boolean,
+    logging_on: fmi2Boolean,
 ) -> fmi2Component {
     catch_unwind(AssertUnwindSafe(|| unsafe {
-        instantiate(
-            instanceName,
-            fmuType,
-            fmuGUID,
-            fmuResourceLocation,
+        instantiate_checked(
+            registry,
+            instance_name,
+            fmu_type,
+            guid,
+            resource_location,
             functions,
-            loggingOn,
+            logging_on,
         )
     }))
     .unwrap_or(ptr::null_mut())
 }
 
-unsafe fn instantiate(
+unsafe fn instantiate_checked(
+    registry: &Registry,
     instance_name: fmi2String,
     fmu_type: i32,
     guid: fmi2String,
@@ -221,11 +276,7 @@ unsafe fn instantiate(
     let Some(guid) = (unsafe { c_text(guid) }) else {
         return refuse("fmuGUID is NULL");
     };
-    let Some(adapter) = crate::fmus::instantiable_adapters()
-        .iter()
-        .copied()
-        .find(|adapter| adapter.description().guid() == guid)
-    else {
+    let Some((adapter, guid)) = registry.find(&guid) else {
         return refuse(&format!(
             "fmuGUID {guid} matches no model of this binary: modelDescription.xml and the binary do not belong together"
         ));
@@ -246,7 +297,7 @@ unsafe fn instantiate(
             }
         },
     };
-    let instance = Instance::new(adapter, logger, resource_dir);
+    let instance = Instance::new(adapter, guid, logger, resource_dir);
     instance.logger.event(&format!(
         "fmi2Instantiate: instance of {} created",
         instance.model_name()
@@ -282,44 +333,33 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    call(
-        c,
-        "fmi2SetupExperiment",
-        allowed::SETUP_EXPERIMENT,
-        |instance| instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime)),
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(
-        c,
-        "fmi2EnterInitializationMode",
-        allowed::ENTER_INITIALIZATION_MODE,
-        |instance| instance.enter_initialization_mode(),
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(
-        c,
-        "fmi2ExitInitializationMode",
-        allowed::EXIT_INITIALIZATION_MODE,
-        |instance| instance.exit_initialization_mode(),
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Terminate", allowed::TERMINATE, |instance| {
-        instance.terminate()
+    call(c, Call::SetupExperiment, |instance| {
+        instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
     })
 }
 
 #[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Call::EnterInitializationMode, |instance| {
+        instance.enter_initialization_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Call::ExitInitializationMode, |instance| {
+        instance.exit_initialization_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, Call::Terminate, |instance| instance.terminate())
+}
+
+#[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Reset", allowed::RESET, |instance| instance.reset())
+    call(c, Call::Reset, |instance| instance.reset())
 }
 
 // ---- §2.1.7 getting and setting variable values ---------------------------------------------
@@ -331,7 +371,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetReal", allowed::GET_VALUES, |instance| {
+    call(c, Call::GetReal, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         let out = unsafe { output_slice(value, nvr, "value") }?;
         instance.get_real(vrs, out)
@@ -345,7 +385,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2GetInteger", allowed::GET_VALUES, |instance| {
+    call(c, Call::GetInteger, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         let out = unsafe { output_slice(value, nvr, "value") }?;
         instance.get_integer(vrs, out)
@@ -359,7 +399,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2GetBoolean", allowed::GET_VALUES, |instance| {
+    call(c, Call::GetBoolean, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         unsafe { output_slice(value, nvr, "value") }?;
         instance.check_no_such_variables(vrs, "Boolean")
@@ -373,7 +413,7 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2GetString", allowed::GET_VALUES, |instance| {
+    call(c, Call::GetString, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         unsafe { output_slice(value, nvr, "value") }?;
         instance.check_no_such_variables(vrs, "String")
@@ -387,7 +427,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2SetReal", allowed::SET_VALUES, |instance| {
+    call(c, Call::SetReal, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         let values = unsafe { input_slice(value, nvr, "value") }?;
         instance.set_real(vrs, values)
@@ -401,7 +441,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2SetInteger", allowed::SET_VALUES, |instance| {
+    call(c, Call::SetInteger, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         let values = unsafe { input_slice(value, nvr, "value") }?;
         instance.set_integer(vrs, values)
@@ -415,7 +455,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2SetBoolean", allowed::SET_VALUES, |instance| {
+    call(c, Call::SetBoolean, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         unsafe { input_slice(value, nvr, "value") }?;
         instance.check_no_such_variables(vrs, "Boolean")
@@ -429,7 +469,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2SetString", allowed::SET_VALUES, |instance| {
+    call(c, Call::SetString, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         unsafe { input_slice(value, nvr, "value") }?;
         instance.check_no_such_variables(vrs, "String")
@@ -479,7 +519,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2GetFMUstate", allowed::FMU_STATE, |instance| {
+    call(c, Call::GetFMUstate, |instance| {
         let snapshot = instance.snapshot();
         unsafe { store_fmu_state(instance, FMUstate, snapshot) }
     })
@@ -487,7 +527,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    call(c, "fmi2SetFMUstate", allowed::FMU_STATE, |instance| {
+    call(c, Call::SetFMUstate, |instance| {
         let object = unsafe { fmu_state(instance, FMUstate) }?;
         instance.restore(&object.snapshot)
     })
@@ -500,7 +540,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2FreeFMUstate", allowed::FMU_STATE, |instance| {
+    call(c, Call::FreeFMUstate, |instance| {
         // SAFETY: NULL or a valid location for one fmi2FMUstate.
         let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
             return Ok(fmi2Status::Ok);
@@ -524,20 +564,15 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call(
-        c,
-        "fmi2SerializedFMUstateSize",
-        allowed::FMU_STATE,
-        |instance| {
-            let object = unsafe { fmu_state(instance, FMUstate) }?;
-            let out = unsafe { output_slice(size, 1, "size") }?;
-            let bytes = instance.serialize_snapshot(&object.snapshot);
-            if let Some(slot) = out.first_mut() {
-                *slot = bytes.len();
-            }
-            Ok(fmi2Status::Ok)
-        },
-    )
+    call(c, Call::SerializedFMUstateSize, |instance| {
+        let object = unsafe { fmu_state(instance, FMUstate) }?;
+        let out = unsafe { output_slice(size, 1, "size") }?;
+        let bytes = instance.serialize_snapshot(&object.snapshot);
+        if let Some(slot) = out.first_mut() {
+            *slot = bytes.len();
+        }
+        Ok(fmi2Status::Ok)
+    })
 }
 
 #[no_mangle]
@@ -547,7 +582,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializeFMUstate", allowed::FMU_STATE, |instance| {
+    call(c, Call::SerializeFMUstate, |instance| {
         let object = unsafe { fmu_state(instance, FMUstate) }?;
         let bytes = instance.serialize_snapshot(&object.snapshot);
         if size != bytes.len() {
@@ -569,24 +604,19 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(
-        c,
-        "fmi2DeSerializeFMUstate",
-        allowed::FMU_STATE,
-        |instance| {
-            if FMUstate.is_null() {
-                return Err("FMUstate is NULL".to_owned());
-            }
-            if serializedState.is_null() {
-                return Err("serializedState is NULL".to_owned());
-            }
-            let bytes = unsafe { input_slice(serializedState, size, "serializedState") }?;
-            let snapshot = instance
-                .snapshot_from_bytes(bytes)
-                .map_err(|message| format!("serialized state refused: {message}"))?;
-            unsafe { store_fmu_state(instance, FMUstate, snapshot) }
-        },
-    )
+    call(c, Call::DeSerializeFMUstate, |instance| {
+        if FMUstate.is_null() {
+            return Err("FMUstate is NULL".to_owned());
+        }
+        if serializedState.is_null() {
+            return Err("serializedState is NULL".to_owned());
+        }
+        let bytes = unsafe { input_slice(serializedState, size, "serializedState") }?;
+        let snapshot = instance
+            .snapshot_from_bytes(bytes)
+            .map_err(|message| format!("serialized state refused: {message}"))?;
+        unsafe { store_fmu_state(instance, FMUstate, snapshot) }
+    })
 }
 
 // ---- §2.1.9 directional derivatives ------------------------------------------------------------
@@ -601,18 +631,13 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(
-        c,
-        "fmi2GetDirectionalDerivative",
-        allowed::DIRECTIONAL_DERIVATIVE,
-        |instance| {
-            let unknowns = unsafe { input_slice(vUnknown_ref, nUnknown, "vUnknown_ref") }?;
-            let knowns = unsafe { input_slice(vKnown_ref, nKnown, "vKnown_ref") }?;
-            let seed = unsafe { input_slice(dvKnown, nKnown, "dvKnown") }?;
-            let out = unsafe { output_slice(dvUnknown, nUnknown, "dvUnknown") }?;
-            instance.directional_derivative(unknowns, knowns, seed, out)
-        },
-    )
+    call(c, Call::GetDirectionalDerivative, |instance| {
+        let unknowns = unsafe { input_slice(vUnknown_ref, nUnknown, "vUnknown_ref") }?;
+        let knowns = unsafe { input_slice(vKnown_ref, nKnown, "vKnown_ref") }?;
+        let seed = unsafe { input_slice(dvKnown, nKnown, "dvKnown") }?;
+        let out = unsafe { output_slice(dvUnknown, nUnknown, "dvUnknown") }?;
+        instance.directional_derivative(unknowns, knowns, seed, out)
+    })
 }
 
 // ---- §4.2.1 transfer of input/output values and parameters ----------------------------------
@@ -625,17 +650,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    call(
-        c,
-        "fmi2SetRealInputDerivatives",
-        allowed::SET_REAL_INPUT_DERIVATIVES,
-        |instance| {
-            let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-            let orders = unsafe { input_slice(order, nvr, "order") }?;
-            let values = unsafe { input_slice(value, nvr, "value") }?;
-            instance.set_real_input_derivatives(vrs, orders, values)
-        },
-    )
+    call(c, Call::SetRealInputDerivatives, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        let orders = unsafe { input_slice(order, nvr, "order") }?;
+        let values = unsafe { input_slice(value, nvr, "value") }?;
+        instance.set_real_input_derivatives(vrs, orders, values)
+    })
 }
 
 #[no_mangle]
@@ -646,17 +666,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(
-        c,
-        "fmi2GetRealOutputDerivatives",
-        allowed::GET_REAL_OUTPUT_DERIVATIVES,
-        |instance| {
-            let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-            let orders = unsafe { input_slice(order, nvr, "order") }?;
-            let out = unsafe { output_slice(value, nvr, "value") }?;
-            instance.get_real_output_derivatives(vrs, orders, out)
-        },
-    )
+    call(c, Call::GetRealOutputDerivatives, |instance| {
+        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+        let orders = unsafe { input_slice(order, nvr, "order") }?;
+        let out = unsafe { output_slice(value, nvr, "value") }?;
+        instance.get_real_output_derivatives(vrs, orders, out)
+    })
 }
 
 // ---- §4.2.2 computation ---------------------------------------------------------------------
@@ -668,19 +683,16 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2DoStep", allowed::DO_STEP, |instance| {
+    call(c, Call::DoStep, |instance| {
         instance.do_step(currentCommunicationPoint, communicationStepSize)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2CancelStep", allowed::ANY, |instance| {
-        Err(format!(
-            "not supported by {}: fmi2DoStep is synchronous, there is never a step to cancel",
-            instance.model_name()
-        ))
-    })
+    // Allowed in stepInProgress only, which is never entered: `Call::check` refuses it and
+    // says why.
+    call(c, Call::CancelStep, |_| Ok(fmi2Status::Ok))
 }
 
 // ---- §4.2.3 retrieving the slave status -----------------------------------------------------
@@ -691,7 +703,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     s: i32,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    call(c, "fmi2GetStatus", allowed::GET_STATUS, |instance| {
+    call(c, Call::GetStatus, |instance| {
         let kind = StatusKind::from_c(s)?;
         unsafe { output_slice(value, 1, "value") }?;
         instance.get_status(kind)
@@ -704,7 +716,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     s: i32,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetRealStatus", allowed::GET_STATUS, |instance| {
+    call(c, Call::GetRealStatus, |instance| {
         let kind = StatusKind::from_c(s)?;
         let out = unsafe { output_slice(value, 1, "value") }?;
         let mut result = 0.0;
@@ -724,7 +736,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     s: i32,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2GetIntegerStatus", allowed::GET_STATUS, |instance| {
+    call(c, Call::GetIntegerStatus, |instance| {
         let kind = StatusKind::from_c(s)?;
         unsafe { output_slice(value, 1, "value") }?;
         instance.get_integer_status(kind)
@@ -737,7 +749,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     s: i32,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2GetBooleanStatus", allowed::GET_STATUS, |instance| {
+    call(c, Call::GetBooleanStatus, |instance| {
         let kind = StatusKind::from_c(s)?;
         let out = unsafe { output_slice(value, 1, "value") }?;
         let mut result = 0;
@@ -757,7 +769,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     s: i32,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2GetStringStatus", allowed::GET_STATUS, |instance| {
+    call(c, Call::GetStringStatus, |instance| {
         let kind = StatusKind::from_c(s)?;
         unsafe { output_slice(value, 1, "value") }?;
         instance.get_string_status(kind)

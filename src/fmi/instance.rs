@@ -1,157 +1,20 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation state machine (§4.2.4), argument checks and
-//! the value store. Everything here is safe Rust; the C boundary is in `exports`.
+//! One FMU instance: its place in the state machine of `machine` (FMI 2.0 §4.2.4), the
+//! argument checks and the value store. Everything here is safe Rust; the C boundary is in
+//! `exports`.
 
 use std::path::{Path, PathBuf};
 
 use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2ValueReference};
 
+use super::adapter::{FmuAdapter, Simulation};
 use super::description::FmuDescription;
 use super::logging::Logger;
+use super::machine::{State, StatusKind};
+use super::state::Snapshot;
 use super::values::{Inputs, Value, Values};
-use super::variables::{Causality, Variability, Variable, VariableKind};
-use super::{FmuAdapter, Simulation};
-
-/// The states of FMI 2.0 §4.2.4. `StepInProgress` is never entered: `fmi2DoStep` is
-/// synchronous, so it never returns `fmi2Pending`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepInProgress,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl State {
-    pub fn bit(self) -> u16 {
-        1 << (self as u16)
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "instantiated",
-            State::InitializationMode => "initializationMode",
-            State::StepComplete => "stepComplete",
-            State::StepInProgress => "stepInProgress",
-            State::StepFailed => "stepFailed",
-            State::StepCanceled => "stepCanceled",
-            State::Terminated => "terminated",
-            State::Error => "error",
-            State::Fatal => "fatal",
-        }
-    }
-}
-
-/// The table of allowed calls per state, FMI 2.0 §4.2.4 (one bit per `State`).
-pub mod allowed {
-    use super::State::*;
-
-    const fn set(states: &[super::State]) -> u16 {
-        let mut mask = 0;
-        let mut i = 0;
-        while i < states.len() {
-            mask |= 1 << (states[i] as u16);
-            i += 1;
-        }
-        mask
-    }
-
-    pub const ANY: u16 = u16::MAX;
-    pub const SET_DEBUG_LOGGING: u16 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepInProgress,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ]);
-    pub const SETUP_EXPERIMENT: u16 = set(&[Instantiated]);
-    pub const ENTER_INITIALIZATION_MODE: u16 = set(&[Instantiated]);
-    pub const EXIT_INITIALIZATION_MODE: u16 = set(&[InitializationMode]);
-    pub const TERMINATE: u16 = set(&[StepComplete, StepFailed, StepCanceled]);
-    pub const RESET: u16 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ]);
-    pub const GET_VALUES: u16 = set(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ]);
-    pub const SET_VALUES: u16 = set(&[Instantiated, InitializationMode, StepComplete]);
-    pub const FMU_STATE: u16 = RESET;
-    pub const DIRECTIONAL_DERIVATIVE: u16 = GET_VALUES;
-    pub const SET_REAL_INPUT_DERIVATIVES: u16 = SET_VALUES;
-    pub const GET_REAL_OUTPUT_DERIVATIVES: u16 =
-        set(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
-    pub const DO_STEP: u16 = set(&[StepComplete]);
-    pub const CANCEL_STEP: u16 = set(&[StepInProgress]);
-    pub const GET_STATUS: u16 = set(&[StepComplete, StepInProgress, StepFailed, Terminated]);
-}
-
-/// A value written in `<CoSimulation>`-free form: what `fmi2GetStatus` & co. ask about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum StatusKind {
-    DoStepStatus,
-    PendingStatus,
-    LastSuccessfulTime,
-    Terminated,
-}
-
-impl StatusKind {
-    pub fn from_c(kind: i32) -> Result<StatusKind, String> {
-        match kind {
-            0 => Ok(StatusKind::DoStepStatus),
-            1 => Ok(StatusKind::PendingStatus),
-            2 => Ok(StatusKind::LastSuccessfulTime),
-            3 => Ok(StatusKind::Terminated),
-            other => Err(format!("unknown fmi2StatusKind {other}")),
-        }
-    }
-}
+use super::variables::{Causality, Variability, Variable};
 
 const INSTANCE_MAGIC: u64 = 0x7261_696c_7674_6931;
-
-/// Everything of an instance that changes after `fmi2Instantiate`: what an FMU state holds
-/// (FMI 2.0 §2.1.8). The logger and the resource directory stay with the instance.
-pub struct Snapshot {
-    pub(super) state: State,
-    pub(super) time: f64,
-    pub(super) start_time: f64,
-    pub(super) stop_time: Option<f64>,
-    pub(super) values: Values,
-    pub(super) input_derivatives: Vec<[f64; 2]>,
-    pub(super) simulation: Option<Box<dyn Simulation>>,
-}
-
-impl Snapshot {
-    /// A deep copy (the simulation through `Simulation::clone_box`).
-    fn duplicate(&self) -> Snapshot {
-        Snapshot {
-            state: self.state,
-            time: self.time,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            values: self.values.clone(),
-            input_derivatives: self.input_derivatives.clone(),
-            simulation: self.simulation.as_ref().map(|s| s.clone_box()),
-        }
-    }
-}
 
 pub struct Instance {
     magic: u64,
@@ -178,6 +41,7 @@ fn time_tolerance(time: f64) -> f64 {
 impl Instance {
     pub fn new(
         adapter: &'static dyn FmuAdapter,
+        guid: &str,
         logger: Logger,
         resource_dir: Option<PathBuf>,
     ) -> Instance {
@@ -187,7 +51,7 @@ impl Instance {
         Instance {
             magic: INSTANCE_MAGIC,
             description,
-            guid: description.guid(),
+            guid: guid.to_owned(),
             adapter,
             logger,
             state: State::Instantiated,
@@ -232,17 +96,6 @@ impl Instance {
 
     pub fn guid(&self) -> &str {
         &self.guid
-    }
-
-    pub fn check_state(&self, function: &str, mask: u16) -> Result<(), String> {
-        if mask & self.state.bit() != 0 {
-            Ok(())
-        } else {
-            Err(format!(
-                "{function} is not allowed in state {}",
-                self.state.name()
-            ))
-        }
     }
 
     fn variable(&self, vr: fmi2ValueReference) -> Result<(usize, &'static Variable), String> {
@@ -592,24 +445,7 @@ impl Instance {
         for (vr, value) in vrs.iter().zip(values) {
             let (index, variable) = self.typed_variable(*vr, "Real")?;
             self.check_settable(*vr, variable)?;
-            if !value.is_finite() {
-                return Err(format!(
-                    "{} (value reference {vr}): {value} is not a finite number",
-                    variable.name
-                ));
-            }
-            if let VariableKind::Real { min, max, .. } = variable.kind {
-                if min.is_some_and(|lower| *value < lower)
-                    || max.is_some_and(|upper| *value > upper)
-                {
-                    return Err(format!(
-                        "{} (value reference {vr}): {value} is outside [{}, {}]",
-                        variable.name,
-                        min.map_or("-inf".to_owned(), |v| v.to_string()),
-                        max.map_or("inf".to_owned(), |v| v.to_string())
-                    ));
-                }
-            }
+            variable.check_real(*vr, *value)?;
             checked.push((index, *value));
         }
         let mut input_changed = false;
@@ -641,18 +477,7 @@ impl Instance {
         for (vr, value) in vrs.iter().zip(values) {
             let (index, variable) = self.typed_variable(*vr, "Integer")?;
             self.check_settable(*vr, variable)?;
-            if let VariableKind::Integer { min, max, .. } = variable.kind {
-                if min.is_some_and(|lower| *value < lower)
-                    || max.is_some_and(|upper| *value > upper)
-                {
-                    return Err(format!(
-                        "{} (value reference {vr}): {value} is outside [{}, {}]",
-                        variable.name,
-                        min.map_or("-inf".to_owned(), |v| v.to_string()),
-                        max.map_or("inf".to_owned(), |v| v.to_string())
-                    ));
-                }
-            }
+            variable.check_integer(*vr, *value)?;
             checked.push((index, *value));
         }
         for (index, value) in checked {

@@ -34,10 +34,39 @@
 //! presence of a simulation. The instance then rebuilds the simulation with
 //! `FmuAdapter::initialize` and `Simulation::restore_dynamic_state` (see `Instance`).
 
+use super::adapter::Simulation;
 use super::description::FmuDescription;
-use super::instance::{Snapshot, State};
-use super::values::Value;
+use super::hash::fnv1a64;
+use super::machine::State;
+use super::values::{Value, Values};
 use super::variables::{Causality, VariableKind};
+
+/// Everything of an instance that changes after `fmi2Instantiate`: what an FMU state holds
+/// (FMI 2.0 §2.1.8). The logger and the resource directory stay with the instance.
+pub struct Snapshot {
+    pub(super) state: State,
+    pub(super) time: f64,
+    pub(super) start_time: f64,
+    pub(super) stop_time: Option<f64>,
+    pub(super) values: Values,
+    pub(super) input_derivatives: Vec<[f64; 2]>,
+    pub(super) simulation: Option<Box<dyn Simulation>>,
+}
+
+impl Snapshot {
+    /// A deep copy (the simulation through `Simulation::clone_box`).
+    pub(super) fn duplicate(&self) -> Snapshot {
+        Snapshot {
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            values: self.values.clone(),
+            input_derivatives: self.input_derivatives.clone(),
+            simulation: self.simulation.as_ref().map(|s| s.clone_box()),
+        }
+    }
+}
 
 /// First field of every `FmuState`.
 const FMU_STATE_MAGIC: u64 = 0x5256_5449_5354_4154;
@@ -47,17 +76,6 @@ pub const FORMAT_VERSION: u32 = 1;
 
 const TAG_REAL: u8 = 1;
 const TAG_INTEGER: u8 = 2;
-
-const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
-const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
-
-/// FNV-1a 64. Every step `(h ^ b) · P` is a bijection of `h` for a fixed byte (P is odd), so
-/// any change of a single byte changes the checksum.
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(FNV_OFFSET, |hash, &byte| {
-        (hash ^ u64::from(byte)).wrapping_mul(FNV_PRIME)
-    })
-}
 
 /// The object behind an `fmi2FMUstate` (FMI 2.0 §2.1.8). `repr(C)` keeps `magic` first, so
 /// that it is read before anything else.
@@ -297,14 +315,6 @@ impl<'a> Reader<'a> {
     }
 }
 
-fn range_text<T: std::fmt::Display>(min: Option<T>, max: Option<T>) -> String {
-    format!(
-        "[{}, {}]",
-        min.map_or("-inf".to_owned(), |v| v.to_string()),
-        max.map_or("inf".to_owned(), |v| v.to_string())
-    )
-}
-
 /// Reads and checks a buffer of this format for the model `description` with `guid`.
 pub fn deserialize(
     bytes: &[u8],
@@ -387,37 +397,17 @@ pub fn deserialize(
         let tag = reader.u8("type tag")?;
         let settable = matches!(variable.causality, Causality::Parameter | Causality::Input);
         let value = match (&variable.kind, tag) {
-            (VariableKind::Real { min, max, .. }, TAG_REAL) => {
+            (VariableKind::Real { .. }, TAG_REAL) => {
                 let value = reader.f64(&variable.name)?;
+                // Outputs and calculated parameters are recomputed, so any saved value will do.
                 if settable {
-                    if !value.is_finite() {
-                        return Err(format!(
-                            "{} (value reference {vr}): {value} is not a finite number",
-                            variable.name
-                        ));
-                    }
-                    if min.is_some_and(|lower| value < lower)
-                        || max.is_some_and(|upper| value > upper)
-                    {
-                        return Err(format!(
-                            "{} (value reference {vr}): {value} is outside {}",
-                            variable.name,
-                            range_text(*min, *max)
-                        ));
-                    }
+                    variable.check_real(vr, value)?;
                 }
                 Value::Real(value)
             }
-            (VariableKind::Integer { min, max, .. }, TAG_INTEGER) => {
+            (VariableKind::Integer { .. }, TAG_INTEGER) => {
                 let value = reader.i32(&variable.name)?;
-                if min.is_some_and(|lower| value < lower) || max.is_some_and(|upper| value > upper)
-                {
-                    return Err(format!(
-                        "{} (value reference {vr}): {value} is outside {}",
-                        variable.name,
-                        range_text(*min, *max)
-                    ));
-                }
+                variable.check_integer(vr, value)?;
                 Value::Integer(value)
             }
             (kind, tag) => {

@@ -248,13 +248,62 @@ impl Variable {
         }
     }
 
+    /// The one check of a Real value for this variable (set calls and restored FMU states
+    /// alike): finite and within `[min, max]`. `vr` names the variable in the message.
+    pub fn check_real(&self, vr: impl std::fmt::Display, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!(
+                "{} (value reference {vr}): {value} is not a finite number",
+                self.name
+            ));
+        }
+        match self.kind {
+            VariableKind::Real { min, max, .. } => self.within(vr, value, min, max),
+            _ => Err(format!(
+                "{} (value reference {vr}) is not a Real",
+                self.name
+            )),
+        }
+    }
+
+    /// The one check of an Integer value for this variable: within `[min, max]`.
+    pub fn check_integer(&self, vr: impl std::fmt::Display, value: i32) -> Result<(), String> {
+        match self.kind {
+            VariableKind::Integer { min, max, .. } => self.within(vr, value, min, max),
+            _ => Err(format!(
+                "{} (value reference {vr}) is not an Integer",
+                self.name
+            )),
+        }
+    }
+
+    fn within<T: PartialOrd + std::fmt::Display>(
+        &self,
+        vr: impl std::fmt::Display,
+        value: T,
+        min: Option<T>,
+        max: Option<T>,
+    ) -> Result<(), String> {
+        let below = min.as_ref().is_some_and(|lower| value < *lower);
+        let above = max.as_ref().is_some_and(|upper| value > *upper);
+        if !(below || above) {
+            return Ok(());
+        }
+        Err(format!(
+            "{} (value reference {vr}): {value} is outside [{}, {}]",
+            self.name,
+            min.map_or("-inf".to_owned(), |v| v.to_string()),
+            max.map_or("inf".to_owned(), |v| v.to_string())
+        ))
+    }
+
     /// The start value as modelDescription.xml writes it, if it writes one.
     pub fn start_text(&self) -> Option<String> {
         if !self.needs_start() {
             return None;
         }
         match &self.kind {
-            VariableKind::Real { start, .. } => start.map(super::description::format_real),
+            VariableKind::Real { start, .. } => start.map(super::xml::format_real),
             VariableKind::Integer { start, .. } => start.map(|v| v.to_string()),
         }
     }
@@ -290,56 +339,24 @@ pub struct UnitDefinition {
     pub display_units: Vec<DisplayUnit>,
 }
 
-fn unit(
-    name: &'static str,
-    base: Option<BaseUnit>,
-    display: &[(&'static str, f64)],
-) -> UnitDefinition {
-    UnitDefinition {
-        name,
-        base,
-        display_units: display
-            .iter()
-            .map(|&(name, factor)| DisplayUnit {
-                name,
-                factor,
-                offset: 0.0,
-            })
-            .collect(),
+impl UnitDefinition {
+    /// A unit with its SI base-unit exponents and its display units `(name, factor)`.
+    pub fn new(
+        name: &'static str,
+        base: Option<BaseUnit>,
+        display: &[(&'static str, f64)],
+    ) -> UnitDefinition {
+        UnitDefinition {
+            name,
+            base,
+            display_units: display
+                .iter()
+                .map(|&(name, factor)| DisplayUnit {
+                    name,
+                    factor,
+                    offset: 0.0,
+                })
+                .collect(),
+        }
     }
-}
-
-/// The units of the railvti FMUs, SI inside, with the display units engineers read.
-pub fn standard_units() -> Vec<UnitDefinition> {
-    let b = |kg: i32, m: i32, s: i32| {
-        Some(BaseUnit {
-            kg,
-            m,
-            s,
-            ..BaseUnit::default()
-        })
-    };
-    vec![
-        unit("N", b(1, 1, -2), &[("kN", 1e-3)]),
-        unit("m", b(0, 1, 0), &[("mm", 1e3)]),
-        unit("m/s", b(0, 1, -1), &[("km/h", 3.6)]),
-        unit("m/s2", b(0, 1, -2), &[]),
-        unit("kg", b(1, 0, 0), &[]),
-        unit("kg.m2", b(1, 2, 0), &[]),
-        unit("N/m", b(1, 0, -2), &[("MN/m", 1e-6)]),
-        unit("N.s/m", b(1, 0, -1), &[("kN.s/m", 1e-3)]),
-        // kg·m^-0.5·s^-2: not expressible with the integer exponents of <BaseUnit>.
-        unit("N/m1.5", None, &[]),
-        unit("kg/m", b(1, -1, 0), &[]),
-        unit("N.m2", b(1, 3, -2), &[]),
-        unit(
-            "rad",
-            Some(BaseUnit {
-                rad: 1,
-                ..BaseUnit::default()
-            }),
-            &[],
-        ),
-        unit("s", b(0, 0, 1), &[]),
-    ]
 }

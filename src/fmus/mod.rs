@@ -33,7 +33,7 @@ fn fmu_description(
         },
         can_interpolate_inputs: true,
         max_output_derivative_order,
-        units: crate::fmi::standard_units(),
+        units: standard_units(),
         documentation_html: Some(documentation_html),
     }
 }
@@ -332,6 +332,43 @@ impl Monitor {
     ) {
         self.outputs.write(values, response);
     }
+}
+
+/// The units of the railvti FMUs, SI inside, with the display units engineers read.
+pub fn standard_units() -> Vec<crate::fmi::UnitDefinition> {
+    use crate::fmi::{BaseUnit, UnitDefinition};
+    let unit = UnitDefinition::new;
+    let b = |kg: i32, m: i32, s: i32| {
+        Some(BaseUnit {
+            kg,
+            m,
+            s,
+            ..BaseUnit::default()
+        })
+    };
+    vec![
+        unit("N", b(1, 1, -2), &[("kN", 1e-3)]),
+        unit("m", b(0, 1, 0), &[("mm", 1e3)]),
+        unit("m/s", b(0, 1, -1), &[("km/h", 3.6)]),
+        unit("m/s2", b(0, 1, -2), &[]),
+        unit("kg", b(1, 0, 0), &[]),
+        unit("kg.m2", b(1, 2, 0), &[]),
+        unit("N/m", b(1, 0, -2), &[("MN/m", 1e-6)]),
+        unit("N.s/m", b(1, 0, -1), &[("kN.s/m", 1e-3)]),
+        // kg·m^-0.5·s^-2: not expressible with the integer exponents of <BaseUnit>.
+        unit("N/m1.5", None, &[]),
+        unit("kg/m", b(1, -1, 0), &[]),
+        unit("N.m2", b(1, 3, -2), &[]),
+        unit(
+            "rad",
+            Some(BaseUnit {
+                rad: 1,
+                ..BaseUnit::default()
+            }),
+            &[],
+        ),
+        unit("s", b(0, 0, 1), &[]),
+    ]
 }
 
 /// The FMUs that are packaged and shipped.

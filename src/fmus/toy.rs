@@ -6,8 +6,8 @@
 use std::sync::OnceLock;
 
 use crate::fmi::{
-    standard_units, Causality, DefaultExperiment, FmuAdapter, FmuDescription, Inputs, Simulation,
-    Values, Variability, Variable,
+    Causality, DefaultExperiment, FmuAdapter, FmuDescription, Inputs, Simulation, Values,
+    Variability, Variable,
 };
 
 pub struct ToyOscillator;
@@ -76,7 +76,7 @@ fn build() -> FmuDescription {
         },
         can_interpolate_inputs: true,
         max_output_derivative_order: 1,
-        units: standard_units(),
+        units: super::standard_units(),
         documentation_html: Some(
             "<p>A test oscillator: <code>m x'' + c x' + k x = F</code>.</p>".into(),
         ),

@@ -6,11 +6,12 @@ use std::ffi::CString;
 use std::ptr;
 use std::sync::Once;
 
-use super::exports::*;
-use super::logging::CallbackFunctions;
-use super::state::fnv1a64;
-use super::types::{fmi2Component, fmi2FMUstate, fmi2Status};
-use super::{Causality, FmuAdapter, FmuDescription, VariableKind};
+use crate::fmi::exports::*;
+use crate::fmi::hash::fnv1a64;
+use crate::fmi::logging::CallbackFunctions;
+use crate::fmi::types::{fmi2Component, fmi2FMUstate, fmi2Status};
+use crate::fmi::{Causality, FmuAdapter, FmuDescription, VariableKind};
+use crate::fmi2Instantiate;
 use crate::fmus::toy::ToyOscillator;
 
 const NO_LOGGER: CallbackFunctions = CallbackFunctions {

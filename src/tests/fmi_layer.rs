@@ -3,13 +3,14 @@
 use std::ffi::CString;
 use std::ptr;
 
-use super::exports::*;
-use super::logging::CallbackFunctions;
-use super::types::{fmi2Component, fmi2Status};
-use super::FmuAdapter;
+use crate::fmi::exports::*;
+use crate::fmi::logging::CallbackFunctions;
+use crate::fmi::types::{fmi2Component, fmi2Status};
+use crate::fmi::FmuAdapter;
+use crate::fmi2Instantiate;
 use crate::fmus::toy::{ToyOscillator, FAILING_FORCE, PANICKING_FORCE};
 
-fn toy() -> &'static super::FmuDescription {
+fn toy() -> &'static crate::fmi::FmuDescription {
     ToyOscillator.description()
 }
 
@@ -106,7 +107,7 @@ fn guid_is_deterministic_and_follows_the_interface() {
 
 #[test]
 fn problems_catch_inconsistent_tables() {
-    use super::{Causality::*, Variability::*, Variable};
+    use crate::fmi::{Causality::*, Variability::*, Variable};
     let mut broken = toy().clone();
     broken
         .variables
@@ -467,5 +468,5 @@ fn types_agree_with_fmi_rs() {
         assert_eq!(ours as i32, theirs as i32);
     }
     assert_eq!(reference::fmi2Type::CoSimulation as i32, 1);
-    assert_eq!(std::mem::size_of::<super::types::fmi2Boolean>(), 4);
+    assert_eq!(std::mem::size_of::<crate::fmi::types::fmi2Boolean>(), 4);
 }
