@@ -1,8 +1,13 @@
-//! Library side of `fmu-build`: packaging, running FMUs through fmi-rs's importer, the main job.
+//! Library side of `fmu-build`: packaging, the importer and the masters that run the FMUs,
+//! the SSP writer, the main job.
 
+pub mod coupling;
+pub mod importer;
 pub mod main_job;
 pub mod master;
 pub mod package;
+pub mod pair;
+pub mod settings;
 pub mod simulate;
 pub mod ssp;
 pub mod strong;

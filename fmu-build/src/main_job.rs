@@ -3,36 +3,62 @@
 
 use std::path::{Path, PathBuf};
 
+use railvti::fmi::{Causality, FmuDescription, VariableKind};
 use railvti::fmus::parameters::start_values;
 use railvti::model::Scenario;
 
+use crate::pair::vehicle_track_description;
 use crate::simulate::{run_fmu, Recording};
 
-/// The quantities of the summary table: (output, label).
-const TABLE: [(&str, &str); 8] = [
-    ("wheel[1].contactForce", "contact force, front wheel"),
-    ("wheel[2].contactForce", "contact force, rear wheel"),
-    ("wheel[1].bearingForce", "bearing force, front wheel"),
-    ("wheel[2].bearingForce", "bearing force, rear wheel"),
-    ("monitor.padForce", "pad force, monitored sleeper"),
-    ("monitor.ballastForce", "ballast force, monitored sleeper"),
-    ("wheel[1].displacement", "wheel displacement, front (mm)"),
-    ("wheel[2].displacement", "wheel displacement, rear (mm)"),
-];
+/// The quantities of the summary table, from VehicleTrack.fmu's description: every force
+/// output (unit N, shown in kN) and every wheel's centre displacement (shown in mm), each
+/// labelled with its name and display unit.
+pub fn table_rows(description: &FmuDescription) -> Vec<(String, String, f64)> {
+    let mut forces = Vec::new();
+    let mut displacements = Vec::new();
+    for variable in &description.variables {
+        if variable.causality != Causality::Output {
+            continue;
+        }
+        let VariableKind::Real {
+            unit, display_unit, ..
+        } = variable.kind
+        else {
+            continue;
+        };
+        let label = format!(
+            "{} ({})",
+            variable.name,
+            display_unit.or(unit).unwrap_or("")
+        );
+        let scale = description
+            .units
+            .iter()
+            .find(|u| Some(u.name) == unit)
+            .and_then(|u| {
+                u.display_units
+                    .iter()
+                    .find(|d| Some(d.name) == display_unit)
+            })
+            .map_or(1.0, |d| d.factor);
+        if unit == Some("N") {
+            forces.push((variable.name.clone(), label, scale));
+        } else if variable.name.starts_with("wheel[") && variable.name.ends_with("].displacement") {
+            displacements.push((variable.name.clone(), label, scale));
+        }
+    }
+    forces.extend(displacements);
+    forces
+}
 
-/// Summary table in kN (forces) or mm (displacements): static value, peak, time of the peak.
+/// Summary table in display units (kN, mm): static value, peak, time of the peak, minimum.
 pub fn summary(recording: &Recording) -> String {
     let mut text =
         "| quantity | static | peak | t of peak (s) | min |\n|---|---:|---:|---:|---:|\n"
             .to_owned();
-    for (name, label) in TABLE {
-        let Some(column) = recording.column(name) else {
+    for (name, label, scale) in table_rows(vehicle_track_description()) {
+        let Some(column) = recording.column(&name) else {
             continue;
-        };
-        let scale = if name.ends_with("displacement") {
-            1e3
-        } else {
-            1e-3
         };
         let (peak_index, peak) =
             column.iter().enumerate().fold(
@@ -40,9 +66,8 @@ pub fn summary(recording: &Recording) -> String {
                 |best, (i, &v)| if v > best.1 { (i, v) } else { best },
             );
         let min = column.iter().copied().fold(f64::MAX, f64::min);
-        let unit = if scale == 1e3 { "" } else { " (kN)" };
         text.push_str(&format!(
-            "| {label}{unit} | {:.3} | {:.3} | {:.5} | {:.3} |\n",
+            "| {label} | {:.3} | {:.3} | {:.5} | {:.3} |\n",
             column[0] * scale,
             peak * scale,
             recording.times[peak_index],

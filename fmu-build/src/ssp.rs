@@ -1,72 +1,156 @@
 //! SSP 1.0 packaging of the split pair: `VehicleTrack-split.ssp` holds `SystemStructureDescription`
 //! `SystemStructure.ssd` wiring Vehicle.fmu and Track.fmu, and both FMUs under `resources/`, so
-//! an SSP tool can run the pair without this project's master.
+//! an SSP tool can run the pair without this project's master. Connectors, connections and units
+//! come from the two FMUs' model descriptions.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use railvti::fmi::xml::escape_xml;
+use railvti::fmi::{Causality, FmuAdapter, FmuDescription, Variable, VariableKind};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-/// (element, connector, kind, unit) of every component connector.
-const COMPONENT_CONNECTORS: [(&str, &str, &str, &str); 14] = [
-    ("Vehicle", "wheel[1].contactForce", "input", "N"),
-    ("Vehicle", "wheel[2].contactForce", "input", "N"),
-    ("Vehicle", "speed", "input", "m/s"),
-    ("Vehicle", "wheel[1].treadDisplacement", "output", "m"),
-    ("Vehicle", "wheel[2].treadDisplacement", "output", "m"),
-    ("Vehicle", "wheel[1].position", "output", "m"),
-    ("Vehicle", "wheel[2].position", "output", "m"),
-    ("Track", "wheel[1].treadDisplacement", "input", "m"),
-    ("Track", "wheel[2].treadDisplacement", "input", "m"),
-    ("Track", "wheel[1].position", "input", "m"),
-    ("Track", "wheel[2].position", "input", "m"),
-    ("Track", "speed", "input", "m/s"),
-    ("Track", "wheel[1].contactForce", "output", "N"),
-    ("Track", "wheel[2].contactForce", "output", "N"),
-];
+/// The two components, each with its model description, as `resources/<name>.fmu`.
+fn components() -> [(&'static str, &'static FmuDescription); 2] {
+    [
+        ("Vehicle", railvti::fmus::vehicle::Vehicle.description()),
+        ("Track", railvti::fmus::track::Track.description()),
+    ]
+}
 
-/// (start element, start connector, end element, end connector); an empty element is the
-/// system itself.
-const CONNECTIONS: [(&str, &str, &str, &str); 8] = [
-    (
-        "Track",
-        "wheel[1].contactForce",
-        "Vehicle",
-        "wheel[1].contactForce",
-    ),
-    (
-        "Track",
-        "wheel[2].contactForce",
-        "Vehicle",
-        "wheel[2].contactForce",
-    ),
-    (
-        "Vehicle",
-        "wheel[1].treadDisplacement",
-        "Track",
-        "wheel[1].treadDisplacement",
-    ),
-    (
-        "Vehicle",
-        "wheel[2].treadDisplacement",
-        "Track",
-        "wheel[2].treadDisplacement",
-    ),
-    ("Vehicle", "wheel[1].position", "Track", "wheel[1].position"),
-    ("Vehicle", "wheel[2].position", "Track", "wheel[2].position"),
-    ("", "speed", "Vehicle", "speed"),
-    ("", "speed", "Track", "speed"),
-];
+/// A Real variable's unit ("" without one).
+fn unit_of(variable: &Variable) -> &'static str {
+    match variable.kind {
+        VariableKind::Real { unit, .. } => unit.unwrap_or(""),
+        _ => "",
+    }
+}
+
+fn is_real_with(variable: &Variable, causality: Causality) -> bool {
+    variable.causality == causality && variable.is_real()
+}
+
+/// The wiring derived from the two model descriptions: each component's Real inputs and the
+/// outputs the other component takes as inputs are its connectors; an output feeds the input
+/// of the same name of the other component; an input neither component gives is an input of
+/// the system, wired to every component that takes it.
+struct Wiring<'a> {
+    /// (element, connector, kind, unit).
+    connectors: Vec<(&'a str, &'a str, &'static str, &'static str)>,
+    /// (start element or "" for the system, start connector, end element, end connector).
+    connections: Vec<(&'a str, &'a str, &'a str, &'a str)>,
+    /// (name, unit) of the system's input connectors.
+    system_inputs: Vec<(&'a str, &'static str)>,
+}
+
+fn wiring<'a>(components: &[(&'a str, &'a FmuDescription)]) -> Wiring<'a> {
+    let inputs_of = |description: &'a FmuDescription| {
+        description
+            .variables
+            .iter()
+            .filter(|v| is_real_with(v, Causality::Input))
+    };
+    let gives = |element: &str, name: &str| {
+        components.iter().any(|(other, description)| {
+            *other != element
+                && description
+                    .variables
+                    .iter()
+                    .any(|v| v.name == name && is_real_with(v, Causality::Output))
+        })
+    };
+    let mut wiring = Wiring {
+        connectors: Vec::new(),
+        connections: Vec::new(),
+        system_inputs: Vec::new(),
+    };
+    for &(element, description) in components {
+        for input in inputs_of(description) {
+            wiring
+                .connectors
+                .push((element, &input.name, "input", unit_of(input)));
+            if !gives(element, &input.name)
+                && !wiring.system_inputs.iter().any(|(n, _)| *n == input.name)
+            {
+                wiring.system_inputs.push((&input.name, unit_of(input)));
+            }
+        }
+        for output in description
+            .variables
+            .iter()
+            .filter(|v| is_real_with(v, Causality::Output))
+        {
+            for &(other, other_description) in components {
+                if other != element && inputs_of(other_description).any(|i| i.name == output.name) {
+                    wiring
+                        .connectors
+                        .push((element, &output.name, "output", unit_of(output)));
+                    wiring
+                        .connections
+                        .push((element, &output.name, other, &output.name));
+                }
+            }
+        }
+    }
+    for &(name, _) in &wiring.system_inputs {
+        for &(element, description) in components {
+            if inputs_of(description).any(|i| i.name == name) {
+                wiring.connections.push(("", name, element, name));
+            }
+        }
+    }
+    wiring
+}
 
 fn connector(name: &str, kind: &str, unit: &str) -> String {
     format!(
-        "          <ssd:Connector name=\"{name}\" kind=\"{kind}\">\n            <ssc:Real unit=\"{unit}\"/>\n          </ssd:Connector>\n"
+        "          <ssd:Connector name=\"{}\" kind=\"{kind}\">\n            <ssc:Real unit=\"{}\"/>\n          </ssd:Connector>\n",
+        escape_xml(name),
+        escape_xml(unit)
     )
 }
 
-/// The SystemStructure.ssd text.
+/// `<ssc:Unit>` of `name` from the units a component defines (SI base-unit exponents).
+fn unit_definition(name: &str, components: &[(&str, &FmuDescription)]) -> String {
+    let base = components
+        .iter()
+        .flat_map(|(_, description)| &description.units)
+        .find(|unit| unit.name == name)
+        .and_then(|unit| unit.base);
+    let mut text = format!(
+        "    <ssc:Unit name=\"{}\">\n      <ssc:BaseUnit",
+        escape_xml(name)
+    );
+    if let Some(base) = base {
+        for (symbol, exponent) in [
+            ("kg", base.kg),
+            ("m", base.m),
+            ("s", base.s),
+            ("A", base.a),
+            ("K", base.k),
+            ("mol", base.mol),
+            ("cd", base.cd),
+            ("rad", base.rad),
+        ] {
+            if exponent != 0 {
+                text.push_str(&format!(" {symbol}=\"{exponent}\""));
+            }
+        }
+    }
+    text.push_str("/>\n    </ssc:Unit>\n");
+    text
+}
+
+/// The SystemStructure.ssd text for the shipped Vehicle.fmu and Track.fmu.
 pub fn system_structure() -> String {
+    system_structure_of(&components())
+}
+
+/// The SystemStructure.ssd text for `components` (name, model description), each packaged as
+/// `resources/<name>.fmu`.
+pub fn system_structure_of(components: &[(&str, &FmuDescription)]) -> String {
+    let wiring = wiring(components);
     let mut text = String::from(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
          <ssd:SystemStructureDescription version=\"1.0\" name=\"VehicleTrack-split\"\n\
@@ -77,37 +161,44 @@ pub fn system_structure() -> String {
          tread displacements and wheel positions; the speed is an input of the system\">\n\
          \x20   <ssd:Connectors>\n",
     );
-    text.push_str(&connector("speed", "input", "m/s").replace("          ", "      "));
+    for (name, unit) in &wiring.system_inputs {
+        text.push_str(&connector(name, "input", unit).replace("          ", "      "));
+    }
     text.push_str("    </ssd:Connectors>\n    <ssd:Elements>\n");
-    for (element, source) in [
-        ("Vehicle", "resources/Vehicle.fmu"),
-        ("Track", "resources/Track.fmu"),
-    ] {
+    for (element, _) in components {
         text.push_str(&format!(
-            "      <ssd:Component name=\"{element}\" type=\"application/x-fmu-sharedlibrary\" source=\"{source}\">\n        <ssd:Connectors>\n"
+            "      <ssd:Component name=\"{element}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{element}.fmu\">\n        <ssd:Connectors>\n"
         ));
-        for (_, name, kind, unit) in COMPONENT_CONNECTORS.iter().filter(|c| c.0 == element) {
+        for (_, name, kind, unit) in wiring.connectors.iter().filter(|c| c.0 == *element) {
             text.push_str(&connector(name, kind, unit));
         }
         text.push_str("        </ssd:Connectors>\n      </ssd:Component>\n");
     }
     text.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
-    for (start_element, start, end_element, end) in CONNECTIONS {
+    for (start_element, start, end_element, end) in &wiring.connections {
         let start_element = if start_element.is_empty() {
             String::new()
         } else {
             format!("startElement=\"{start_element}\" ")
         };
         text.push_str(&format!(
-            "      <ssd:Connection {start_element}startConnector=\"{start}\" endElement=\"{end_element}\" endConnector=\"{end}\"/>\n"
+            "      <ssd:Connection {start_element}startConnector=\"{}\" endElement=\"{end_element}\" endConnector=\"{}\"/>\n",
+            escape_xml(start),
+            escape_xml(end)
         ));
     }
+    text.push_str("    </ssd:Connections>\n  </ssd:System>\n  <ssd:Units>\n");
+    let mut units: Vec<&str> = Vec::new();
+    for (_, _, _, unit) in &wiring.connectors {
+        if !unit.is_empty() && !units.contains(unit) {
+            units.push(unit);
+        }
+    }
+    for unit in units {
+        text.push_str(&unit_definition(unit, components));
+    }
     text.push_str(
-        "    </ssd:Connections>\n  </ssd:System>\n  <ssd:Units>\n\
-         \x20   <ssc:Unit name=\"N\">\n      <ssc:BaseUnit kg=\"1\" m=\"1\" s=\"-2\"/>\n    </ssc:Unit>\n\
-         \x20   <ssc:Unit name=\"m\">\n      <ssc:BaseUnit m=\"1\"/>\n    </ssc:Unit>\n\
-         \x20   <ssc:Unit name=\"m/s\">\n      <ssc:BaseUnit m=\"1\" s=\"-1\"/>\n    </ssc:Unit>\n\
-         \x20 </ssd:Units>\n\
+        "  </ssd:Units>\n\
          \x20 <ssd:DefaultExperiment startTime=\"0\" stopTime=\"0.25\"/>\n\
          </ssd:SystemStructureDescription>\n",
     );

@@ -39,7 +39,8 @@
 //! within one step are far weaker paths than the Hertz contact: a diagonal (per wheel)
 //! update is enough.
 
-use crate::master::{FmuState, SplitPair};
+use crate::importer::FmuState;
+use crate::pair::SplitPair;
 
 /// More than this many iterations in one step is reported as an error.
 pub const MAX_ITERATIONS: u32 = 20;
@@ -66,12 +67,13 @@ pub enum TreadInput {
     ThreePoint,
 }
 
-/// What the scheme keeps between steps.
+/// What the scheme keeps between steps, owned by the run loop (a `coupling::Coupling`).
+/// The saved states free themselves when it is dropped.
 #[derive(Default)]
 pub struct IterativeMemory {
     /// States of both FMUs at the start of the current step, reused (overwritten) every step.
-    pub(crate) vehicle_state: Option<FmuState>,
-    pub(crate) track_state: Option<FmuState>,
+    vehicle_state: Option<FmuState>,
+    track_state: Option<FmuState>,
     /// Forces and treads at the communication point before the current one and the length of
     /// the step since then: the first point of the input quadratics.
     previous: Option<Exchange>,
@@ -150,13 +152,12 @@ fn contact_stiffness(pair: &SplitPair) -> Result<[f64; 2], String> {
 /// following `tread_input`; `speed` = (value at `time`, rate).
 pub(crate) fn step(
     pair: &SplitPair,
+    memory: &mut IterativeMemory,
     tread_input: TreadInput,
     time: f64,
     h: f64,
     speed: (f64, f64),
 ) -> Result<(), String> {
-    let mut memory = pair.iterative.borrow_mut();
-    let memory = &mut *memory;
     // The exchange at `time`: Track's inputs hold the vehicle's tread and positions there, so
     // its output is the force at `time` (which the vehicle's input also holds).
     let force_now = pair_of(pair.track.get_reals(&pair.track_contact)?, "contact force")?;
