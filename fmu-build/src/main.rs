@@ -1,4 +1,6 @@
-//! `fmu-build xml | package | run`: generates the model descriptions, packages the FMUs.
+//! `fmu-build xml | package | run | split | convergence | ssp`: generates the model
+//! descriptions and README tables, packages the FMUs, runs the main job, the split pair with a
+//! coupling scheme and the convergence table, and writes the SSP (see README.md).
 
 use std::process::ExitCode;
 

@@ -1,7 +1,7 @@
 //! The C types of `fmi2TypesPlatform.h` / `fmi2FunctionTypes.h` (FMI 2.0 §2.1.2, §2.1.3).
 //!
-//! They mirror `super::types` (a test checks that they agree). The binary does not link
-//! fmi-rs: its `#[no_mangle]` logger helpers would otherwise be exported from every FMU.
+//! They mirror fmi-rs's `fmi2::types` (a test checks that they agree). The binary does not
+//! link fmi-rs: its `#[no_mangle]` logger helpers would otherwise be exported from every FMU.
 #![allow(non_camel_case_types, non_upper_case_globals)]
 
 use std::ffi::{c_char, c_void};
