@@ -2,6 +2,11 @@
 //!
 //! `model` is the physics of `MODEL.md` and knows nothing of FMI; `fmi` is a generic FMI 2.0
 //! co-simulation layer; `fmus` holds the thin adapters that expose the model as FMUs.
+//!
+//! Unsafe code is denied everywhere but at the C boundary (`fmi::exports`, the C logger call
+//! in `fmi::logging`, `export_fmus!`) and the AVX2 build of the RK4 step (`model::integrator`),
+//! each marked where it is allowed.
+#![deny(unsafe_code)]
 
 pub mod fmi;
 pub mod fmus;
@@ -12,4 +17,5 @@ pub mod model;
 export_fmus!(crate::fmus::instantiable_adapters);
 
 #[cfg(test)]
+#[allow(unsafe_code)] // the tests call the FMI functions through the C boundary
 mod tests;

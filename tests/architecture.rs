@@ -121,3 +121,59 @@ fn the_cycle_finder_sees_a_use() {
     assert!(uses("use super::{state, x};", "state"));
     assert!(!uses("// super::state::Snapshot", "state"));
 }
+
+/// Every file of `directory` (recursively).
+fn all_sources(directory: &Path) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(directory).unwrap().filter_map(Result::ok) {
+        let path = entry.path();
+        if path.is_dir() {
+            files.extend(all_sources(&path));
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            files.push(path);
+        }
+    }
+    files
+}
+
+/// `#![deny(unsafe_code)]` at both crate roots (the compiler enforces it), and the places
+/// that allow it again are exactly the C boundary and the SIMD step.
+#[test]
+fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for crate_root in ["src/lib.rs", "fmu-build/src/lib.rs"] {
+        let text = std::fs::read_to_string(root.join(crate_root)).unwrap();
+        assert!(
+            code(&text).contains("#![deny(unsafe_code)]"),
+            "{crate_root} does not deny unsafe code"
+        );
+    }
+    let allowed = [
+        "src/lib.rs",              // the FMI tests, which call the C functions
+        "src/fmi/exports.rs",      // the exported C functions and export_fmus!
+        "src/fmi/logging.rs",      // the call of the host's C logger
+        "src/model/integrator.rs", // the AVX2 build of the RK4 step
+        "fmu-build/src/lib.rs",    // the importer module
+    ];
+    let mut found = Vec::new();
+    for directory in ["src", "fmu-build/src"] {
+        for path in all_sources(&root.join(directory)) {
+            let text = std::fs::read_to_string(&path).unwrap();
+            if code(&text)
+                .replace("#![deny(unsafe_code)]", "")
+                .contains("unsafe_code")
+            {
+                let relative = path
+                    .strip_prefix(root)
+                    .unwrap()
+                    .to_string_lossy()
+                    .into_owned();
+                found.push(relative);
+            }
+        }
+    }
+    found.sort();
+    let mut expected: Vec<String> = allowed.iter().map(|s| s.to_string()).collect();
+    expected.sort();
+    assert_eq!(found, expected, "unsafe code is allowed somewhere else");
+}

@@ -1,7 +1,11 @@
 //! Library side of `fmu-build`: packaging, the importer and the masters that run the FMUs,
 //! the SSP writer, the main job.
+//!
+//! Unsafe code is denied but in the importer, the C boundary to the FMUs' binaries.
+#![deny(unsafe_code)]
 
 pub mod coupling;
+#[allow(unsafe_code)] // the C boundary: loads the FMU binary and calls it
 pub mod importer;
 pub mod main_job;
 pub mod master;

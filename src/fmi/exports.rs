@@ -7,7 +7,8 @@
 //! table of §4.2.4, and logs why it refused. The safety contract of each function is the one
 //! the FMI 2.0 standard places on the importer: pointers are either NULL or valid for the
 //! stated number of elements, and one instance is not used from two threads at once.
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+// The C boundary: the one module of the layer where unsafe code is allowed.
+#![allow(non_snake_case, clippy::missing_safety_doc, unsafe_code)]
 
 use std::any::Any;
 use std::ffi::{c_char, CStr, CString};

@@ -90,6 +90,7 @@ pub struct Logger {
 
 // SAFETY: the environment pointer is only handed back to the host's logger, which FMI 2.0
 // requires to be callable for this instance from whichever thread uses the instance.
+#[allow(unsafe_code)] // the C boundary: the host's environment pointer
 unsafe impl Send for Logger {}
 
 impl Logger {
@@ -188,6 +189,7 @@ pub(crate) fn send(
         let message = to_c_string(message);
         // SAFETY: every pointer is a valid NUL-terminated string that outlives the call, and
         // the single variadic argument matches the "%s" format.
+        #[allow(unsafe_code)] // the C boundary: the host's logger
         unsafe {
             callback(
                 environment,

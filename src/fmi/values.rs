@@ -15,7 +15,8 @@ pub enum Value {
 }
 
 /// Every variable's current value, indexed like the variable table (= value reference).
-/// Adapters look values up by name once (`index_of`) and then read and write by index.
+/// Parameters are read by name when the model is built; inputs and outputs by the index (value
+/// reference) the adapter's table build returned.
 #[derive(Clone, Debug)]
 pub struct Values {
     slots: Vec<Value>,
@@ -153,24 +154,8 @@ impl<'a> Inputs<'a> {
         }
     }
 
-    pub fn values(&self) -> &Values {
-        self.values
-    }
-
     pub fn real_at(&self, index: usize) -> Result<f64, String> {
         self.values.real_at(index)
-    }
-
-    pub fn integer_at(&self, index: usize) -> Result<i32, String> {
-        self.values.integer_at(index)
-    }
-
-    pub fn real(&self, name: &str) -> Result<f64, String> {
-        self.values.real(name)
-    }
-
-    pub fn integer(&self, name: &str) -> Result<i32, String> {
-        self.values.integer(name)
     }
 
     /// d^order u / dt^order at the start of the step (order 1 or 2; 0 if not set).
@@ -180,9 +165,5 @@ impl<'a> Inputs<'a> {
             .and_then(|slot| self.derivatives.get(index).and_then(|d| d.get(slot)))
             .copied()
             .unwrap_or(0.0)
-    }
-
-    pub fn derivative(&self, name: &str, order: usize) -> Result<f64, String> {
-        Ok(self.derivative_at(self.values.index_of(name)?, order))
     }
 }

@@ -19,10 +19,6 @@ impl WheelProfile {
         }
     }
 
-    pub fn is_perfect(&self) -> bool {
-        self.flats.is_empty()
-    }
-
     /// Defect depth `r(s)` at the contact point after rolling `s`:
     /// `u = (s − s₀) mod 2πR`, `r = D/2·(1 − cos(2πu/L))` for `0 ≤ u < L` (flats add up).
     pub fn depth(&self, rolled: f64) -> f64 {

@@ -50,7 +50,10 @@ impl Stepper for Rk4 {
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
             // SAFETY: `avx2` is set only where `is_x86_feature_detected!("avx2")` said so.
-            unsafe { rk4_step_avx2(self, system, time, state, step) };
+            #[allow(unsafe_code)] // SIMD: the AVX2 build of the same step
+            unsafe {
+                rk4_step_avx2(self, system, time, state, step)
+            };
             return;
         }
         rk4_step(self, system, time, state, step);
@@ -62,6 +65,7 @@ impl Stepper for Rk4 {
 /// bit-identical to the baseline build: only the speed differs.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
+#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
 unsafe fn rk4_step_avx2<S: OdeSystem>(
     rk4: &mut Rk4,
     system: &mut S,

@@ -461,11 +461,6 @@ impl TrackSubsystem {
         self.positions_now
     }
 
-    /// Rail displacement under each wheel `w_r(x_j)`.
-    pub fn rail_displacements(&self) -> [f64; 2] {
-        self.rail_displacements_at(self.positions_now)
-    }
-
     /// Rail displacement at the given wheel positions.
     pub fn rail_displacements_at(&self, positions: [f64; 2]) -> [f64; 2] {
         let eq = &self.equations;

@@ -461,29 +461,6 @@ impl Track {
             ballast_rates: synth(&state[rates + k_modes + n..]),
         }
     }
-
-    /// Inverse of `physical_state`: `a = 2/(N+1)·S w` (S is its own inverse up to that factor).
-    pub fn from_physical(&self, physical: &PhysicalTrackState) -> Vec<f64> {
-        let n = self.sleepers;
-        let analyse = |values: &[f64]| -> Vec<f64> {
-            (1..=n)
-                .map(|m| {
-                    2.0 / (n as f64 + 1.0)
-                        * (1..=n)
-                            .map(|i| values[i - 1] * (PI * (m * i) as f64 / (n as f64 + 1.0)).sin())
-                            .sum::<f64>()
-                })
-                .collect()
-        };
-        let mut state = Vec::with_capacity(self.state_len());
-        state.extend_from_slice(&physical.rail_modes);
-        state.extend(analyse(&physical.sleepers));
-        state.extend(analyse(&physical.ballast));
-        state.extend_from_slice(&physical.rail_mode_rates);
-        state.extend(analyse(&physical.sleeper_rates));
-        state.extend(analyse(&physical.ballast_rates));
-        state
-    }
 }
 
 /// `Σ a_i b_i` with independent partial sums, so it vectorises.
