@@ -581,9 +581,26 @@ def finish_states(inst, ctx):
             inst.lib.fmi2FreeFMUstate(inst.c, byref(fmu_state))
 
 
-def test_free_instance_null_is_a_no_op(vt):
+def test_free_instance_null_is_a_no_op(vt, log):
+    # A live instance beside the NULL frees: it must not notice them.
+    live = reach(vt, log, STEP)
+    outputs = ["wheel[1].contactForce", "wheel[2].contactForce", "monitor.padForce"]
+    before = live.get_reals(outputs)
+    records = len(log.records)
     vt.lib.fmi2FreeInstance(None)
     vt.lib.fmi2FreeInstance(None)
+    # Nothing to log to, so nothing is logged, under any instance's name.
+    assert log.records[records:] == []
+    # The live instance keeps its values, steps on, and frees normally.
+    assert live.get_reals(outputs) == before
+    assert live.step(H) == OK
+    assert all(value > 0.0 for value in live.get_reals(outputs))
+    live.free()
+    # And the library still instantiates and runs new instances.
+    again = reach(vt, log, STEP)
+    assert again.step(H) == OK
+    again.free()
+    assert log.errors_of(live.name) == [] and log.errors_of(again.name) == []
 
 
 def test_instantiate_with_null_arguments(vt, log):
