@@ -150,6 +150,12 @@ fn wheel_description(template: &str, wheel: usize) -> String {
         .replace("{which}", which)
 }
 
+/// Writes an output or calculated parameter. Adding +0 turns a -0 into +0 and leaves every
+/// other value (NaN included) as it is: a zero is published without a sign.
+pub(crate) fn publish(values: &mut crate::fmi::Values, index: usize, value: f64) {
+    let _ = values.set_real_at(index, value + 0.0);
+}
+
 /// Outputs bound in a row of value references, written together.
 pub struct OutputBlock<T: 'static, R: 'static = T> {
     first: usize,
@@ -168,7 +174,7 @@ impl<T, R> OutputBlock<T, R> {
     /// Writes every output of the block from `source`.
     pub fn write(&self, values: &mut crate::fmi::Values, source: &T) {
         for (offset, output) in self.outputs.iter().enumerate() {
-            let _ = values.set_real_at(self.first + offset, (output.value)(source));
+            publish(values, self.first + offset, (output.value)(source));
         }
     }
 
@@ -196,7 +202,7 @@ fn output_rate<T, R>(
     }
     for (block_index, block) in blocks.iter().enumerate() {
         if let Some(rate) = block.find(index).and_then(|output| output.rate) {
-            return Ok(rate(&rates(block_index)));
+            return Ok(rate(&rates(block_index)) + 0.0);
         }
     }
     Err(format!("a derivative is provided for {what} only"))

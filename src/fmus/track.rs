@@ -289,7 +289,7 @@ impl Simulation for TrackSimulation {
                 (&CONTACT_FORCE, self.layout.contact_force[j]),
                 (&RAIL_DISPLACEMENT, self.layout.rail_displacement[j]),
             ] {
-                let _ = values.set_real_at(index, (output.value)(contact));
+                super::publish(values, index, (output.value)(contact));
             }
         }
         let response = self.model.sleeper_response(self.monitor.probe());
@@ -309,7 +309,7 @@ impl Simulation for TrackSimulation {
             .contact_force_rates(self.tread_rates, self.speed_now);
         for (&output, rate) in self.layout.contact_force.iter().zip(rates) {
             if index == output {
-                return Ok(rate);
+                return Ok(rate + 0.0);
             }
         }
         Err("a derivative is provided for wheel[j].contactForce only".into())

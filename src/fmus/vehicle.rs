@@ -235,7 +235,7 @@ impl Simulation for VehicleSimulation {
         let loads = self.model.static_wheel_loads();
         for j in 0..2 {
             self.layout.wheels[j].write(values, &wheels[j]);
-            let _ = values.set_real_at(self.layout.static_load[j], loads[j]);
+            super::publish(values, self.layout.static_load[j], loads[j]);
         }
         self.layout.body.write(values, &self.model.body());
     }
