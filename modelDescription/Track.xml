@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{43de6923-aa7b-497e-fccc-90bd7373a35b}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{d7977a94-2b42-830e-a1ad-6aa95d43145d}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -171,11 +171,11 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="monitor.padForce" valueReference="29" description="Rail pad force at the monitored sleeper (MODEL.md eq. 7)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.padForce" valueReference="29" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="monitor.ballastForce" valueReference="30" description="Ballast force F_b + S at the monitored sleeper (MODEL.md eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.ballastForce" valueReference="30" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 32 -->

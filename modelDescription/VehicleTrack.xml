@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{b3fba05a-6548-b95e-a840-98142a85aebf}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{2a9bc392-fe51-d3fe-8a28-fd63a1d1be21}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -311,11 +311,11 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="monitor.padForce" valueReference="64" description="Rail pad force at the monitored sleeper (MODEL.md eq. 7)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.padForce" valueReference="64" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="monitor.ballastForce" valueReference="65" description="Ballast force F_b + S at the monitored sleeper (MODEL.md eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.ballastForce" valueReference="65" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 67 -->

@@ -16,6 +16,20 @@ pub struct DefaultExperiment {
     pub step_size: f64,
 }
 
+/// Who made an FMU, which version, under what terms (FMI 2.0 §2.2.1 attributes of
+/// `<fmiModelDescription>`): importers show them. An empty field is not written. The date must
+/// be fixed (it is part of the interface the GUID hashes), e.g. the release date.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Identity {
+    pub author: String,
+    pub version: String,
+    pub copyright: String,
+    pub license: String,
+    pub generation_tool: String,
+    /// `xs:dateTime`, e.g. `2026-12-16T00:00:00Z`.
+    pub generation_date_and_time: String,
+}
+
 /// The interface of one FMU.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FmuDescription {
@@ -23,6 +37,7 @@ pub struct FmuDescription {
     pub model_identifier: &'static str,
     pub model_name: String,
     pub description: String,
+    pub identity: Identity,
     /// Value reference = position in this table.
     pub variables: Vec<Variable>,
     pub default_experiment: DefaultExperiment,
@@ -293,10 +308,23 @@ impl FmuDescription {
         if let Some(guid) = guid {
             let _ = write!(xml, r#" guid="{}""#, escape_xml(guid));
         }
+        let _ = write!(xml, r#" description="{}""#, escape_xml(&self.description));
+        let identity = &self.identity;
+        for (attribute, value) in [
+            ("author", &identity.author),
+            ("version", &identity.version),
+            ("copyright", &identity.copyright),
+            ("license", &identity.license),
+            ("generationTool", &identity.generation_tool),
+            ("generationDateAndTime", &identity.generation_date_and_time),
+        ] {
+            if !value.is_empty() {
+                let _ = write!(xml, r#" {attribute}="{}""#, escape_xml(value));
+            }
+        }
         let _ = writeln!(
             xml,
-            r#" description="{}" generationTool="railvti" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
-            escape_xml(&self.description)
+            r#" variableNamingConvention="structured" numberOfEventIndicators="0">"#
         );
         let _ = writeln!(
             xml,

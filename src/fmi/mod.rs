@@ -20,7 +20,7 @@ pub mod variables;
 pub mod xml;
 
 pub use adapter::{FmuAdapter, Simulation};
-pub use description::{DefaultExperiment, FmuDescription};
+pub use description::{DefaultExperiment, FmuDescription, Identity};
 pub use values::{Inputs, Value, Values};
 pub use variables::{
     BaseUnit, Causality, DisplayUnit, Initial, UnitDefinition, Variability, Variable, VariableKind,

@@ -15,6 +15,9 @@ Sleeper <code>i</code> sits at <code>x = i l_s</code>, i = 1..N; the rail is <co
 
 const EQUATIONS: &str = r#"
 <h2>Equations</h2>
+<p>The model of Uzzal, Ahmed &amp; Rakheja, "Dynamic analysis of railway vehicle–track
+interactions due to wheel flat with a pitch-plane vehicle model"; equation numbers are the
+paper's.</p>
 <p>Vehicle (5 DOF):</p>
 <pre>
 F_2 = K_s2 (w_c − w_t) + C_s2 (ẇ_c − ẇ_t)
@@ -29,12 +32,12 @@ M_w ẅ_wj = M_w g + F_j − P_j
 <pre>
 w_r(x,t) = Σ_k sin(kπx/l) q_k(t)
 q̈_k + (EI/m_r)(kπ/l)⁴ q_k = 2/(m_r l) [Σ_j P_j sin(kπx_j/l) − Σ_i F_p,i sin(kπx_i/l)]
-F_p,i = K_p (w_r(x_i) − w_s,i) + C_p (ẇ_r(x_i) − ẇ_s,i)                 pad force
+F_p,i = K_p (w_r(x_i) − w_s,i) + C_p (ẇ_r(x_i) − ẇ_s,i)                 pad force (eq. 7)
 F_b,i = K_b (w_s,i − w_b,i) + C_b (ẇ_s,i − ẇ_b,i)
 S_i = K_w (2w_b,i − w_b,i−1 − w_b,i+1) + C_w (…),  w_b,0 = w_b,N+1 = 0
 M_s ẅ_s,i = F_p,i − F_b,i
 M_b ẅ_b,i = F_b,i − K_f w_b,i − C_f ẇ_b,i − S_i
-ballast force F_sb,i = F_b,i + S_i
+ballast force F_sb,i = F_b,i + S_i                               (eq. 10)
 </pre>
 <p>Contact and flats:</p>
 <pre>

@@ -12,8 +12,30 @@ pub mod track;
 pub mod vehicle;
 pub mod vehicle_track;
 
-/// The parts every railvti FMU shares: SI units with display units, the S1 default experiment
-/// at the paper's 78 µs step, interpolated inputs.
+/// The release date of this version, the FMUs' `generationDateAndTime` (fixed, so that the
+/// committed model descriptions and their GUIDs do not change from build to build).
+pub const RELEASE_DATE: &str = "2026-12-16T00:00:00Z";
+
+/// The source of the model, cited in every FMU's description.
+pub const SOURCE: &str = "after Uzzal, Ahmed & Rakheja, \"Dynamic analysis of railway \
+                          vehicle-track interactions due to wheel flat with a pitch-plane vehicle \
+                          model\"";
+
+/// Who made the railvti FMUs, which version, under what terms (FMI 2.0 §2.2.1).
+pub fn identity() -> crate::fmi::Identity {
+    crate::fmi::Identity {
+        author: "The railvti authors".into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        copyright: "Copyright (c) 2026 the railvti authors".into(),
+        license: env!("CARGO_PKG_LICENSE").into(),
+        generation_tool: format!("railvti {}", env!("CARGO_PKG_VERSION")),
+        generation_date_and_time: RELEASE_DATE.into(),
+    }
+}
+
+/// The parts every railvti FMU shares: its identity and the source of the model in its
+/// description, SI units with display units, the S1 default experiment at the paper's 78 µs
+/// step, interpolated inputs.
 fn fmu_description(
     model_identifier: &'static str,
     description: &str,
@@ -24,7 +46,8 @@ fn fmu_description(
     crate::fmi::FmuDescription {
         model_identifier,
         model_name: model_identifier.into(),
-        description: description.into(),
+        description: format!("{description} ({SOURCE})"),
+        identity: identity(),
         variables,
         default_experiment: crate::fmi::DefaultExperiment {
             start_time: 0.0,
@@ -93,7 +116,7 @@ pub const SPEED: Input = Input {
 pub const MONITOR: &[Output<crate::model::SleeperResponse>] = &[
     Output {
         name: "monitor.padForce",
-        description: "Rail pad force at the monitored sleeper (MODEL.md eq. 7)",
+        description: "Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)",
         unit: "N",
         display_unit: Some("kN"),
         value: |r| r.pad_force,
@@ -102,7 +125,7 @@ pub const MONITOR: &[Output<crate::model::SleeperResponse>] = &[
     },
     Output {
         name: "monitor.ballastForce",
-        description: "Ballast force F_b + S at the monitored sleeper (MODEL.md eq. 10)",
+        description: "Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)",
         unit: "N",
         display_unit: Some("kN"),
         value: |r| r.ballast_force,

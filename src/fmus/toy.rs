@@ -23,6 +23,7 @@ fn build() -> FmuDescription {
         model_identifier: "ToyOscillator",
         model_name: "ToyOscillator".into(),
         description: "Damped mass-spring oscillator m x'' + c x' + k x = F (test FMU) <&>".into(),
+        identity: Default::default(),
         variables: vec![
             Variable::real("toy.mass", "Mass m", Parameter, Fixed)
                 .unit("kg", None)
