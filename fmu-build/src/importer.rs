@@ -200,9 +200,7 @@ impl CsFmu {
         let binary = builder
             .unzipdir
             .path()
-            .join("binaries")
-            .join("linux64")
-            .join(format!("{identifier}.so"));
+            .join(crate::package::host_platform().binary(&identifier));
         // SAFETY: loading the FMU's binary runs no initialisers beyond the Rust runtime's.
         let library =
             unsafe { Library::new(&binary) }.map_err(|e| format!("{}: {e}", binary.display()))?;

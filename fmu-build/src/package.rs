@@ -1,5 +1,6 @@
 //! Generating `modelDescription.xml`, building the binary and writing the `.fmu` archives
-//! (FMI 2.0 §2.3: `modelDescription.xml` at the root, `binaries/linux64/<id>.so`,
+//! (FMI 2.0 §2.3: `modelDescription.xml` at the root, the binary of the host's platform, e.g.
+//! `binaries/linux64/<id>.so`, `win64/<id>.dll`, `darwin64/<id>.dylib`,
 //! `documentation/index.html`, `resources/`; deflate, forward slashes).
 
 use std::fmt::Write as _;
@@ -12,6 +13,52 @@ use railvti::fmi::xml::{escape_xml, format_real};
 use railvti::fmi::{FmuAdapter, FmuDescription, VariableKind};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipArchive, ZipWriter};
+
+/// The FMI 2.0 platform of the host this runs on (§2.3: `binaries/<platform>/<id>.<ext>`)
+/// and the name cargo gives the cdylib there. Only linux64 is built and tested here.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Platform {
+    /// `linux64`, `win64`, `darwin64` (or the 32-bit names).
+    pub folder: &'static str,
+    /// The binary's extension: `so`, `dll`, `dylib`.
+    pub extension: &'static str,
+    /// The cdylib as cargo writes it: `librailvti.so`, `railvti.dll`, `librailvti.dylib`.
+    pub library: &'static str,
+}
+
+impl Platform {
+    /// The archive path of the binary of `model_identifier`.
+    pub fn binary(&self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.folder, self.extension
+        )
+    }
+}
+
+/// The platform this program runs on.
+pub fn host_platform() -> Platform {
+    let bits64 = cfg!(target_pointer_width = "64");
+    if cfg!(target_os = "windows") {
+        Platform {
+            folder: if bits64 { "win64" } else { "win32" },
+            extension: "dll",
+            library: "railvti.dll",
+        }
+    } else if cfg!(target_os = "macos") {
+        Platform {
+            folder: if bits64 { "darwin64" } else { "darwin32" },
+            extension: "dylib",
+            library: "librailvti.dylib",
+        }
+    } else {
+        Platform {
+            folder: if bits64 { "linux64" } else { "linux32" },
+            extension: "so",
+            library: "librailvti.so",
+        }
+    }
+}
 
 /// The workspace root (the directory of railvti's Cargo.toml).
 pub fn workspace_root() -> PathBuf {
@@ -99,7 +146,7 @@ pub fn build_library(
     }
     let library = target_dir
         .join(if release { "release" } else { "debug" })
-        .join("librailvti.so");
+        .join(host_platform().library);
     if library.is_file() {
         Ok(library)
     } else {
@@ -194,6 +241,7 @@ pub fn write_fmu(
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
     check_description(description)?;
+    let platform = host_platform();
     let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
     fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", description.model_identifier));
@@ -210,7 +258,7 @@ pub fn write_fmu(
             0o644,
         ),
         (
-            format!("binaries/linux64/{}.so", description.model_identifier),
+            platform.binary(description.model_identifier),
             binary,
             0o755,
         ),
@@ -226,9 +274,10 @@ pub fn write_fmu(
         ),
     ];
     let zip_error = |e: zip::result::ZipError| format!("{}: {e}", path.display());
+    let platform_directory = format!("binaries/{}/", platform.folder);
     for directory in [
         "binaries/",
-        "binaries/linux64/",
+        platform_directory.as_str(),
         "documentation/",
         "resources/",
     ] {
@@ -261,7 +310,7 @@ pub fn validate_fmu(path: &Path) -> Result<Vec<String>, String> {
     let mut problems = validate_xml(&xml);
     if let Ok(parsed) = fmi_rs::model_description::fmi2::ModelDescription::from_string(&xml) {
         if let Some(cs) = &parsed.coSimulation {
-            let binary = format!("binaries/linux64/{}.so", cs.modelIdentifier);
+            let binary = host_platform().binary(&cs.modelIdentifier);
             if archive.by_name(&binary).is_err() {
                 problems.push(format!("{binary} is missing"));
             }
@@ -288,5 +337,26 @@ pub fn package(adapters: &[&dyn FmuAdapter], out_dir: &Path) -> Result<Vec<PathB
         Ok(archives)
     } else {
         Err(failures.join("\n"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::host_platform;
+
+    #[test]
+    fn the_host_platform_names_the_binary_as_fmi_2_0_section_2_3_does() {
+        let platform = host_platform();
+        let binary = platform.binary("Track");
+        #[cfg(all(target_os = "linux", target_pointer_width = "64"))]
+        assert_eq!(
+            (binary.as_str(), platform.library),
+            ("binaries/linux64/Track.so", "librailvti.so")
+        );
+        #[cfg(all(target_os = "windows", target_pointer_width = "64"))]
+        assert_eq!(binary, "binaries/win64/Track.dll");
+        #[cfg(all(target_os = "macos", target_pointer_width = "64"))]
+        assert_eq!(binary, "binaries/darwin64/Track.dylib");
+        assert!(binary.starts_with("binaries/") && binary.ends_with(platform.extension));
     }
 }
