@@ -31,6 +31,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let _ = model.sleeper_response(&probe);
     }
     println!("wall {:?}", start.elapsed());
-    println!("peak P1 {peak:.1} at {t_peak:.4}, min P1 {min:.1}, peak P2 {peak2:.1}, bearing {bear:.1}, wheel disp {:.4} mm", wd*1e3);
+    println!("front contact force: peak {peak:.1} N at {t_peak:.4} s, min {min:.1} N; rear contact force: peak {peak2:.1} N; front bearing force: peak {bear:.1} N; front wheel displacement: peak {:.4} mm", wd*1e3);
     Ok(())
 }

@@ -3,7 +3,11 @@
 Copy this file to couple the two halves of the vehicle-track model (or to replace one of them
 by a model of your own with the same interface). It needs only fmpy and numpy::
 
-    python examples/python/split_master.py            # S4 with every scheme, vs VehicleTrack.fmu
+    python examples/python/split_master.py [FMU_DIR]  # S4 with every scheme, vs VehicleTrack.fmu
+
+FMU_DIR is the folder holding Vehicle.fmu, Track.fmu and VehicleTrack.fmu; without it, the
+target/fmu folder of the repository this file sits in (where `cargo run --release -p fmu-build
+-- package` writes them). It runs from any working directory.
 
 The coupling (one wheel j = 1, 2 each; Vehicle leads the exchange):
 
@@ -523,9 +527,17 @@ S4 = {
 S4_STOP = 0.25
 
 
+def default_fmu_dir():
+    """target/fmu of the repository this file sits in (examples/python/ of it), else the
+    working directory (a copy of this file elsewhere)."""
+    here = Path(__file__).resolve()
+    if len(here.parents) > 2 and (here.parents[2] / "Cargo.toml").is_file():
+        return here.parents[2] / "target" / "fmu"
+    return Path.cwd()
+
+
 def main(argv=None):
-    root = Path(__file__).resolve().parents[2]
-    fmu_dir = Path(argv[1]) if argv and len(argv) > 1 else root / "target" / "fmu"
+    fmu_dir = Path(argv[1]) if argv and len(argv) > 1 else default_fmu_dir()
     paths = {name: fmu_dir / f"{name}.fmu" for name in ("Vehicle", "Track", "VehicleTrack")}
     missing = [str(p) for p in paths.values() if not p.is_file()]
     if missing:

@@ -106,7 +106,7 @@ pub fn convergence(
     schemes: &[Scheme],
 ) -> Result<String, String> {
     let mut text = String::from(
-        "| scheme | step (us) | peak P1 split (kN) | peak P1 mono (kN) | peak error | RMS error / peak | iterations mean / max |\n\
+        "| scheme | step (us) | peak front contact force, split (kN) | the same, VehicleTrack (kN) | peak error | RMS error / peak | iterations mean / max |\n\
          |---|---:|---:|---:|---:|---:|---:|\n",
     );
     let steps = [312e-6, 156e-6, 78e-6, 39e-6];

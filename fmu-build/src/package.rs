@@ -257,11 +257,7 @@ pub fn write_fmu(
             description.model_description_xml().into_bytes(),
             0o644,
         ),
-        (
-            platform.binary(description.model_identifier),
-            binary,
-            0o755,
-        ),
+        (platform.binary(description.model_identifier), binary, 0o755),
         (
             "documentation/index.html".to_owned(),
             documentation_html(description).into_bytes(),
