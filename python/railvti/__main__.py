@@ -1,0 +1,3 @@
+from railvti.cli import main
+
+raise SystemExit(main())
