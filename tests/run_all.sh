@@ -3,7 +3,8 @@
 # Python 3.11 + pip installed:
 #   1. build and package the FMUs (target/fmu/*.fmu), which the Python tests load;
 #   2. the Rust tests of the workspace;
-#   3. a private Python environment (.venv, ignored by git) with pinned fmpy and pytest;
+#   3. a private Python environment (.venv, ignored by git) with pinned fmpy, pytest and the
+#      studies package of python/ (Dask, pyarrow, matplotlib);
 #   4. the Python tests, which drive the packaged FMU through fmpy as a real importer would.
 # Any failure stops the run with a non-zero exit code. Set PYTHON to choose the interpreter.
 set -euo pipefail
@@ -38,7 +39,11 @@ if [[ ! -x "$root/.venv/bin/python" ]]; then
     "$python" -m venv "$root/.venv"
 fi
 "$root/.venv/bin/python" -m pip install --disable-pip-version-check -q -r tests/python/requirements.txt
-"$root/.venv/bin/python" -m pip list --disable-pip-version-check 2>/dev/null | grep -iE '^(fmpy|pytest|numpy) '
+# The studies package (`railvti sweep | plot | report`), rebuilt from python/ on every run.
+"$root/.venv/bin/python" -m pip install --disable-pip-version-check -q --no-build-isolation \
+    --force-reinstall --no-deps ./python
+"$root/.venv/bin/python" -m pip list --disable-pip-version-check 2>/dev/null \
+    | grep -iE '^(fmpy|pytest|numpy|dask|distributed|pyarrow|matplotlib|railvti) '
 part_done "python environment" "$t"
 
 heading "4/4 Python tests through fmpy (pytest tests/python)"

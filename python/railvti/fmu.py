@@ -225,8 +225,9 @@ class LoadedFmu:
             slave.terminate()
         except Exception as error:  # noqa: BLE001 - every failure of a case is its result
             messages = log.take(name)
-            detail = f": {' | '.join(messages)}" if messages else ""
-            raise CaseError(f"{stage}: {error}{detail}") from None
+            if messages:  # the FMU's own words say more than fmpy's status text
+                raise CaseError(f"{stage} failed: {' | '.join(messages)}") from None
+            raise CaseError(f"{stage}: {error}") from None
         finally:
             if instantiated:
                 slave.freeInstance()
