@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
+import tempfile
+from pathlib import Path
 
+from .model import PAPER_STEP, default_fmu, display_units
 from .spec import Spec, SpecError
 
 
@@ -23,6 +27,78 @@ def _sweep(args) -> int:
     if summary.failed:
         print(f"{summary.failed} cases failed: their messages are in the error column",
               file=sys.stderr)
+    return 0
+
+
+def _units(fmu):
+    """The FMU's display units, or None when the FMU is not there (units then go by name)."""
+    import fmpy
+
+    path = Path(fmu) if fmu else default_fmu()
+    if not path.is_file():
+        return None
+    return display_units(fmpy.read_model_description(str(path)))
+
+
+def _parse_where(items) -> dict:
+    where = {}
+    for item in items or []:
+        name, sep, text = item.partition("=")
+        if not sep:
+            raise SpecError(f"--where {item!r}: expected NAME=VALUE")
+        try:
+            value = float(text)
+        except ValueError:
+            value = text
+        where[name.strip()] = value
+    return where
+
+
+def _plot(args) -> int:
+    from . import plot
+    from .model import scenario
+
+    if args.kind == "history":
+        names = args.y or ["wheel[1].contactForce", "wheel[2].contactForce"]
+        if (args.source is None) == (args.scenario is None):
+            raise SpecError("give a time-history CSV or --scenario S1..S4 (one of them)")
+        if args.source is not None:
+            data = plot.read_csv(args.source)
+            title = args.title or Path(args.source).stem
+            units = _units(args.fmu)
+        else:
+            from .fmu import LoadedFmu
+
+            case = scenario(args.scenario)
+            fmu = Path(args.fmu) if args.fmu else default_fmu()
+            if not fmu.is_file():
+                raise SpecError(f"{fmu}: no such FMU")
+            with tempfile.TemporaryDirectory(prefix="railvti-plot-") as scratch:
+                loaded = LoadedFmu.from_path(fmu, scratch)
+                loaded.check_names([], names)
+                run = loaded.run(case.start, args.stop_time or case.stop_time, args.step, names)
+                units = display_units(loaded.model_description)
+            data = {"time": run.times, **{n: run.column(n) for n in names}}
+            title = args.title or f"{case.name}: {case.description}"
+        time_range = None
+        if args.t_from is not None or args.t_to is not None:
+            time_range = (args.t_from if args.t_from is not None else -math.inf,
+                          args.t_to if args.t_to is not None else math.inf)
+        try:
+            figure = plot.history(data, names, units, title, time_range)
+        except ValueError as error:
+            raise SpecError(str(error)) from None
+    else:
+        from .sweep import read_results
+
+        rows = read_results(args.source).to_pylist()
+        try:
+            figure = plot.sweep(rows, args.x, args.y, args.by, _parse_where(args.where),
+                                _units(args.fmu), args.title)
+        except ValueError as error:
+            raise SpecError(str(error)) from None
+    for path in plot.save(figure, args.out):
+        print(path)
     return 0
 
 
@@ -46,6 +122,35 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--fmu", help="the FMU (overrides the spec's `fmu`)")
     sweep.add_argument("--no-progress", action="store_true", help="no progress bar")
     sweep.set_defaults(handler=_sweep)
+
+    plot = commands.add_parser(
+        "plot", help="plot time histories or a sweep (PNG and SVG)",
+        description="Time histories of a run (a CSV with a time column, e.g. out/S1.csv, or a "
+                    "scenario run now) or a sweep result against a grid variable, one line per "
+                    "value of another. Writes OUT.png and OUT.svg, in display units.")
+    kinds = plot.add_subparsers(dest="kind", required=True)
+    history = kinds.add_parser("history", help="time histories")
+    history.add_argument("source", nargs="?", help="a time-history CSV (columns time, NAME...)")
+    history.add_argument("--scenario", help="run this MODEL.md scenario (S1-S4) instead")
+    history.add_argument("--y", nargs="+", help="outputs to draw (default: both contact forces)")
+    history.add_argument("--step", type=float, default=PAPER_STEP,
+                         help="communication step of a scenario run (s)")
+    history.add_argument("--stop-time", type=float, help="end of a scenario run (s)")
+    history.add_argument("--from", dest="t_from", type=float, help="first time drawn (s)")
+    history.add_argument("--to", dest="t_to", type=float, help="last time drawn (s)")
+    by_sweep = kinds.add_parser("sweep", help="a sweep's result column against a grid variable")
+    by_sweep.add_argument("source", help="results.parquet, results.csv or the sweep's folder")
+    by_sweep.add_argument("--x", required=True, help="grid variable on the x axis")
+    by_sweep.add_argument("--y", required=True, help="result column, e.g. peak:wheel[2].contactForce")
+    by_sweep.add_argument("--by", help="one line per value of this grid variable")
+    by_sweep.add_argument("--where", action="append", metavar="NAME=VALUE",
+                          help="keep only the cases with this input value (SI), repeatable")
+    for sub in (history, by_sweep):
+        sub.add_argument("--out", required=True, help="output file (OUT.png and OUT.svg)")
+        sub.add_argument("--title", help="figure title")
+        sub.add_argument("--fmu", help="FMU whose units label the axes / that runs a scenario "
+                         "(default: target/fmu/VehicleTrack.fmu)")
+        sub.set_defaults(handler=_plot)
     return parser
 
 
