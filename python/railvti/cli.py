@@ -155,8 +155,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    from .fmu import capture_fmu_log
+
     parser = build_parser()
     args = parser.parse_args(argv)
+    capture_fmu_log(True)
     try:
         return args.handler(args)
     except SpecError as error:

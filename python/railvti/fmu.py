@@ -73,10 +73,23 @@ class _LogCapture:
 
 _LOG: _LogCapture | None = None
 _instance_numbers = itertools.count(1)
+_CAPTURE = {"on": False}
 
 
-def _log_capture() -> _LogCapture:
+def capture_fmu_log(on: bool = True):
+    """Put the FMU's error messages into CaseError messages (default: off).
+
+    fmpy's native logger proxy forwards to one Python callable per process (the last one
+    registered), so this is for processes that railvti owns: its command line, its Dask tasks
+    and its report workers switch it on. A host that captures FMU logs itself leaves it off;
+    errors then carry fmpy's status text and the FMU logs through fmpy's default logger."""
+    _CAPTURE["on"] = on
+
+
+def _log_capture() -> _LogCapture | None:
     global _LOG
+    if not _CAPTURE["on"]:
+        return None
     if _LOG is None:
         _LOG = _LogCapture()
     return _LOG
@@ -179,7 +192,7 @@ class LoadedFmu:
         stage = "fmi2Instantiate"
         instantiated = False
         try:
-            slave.instantiate(callbacks=log.callbacks)
+            slave.instantiate(callbacks=log.callbacks if log else None)
             instantiated = True
             stage = "fmi2SetupExperiment"
             slave.setupExperiment(startTime=0.0, stopTime=stop_time)
@@ -224,7 +237,7 @@ class LoadedFmu:
             stage = "fmi2Terminate"
             slave.terminate()
         except Exception as error:  # noqa: BLE001 - every failure of a case is its result
-            messages = log.take(name)
+            messages = log.take(name) if log else []
             if messages:  # the FMU's own words say more than fmpy's status text
                 raise CaseError(f"{stage} failed: {' | '.join(messages)}") from None
             raise CaseError(f"{stage}: {error}") from None
@@ -233,7 +246,8 @@ class LoadedFmu:
                 slave.freeInstance()
             else:
                 slave.freeLibrary()
-            log.take(name)
+            if log:
+                log.take(name)
         return Run(list(outputs), np.asarray(times), np.asarray(rows, dtype=float).reshape(
             len(times), len(vrs)))
 

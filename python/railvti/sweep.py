@@ -30,7 +30,7 @@ import pyarrow as pa
 import pyarrow.csv as pa_csv
 import pyarrow.parquet as pq
 
-from .fmu import CaseError, LoadedFmu, Run, digest, loaded_from_bytes
+from .fmu import CaseError, LoadedFmu, Run, capture_fmu_log, digest, loaded_from_bytes
 from .spec import Spec, SpecError
 
 RECORDS = "cases.jsonl"
@@ -68,6 +68,7 @@ def run_case(fmu_bytes: bytes, sha256: str, start: dict, stop_time: float, step:
              peak: list, minimum: list) -> dict:
     """The Dask task of one case. Never raises: a failure is returned as the case's error."""
     began = time.perf_counter()
+    capture_fmu_log(True)  # a Dask worker process runs railvti's tasks only
     try:
         fmu = loaded_from_bytes(fmu_bytes, sha256, _worker_folder())
         run = fmu.run(start, stop_time, step, list(dict.fromkeys(peak + minimum)))
