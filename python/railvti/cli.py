@@ -102,6 +102,16 @@ def _plot(args) -> int:
     return 0
 
 
+def _report(args) -> int:
+    from .report import generate
+
+    try:
+        generate(args.out, args.fmu, processes=args.processes)
+    except FileNotFoundError as error:
+        raise SpecError(str(error)) from None
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="railvti",
@@ -151,6 +161,17 @@ def build_parser() -> argparse.ArgumentParser:
         sub.add_argument("--fmu", help="FMU whose units label the axes / that runs a scenario "
                          "(default: target/fmu/VehicleTrack.fmu)")
         sub.set_defaults(handler=_plot)
+
+    report = commands.add_parser(
+        "report", help="regenerate docs/validation.md and its figures from scratch",
+        description="Re-runs every figure of the source paper with the FMU, compares every "
+                    "number the paper publishes with ours and explains each difference; adds "
+                    "the convergence in the step size and the mode count. Writes "
+                    "OUT/validation.md, OUT/validation/*.png and OUT/validation/numbers.json.")
+    report.add_argument("--out", default="docs", help="output folder (default: docs)")
+    report.add_argument("--fmu", help="the FMU (default: target/fmu/VehicleTrack.fmu)")
+    report.add_argument("--processes", type=int, default=2, help="parallel runs (default 2)")
+    report.set_defaults(handler=_report)
     return parser
 
 

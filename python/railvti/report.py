@@ -424,7 +424,10 @@ def figures(runs: dict, n: dict) -> dict:
             ax[0, 1].plot(np.array(ks) / 100, 100 * (values / MODEL_MD["K=800"][key] - 1), style,
                           label=key)
         ax[0, 1].axhline(0, color="k", linewidth=0.6)
-        ax[0, 1].set(xscale="log", xlabel="rail modes per sleeper K/N (N = 100)",
+        ax[0, 1].set_xscale("log")
+        ax[0, 1].set_xticks([1, 1.5, 2, 4, 8], ["1", "1.5", "2", "4", "8"])
+        ax[0, 1].set_xticks([], minor=True)
+        ax[0, 1].set(xlabel="rail modes per sleeper K/N (N = 100)",
                      ylabel="difference from MODEL.md's converged value (%)",
                      title="mode count (K ≤ 189 at 78 µs, smaller steps beyond)")
         ax[0, 1].legend(fontsize="small")
@@ -444,8 +447,11 @@ def mm(x):
     return f"{x * MM:.3f} mm"
 
 
-def pct(ours, paper):
-    return f"{100.0 * (ours / paper - 1.0):+.1f} %"
+def pct(ours, paper, digits=1):
+    ratio = ours / paper
+    if ratio > 3 or ratio < -1:
+        return f"× {ratio:.0f}"
+    return f"{100.0 * (ratio - 1.0):+.{digits}f} %"
 
 
 def _table(rows):
@@ -465,6 +471,12 @@ def _force_row(quantity, paper_kn, ours, why):
 
 def _mm_row(quantity, paper_mm, ours, why):
     return (quantity, f"{paper_mm:g} mm", mm(ours), pct(ours * MM, paper_mm), why)
+
+
+def _upward_row(quantity, paper_mm, ours, why):
+    if ours > 0:
+        return _mm_row(quantity, paper_mm, ours, why)
+    return (quantity, f"{paper_mm:g} mm", f"none (lowest {mm(-ours)} down)", "—", why)
 
 
 def _hz_row(quantity, paper_hz, ours_hz, why):
@@ -498,8 +510,7 @@ def render(n: dict, meta: dict) -> str:
         "N = K = 100, RK4 at the paper's 78 µs, outputs at every step. It is never tuned to "
         "the paper; where a number differs, MODEL.md's check values (computed independently "
         "of this code, and converged in the mode count) are the third opinion. "
-        f"Regenerate with `railvti report` ({meta['runs']} runs, {meta['wall_s']:.0f} s on "
-        "the 2-core development machine).\n")
+        f"Regenerate with `railvti report` ({meta['runs']} runs, about a minute on 2 cores).\n")
     add("The paper's numbers are read from its text and figures (\"about\", \"nearly\"); a "
         "difference within the precision it is given to is an agreement.\n")
     add(f"Static wheel load of Table 1: W = ((M_c + M_t)/2 + M_w) g = {kn(W)} "
@@ -618,11 +629,11 @@ def render(n: dict, meta: dict) -> str:
                 d["peak ballast, front wheel"], why_track),
         _mm_row("Fig. 9: ballast 22, peak under the rear wheel", 0.5,
                 d["peak ballast, rear wheel"], why_track),
-        _mm_row("Fig. 9: \"lift-off\" of the rail (largest upward displacement)", 0.052,
+        _upward_row("Fig. 9: \"lift-off\" of the rail (largest upward displacement)", 0.052,
                 d["largest upward rail"], "[H](#h-lift-off)"),
-        _mm_row("Fig. 9: \"lift-off\" of the sleeper (largest upward displacement)", 0.0229,
+        _upward_row("Fig. 9: \"lift-off\" of the sleeper (largest upward displacement)", 0.0229,
                 d["largest upward sleeper"], "[H](#h-lift-off)"),
-        _mm_row("Fig. 9: \"lift-off\" of the ballast (largest upward displacement)", 0.0073,
+        _upward_row("Fig. 9: \"lift-off\" of the ballast (largest upward displacement)", 0.0073,
                 d["largest upward ballast"], "[H](#h-lift-off)"),
         _mm_row("Fig. 10: bogie displacement, static", 1.816, d["static bogie"],
                 "[I](#i-bogie)"),
@@ -670,7 +681,8 @@ def render(n: dict, meta: dict) -> str:
         "primary suspension (788 MN/m, 3.5 kN·s/m) the axle box follows the wheel, so the "
         "bearing force follows the contact force less the wheel's inertia: ours peaks at "
         f"{100 * s1['peak bearing'] / s1['peak P2']:.0f} % of the peak contact force, the "
-        f"paper's at {100 * 1.59 / 1.77:.0f} %. The difference is not numerical (the step and "
+        f"paper's (1.59 × the static bearing force against 1.77 × W) at "
+        f"{100 * 1.59 * s1['static bearing'] / (1.77 * W):.0f} %. The difference is not numerical (the step and "
         "mode studies below move these peaks by well under 1 %); the paper does not say which "
         "force it plots as the bearing force (MODEL.md: F_1 = K_s1(w_t + l_f ψ − w_w1) + "
         "C_s1(…)), and its ratios would need a softer primary suspension than Table 1's: a "
@@ -705,7 +717,10 @@ def render(n: dict, meta: dict) -> str:
         "The paper's 1.58 mm needs a track about 40 % softer than Table 1, which contradicts "
         "its own pad forces (C: a softer track spreads the load over more sleepers). Figures "
         "that cannot follow from Table 1; the sleeper and ballast peaks differ less "
-        "(−10…−20 % and ±6 %).\n")
+        f"({pct(d['peak sleeper, front wheel'] * MM, 0.88)} and "
+        f"{pct(d['peak sleeper, rear wheel'] * MM, 0.99)}; "
+        f"{pct(d['peak ballast, front wheel'] * MM, 0.46)} and "
+        f"{pct(d['peak ballast, rear wheel'] * MM, 0.5)}).\n")
     add("### F. Frequencies and durations read from plots\n")
     add("The paper gives periods, frequencies and durations as readings (\"about\", \"near\"). "
         "Ours are the largest peak of the spectrum of the window named (Hann window, mean "
@@ -724,7 +739,7 @@ def render(n: dict, meta: dict) -> str:
     add("### H. Lift-off\n")
     add("MODEL.md's pads, ballast and subgrade are linear springs and dampers that carry "
         "tension, so nothing lifts off; what can be compared is the largest upward "
-        "displacement (negative values: the layer never rises above its unloaded position). A "
+        "displacement (\"none\": the layer never rises above its unloaded position). A "
         "different definition; the paper does not say how its lift-off is measured.\n")
     add("### I. Bogie\n")
     add("Table 1's statics give w_t = w_w + F_1/K_s1 = 1.342 mm (MODEL.md check value "
@@ -749,7 +764,7 @@ def render(n: dict, meta: dict) -> str:
         lines = ["| h | " + " | ".join(keys) + " |", "|---:|" + "---:|" * len(keys)]
         for h in STEPS:
             row = n["steps"][f"{h:.3e}"]
-            cells = [f"{kn(row[k])} ({pct(row[k], finest[k])})" for k in keys]
+            cells = [f"{row[k] * KN:.2f} kN ({pct(row[k], finest[k], 2)})" for k in keys]
             lines.append(f"| {h * 1e6:g} µs | " + " | ".join(cells) + " |")
         add("\n".join(lines) + "\n")
         add("In brackets: against the finest step. 78 µs is converged in the step to about "
@@ -764,12 +779,13 @@ def render(n: dict, meta: dict) -> str:
             cells = []
             for key in keys:
                 value = row[key]
-                shown = mm(value) if "rail" in key or "wheel centre" in key else kn(value)
-                cells.append(f"{shown} ({pct(value, k800[key])})")
+                shown = (f"{value * MM:.4f} mm" if "rail" in key or "wheel centre" in key
+                         else f"{value * KN:.2f} kN")
+                cells.append(f"{shown} ({pct(value, k800[key], 2)})")
             lines.append(f"| {k} | {h * 1e6:g} µs | " + " | ".join(cells) + " |")
         lines.append("| MODEL.md | | " + " | ".join(
-            mm(k800[k]) if "rail" in k or "wheel centre" in k else kn(k800[k]) for k in keys)
-            + " |")
+            f"{k800[k] * MM:.5f} mm" if "rail" in k or "wheel centre" in k
+            else f"{k800[k] * KN:.2f} kN" for k in keys) + " |")
         add("\n".join(lines) + "\n")
         k100 = n["modes"]["100"]
         add("K = N, the paper's choice, is "
@@ -780,6 +796,11 @@ def render(n: dict, meta: dict) -> str:
             "(0.3–0.8 % on the peaks, 1.5 % on the statics): the truncation is small beside "
             "every difference from the paper above, so none of them is explained by it.\n")
     return "\n".join(out)
+
+
+def report_meta(fmu, runs: int) -> dict:
+    return {"fmu_name": Path(fmu).name, "guid": _loaded(str(fmu)).model_description.guid,
+            "runs": runs}
 
 
 def generate(out_dir: str | Path = "docs", fmu: str | Path | None = None,
@@ -796,9 +817,7 @@ def generate(out_dir: str | Path = "docs", fmu: str | Path | None = None,
     log(f"railvti report: {len(jobs)} runs of {fmu} on {processes} processes")
     runs = run_all(fmu, quick, processes)
     numbers = compute(runs)
-    loaded = _loaded(str(fmu))
-    meta = {"fmu_name": fmu.name, "guid": loaded.model_description.guid, "runs": len(jobs),
-            "wall_s": time.perf_counter() - began}
+    meta = report_meta(fmu, len(jobs))
     out_dir = Path(out_dir)
     folder = out_dir / "validation"
     if folder.exists():
