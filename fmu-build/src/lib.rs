@@ -1,5 +1,5 @@
 //! Library side of `fmu-build`: packaging, the importer and the masters that run the FMUs,
-//! the SSP writer, the main job.
+//! the SSP writer, the main job and its figure.
 //!
 //! Unsafe code is denied but in the importer, the C boundary to the FMUs' binaries.
 #![deny(unsafe_code)]
@@ -11,6 +11,7 @@ pub mod main_job;
 pub mod master;
 pub mod package;
 pub mod pair;
+pub mod plot;
 pub mod settings;
 pub mod simulate;
 pub mod ssp;

@@ -34,14 +34,15 @@ fn main_job(root: &std::path::Path) -> Result<(), String> {
     let step = step_arg(3)?;
     let fmu = root.join("target").join("fmu").join("VehicleTrack.fmu");
     let start = std::time::Instant::now();
-    let (table, csv) = main_job::run(scenario, &fmu, step, &root.join("out"))?;
+    let (table, csv, svg) = main_job::run(scenario, &fmu, step, &root.join("out"))?;
     println!(
-        "\n{} through {} at a communication step of {} s ({:.2} s wall):\n\n{table}\ntime histories: {}\n",
+        "\n{} through {} at a communication step of {} s ({:.2} s wall):\n\n{table}\ntime histories: {}\ncontact forces: {}\n",
         scenario.name(),
         fmu.display(),
         step,
         start.elapsed().as_secs_f64(),
-        csv.display()
+        csv.display(),
+        svg.display()
     );
     Ok(())
 }

@@ -1,5 +1,5 @@
 //! The main job: a MODEL.md scenario through the packaged VehicleTrack.fmu, a table of static
-//! and peak forces, and the time histories as CSV.
+//! and peak forces, the time histories as CSV and both contact forces as an SVG figure.
 
 use std::path::{Path, PathBuf};
 
@@ -8,6 +8,7 @@ use railvti::fmus::parameters::start_values;
 use railvti::model::Scenario;
 
 use crate::pair::vehicle_track_description;
+use crate::plot;
 use crate::simulate::{run_fmu, Recording};
 
 /// The quantities of the summary table, from VehicleTrack.fmu's description: every force
@@ -77,18 +78,26 @@ pub fn summary(recording: &Recording) -> String {
     text
 }
 
-/// Runs `scenario` through `fmu` at communication step `step`, writes `<out>/<scenario>.csv`,
-/// and returns the summary table.
+/// Runs `scenario` through `fmu` at communication step `step`, writes `<out>/<scenario>.csv`
+/// and `<out>/<scenario>.svg` (both contact forces against time), and returns the summary
+/// table with the two paths.
 pub fn run(
     scenario: Scenario,
     fmu: &Path,
     step: f64,
     out: &Path,
-) -> Result<(String, PathBuf), String> {
+) -> Result<(String, PathBuf, PathBuf), String> {
     let params = scenario.parameters();
     let recording = run_fmu(fmu, &start_values(&params), scenario.duration(), step)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let csv = out.join(format!("{}.csv", scenario.name()));
     recording.write_csv(&csv)?;
-    Ok((summary(&recording), csv))
+    let svg = out.join(format!("{}.svg", scenario.name()));
+    let title = format!(
+        "{}: contact forces through VehicleTrack.fmu, communication step {} µs",
+        scenario.name(),
+        step * 1e6
+    );
+    plot::contact_forces_svg(&recording, &title, &svg)?;
+    Ok((summary(&recording), csv, svg))
 }
