@@ -112,6 +112,12 @@ def _report(args) -> int:
     return 0
 
 
+def _bench(args) -> int:
+    from .bench import main as bench_main
+
+    return bench_main(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="railvti",
@@ -172,6 +178,15 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--fmu", help="the FMU (default: target/fmu/VehicleTrack.fmu)")
     report.add_argument("--processes", type=int, default=2, help="parallel runs (default 2)")
     report.set_defaults(handler=_report)
+
+    bench = commands.add_parser(
+        "bench", help="the sweep benchmark: 1 vs 2 workers, overhead against bare fmpy, "
+        "1000 cases", description="Times 64 S1-like cases with 1 and 2 Dask workers and "
+        "bare fmpy, and a 1000-case sweep; prints the best of --repeat runs.")
+    bench.add_argument("--fmu", default="target/fmu/VehicleTrack.fmu")
+    bench.add_argument("--repeat", type=int, default=3, help="best of this many runs")
+    bench.add_argument("--skip-1000", action="store_true", help="leave out the 1000 cases")
+    bench.set_defaults(handler=_bench)
     return parser
 
 
