@@ -203,6 +203,9 @@ def compute(runs: dict) -> dict:
         "P2 frequency, after 0.04 s": dominant_frequency(s4["time"], p2, impact + 0.04,
                                                          s4["time"][-1], fmin=10.0),
         "P2 settling (2 % of W)": settling_time(s4["time"], p2, W, 0.02 * W, impact),
+        # Fig. 3b's "smaller peak before the sharp drop": the rear force's largest value
+        # between the front impact and its own first minimum.
+        **_peak_before_drop(s4["time"], p2, impact),
         "peak front bearing force": float(s4["wheel[1].bearingForce"].max()),
         "peak front wheel displacement": float(s4["wheel[1].displacement"].max()),
     }
@@ -282,6 +285,17 @@ def compute(runs: dict) -> dict:
         n["modes"] = {str(k): {"step": h, **_peaks(runs[f"S4 K={k}"], runs[f"S1 K={k}"])}
                       for k, h in MODES}
     return n
+
+
+def _peak_before_drop(time, values, start):
+    after = time >= start
+    first = np.flatnonzero(after & (time <= start + 0.02))
+    low = first[int(np.argmin(values[first]))]
+    rise = np.flatnonzero(after & (time < time[low]))
+    high = rise[int(np.argmax(values[rise]))] if rise.size else low
+    return {"P2 peak before the drop": float(values[high]),
+            "time of P2 peak before the drop": float(time[high]),
+            "P2 after the drop": float(values[low]), "time of P2 after the drop": float(time[low])}
 
 
 def _width_above(time, values, level, peak_index):
@@ -549,7 +563,12 @@ def render(n: dict, meta: dict) -> str:
         f"{kn(s4['min P1'])} (18.3 kN), peak P2 {kn(s4['peak P2'])} (127.1 kN), peak front "
         f"bearing force {kn(s4['peak front bearing force'])} (145.3 kN), peak front wheel "
         f"displacement {mm(s4['peak front wheel displacement'])} (2.056 mm). P1 stays above "
-        f"the static load for {s4['P1 above static'] * 1e3:.1f} ms around its peak.\n")
+        f"the static load for {s4['P1 above static'] * 1e3:.1f} ms around its peak. As in "
+        "the paper's Fig. 3b, the rear wheel's force shows a smaller peak before a sharp drop "
+        f"(out-of-phase contacts): {kn(s4['P2 peak before the drop'])} at "
+        f"t = {s4['time of P2 peak before the drop']:.4f} s, then "
+        f"{kn(s4['P2 after the drop'])} at t = {s4['time of P2 after the drop']:.4f} s, before "
+        f"its peak of {kn(s4['peak P2'])} at t = {s4['time of peak P2']:.4f} s.\n")
 
     # Figs. 4–6 -------------------------------------------------------------------------------
     add("## Figs. 4–6: a 0.4 mm × 52 mm flat on the rear wheel at 70 km/h, W = 102, 82, 63 kN "
