@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{d7977a94-2b42-830e-a1ad-6aa95d43145d}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{a4af028b-2582-a753-3cc0-db987310f7f4}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -46,6 +46,14 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod" description="Integration scheme of the equations of motion">
+      <Enumeration>
+        <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta on the whole state (the paper&apos;s scheme); the stiffest rail mode bounds solver.maxStep"/>
+        <Item name="exponential" value="2" description="Fourth-order exponential Runge-Kutta: each linear track block is propagated exactly, so any track.modeCount runs at any solver.maxStep"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Instance lifecycle: instantiation, initialization, steps, reset"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning or fmi2Discard"/>
@@ -131,7 +139,7 @@
       <Integer min="1" max="10000" start="22"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="solver.maxStep" valueReference="19" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.maxStep" valueReference="19" description="Largest integration step inside a communication step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.000078"/>
     </ScalarVariable>
     <!-- 21 -->
@@ -189,6 +197,10 @@
     <!-- 34 -->
     <ScalarVariable name="monitor.ballastDisplacement" valueReference="33" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="solver.method" valueReference="34" description="Integration scheme: rk4 (1) classical Runge-Kutta, its step bounded by the stiffest rail mode; exponential (2) exact propagation of the linear track, any mode count at any step" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

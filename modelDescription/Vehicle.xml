@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{4efbb355-d046-87e6-4abc-9dd3250a2cfb}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{ea46f7da-2385-f707-f488-ecc1f6bf6d96}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -175,7 +175,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="solver.maxStep" valueReference="30" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.maxStep" valueReference="30" description="Largest integration step inside a communication step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.000078"/>
     </ScalarVariable>
     <!-- 32 -->

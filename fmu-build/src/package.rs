@@ -211,6 +211,14 @@ pub fn documentation_html(description: &FmuDescription) -> String {
             VariableKind::Integer { min, max, .. } => {
                 (min.map(|v| v.to_string()), max.map(|v| v.to_string()))
             }
+            // The item values bound an enumeration (its items are listed in the description).
+            VariableKind::Enumeration { declared_type, .. } => {
+                let values = || declared_type.items.iter().map(|item| item.value);
+                (
+                    values().min().map(|v| v.to_string()),
+                    values().max().map(|v| v.to_string()),
+                )
+            }
         };
         let _ = writeln!(
             html,

@@ -5,7 +5,9 @@ use std::fmt::Write as _;
 
 use super::hash::{fnv1a64, fnv1a64_from};
 use super::logging::LOG_CATEGORIES;
-use super::variables::{Causality, UnitDefinition, Variability, Variable, VariableKind};
+use super::variables::{
+    Causality, EnumerationType, UnitDefinition, Variability, Variable, VariableKind,
+};
 use super::xml::{escape_xml, format_real};
 
 /// `<DefaultExperiment>` (FMI 2.0 §2.2.5); `step_size` is the preferred communication step.
@@ -235,6 +237,28 @@ impl FmuDescription {
                     }
                     problems.extend(bound_problems(&variable.name, *start, *min, *max));
                 }
+                VariableKind::Enumeration {
+                    declared_type,
+                    start,
+                } => {
+                    if variable.needs_start() != start.is_some() {
+                        problems.push(format!(
+                            "{}: start is {} for causality {}",
+                            variable.name,
+                            if start.is_some() {
+                                "forbidden"
+                            } else {
+                                "required"
+                            },
+                            variable.causality.as_str()
+                        ));
+                    }
+                    if let Some(start) = start {
+                        if let Err(problem) = declared_type.check(&variable.name, *start) {
+                            problems.push(problem);
+                        }
+                    }
+                }
             }
             if !variable.dependencies.is_empty() && !matches!(variable.causality, Causality::Output)
             {
@@ -253,6 +277,41 @@ impl FmuDescription {
                         "{}: dependency \"{dependency}\" is not an input",
                         variable.name
                     )),
+                }
+            }
+        }
+        let types = self.enumeration_types();
+        for (position, declared) in types.iter().enumerate() {
+            if types
+                .iter()
+                .skip(position + 1)
+                .any(|other| other.name == declared.name)
+            {
+                problems.push(format!(
+                    "two different enumeration types are named \"{}\"",
+                    declared.name
+                ));
+            }
+            if declared.items.is_empty() {
+                problems.push(format!("enumeration {} has no items", declared.name));
+            }
+            for (index, item) in declared.items.iter().enumerate() {
+                if declared
+                    .items
+                    .iter()
+                    .skip(index + 1)
+                    .any(|other| other.name == item.name || other.value == item.value)
+                {
+                    problems.push(format!(
+                        "enumeration {}: item name or value of \"{}\" used twice",
+                        declared.name, item.name
+                    ));
+                }
+                if item.name.is_empty() {
+                    problems.push(format!(
+                        "enumeration {}: an item has no name",
+                        declared.name
+                    ));
                 }
             }
         }
@@ -277,6 +336,20 @@ impl FmuDescription {
             ));
         }
         problems
+    }
+
+    /// The enumeration types the variables declare, each once (the first use decides the
+    /// order), for `<TypeDefinitions>` (FMI 2.0 §2.2.3).
+    pub fn enumeration_types(&self) -> Vec<&'static EnumerationType> {
+        let mut types: Vec<&'static EnumerationType> = Vec::new();
+        for variable in &self.variables {
+            if let VariableKind::Enumeration { declared_type, .. } = variable.kind {
+                if !types.contains(&declared_type) {
+                    types.push(declared_type);
+                }
+            }
+        }
+        types
     }
 
     /// The 1-based `<ModelStructure>` indices of an output's input dependencies.
@@ -371,6 +444,32 @@ impl FmuDescription {
             }
             let _ = writeln!(xml, "  </UnitDefinitions>");
         }
+        // §2.2.3: after the units, before the log categories.
+        let types = self.enumeration_types();
+        if !types.is_empty() {
+            let _ = writeln!(xml, "  <TypeDefinitions>");
+            for declared in types {
+                let _ = writeln!(
+                    xml,
+                    r#"    <SimpleType name="{}" description="{}">"#,
+                    escape_xml(declared.name),
+                    escape_xml(declared.description)
+                );
+                let _ = writeln!(xml, "      <Enumeration>");
+                for item in declared.items {
+                    let _ = writeln!(
+                        xml,
+                        r#"        <Item name="{}" value="{}" description="{}"/>"#,
+                        escape_xml(item.name),
+                        item.value,
+                        escape_xml(item.description)
+                    );
+                }
+                let _ = writeln!(xml, "      </Enumeration>");
+                let _ = writeln!(xml, "    </SimpleType>");
+            }
+            let _ = writeln!(xml, "  </TypeDefinitions>");
+        }
         let _ = writeln!(xml, "  <LogCategories>");
         for (name, description) in LOG_CATEGORIES {
             let _ = writeln!(
@@ -440,6 +539,20 @@ impl FmuDescription {
                     if let Some(max) = max {
                         let _ = write!(xml, r#" max="{max}""#);
                     }
+                    if let (true, Some(start)) = (needs_start, start) {
+                        let _ = write!(xml, r#" start="{start}""#);
+                    }
+                    let _ = writeln!(xml, "/>");
+                }
+                VariableKind::Enumeration {
+                    declared_type,
+                    start,
+                } => {
+                    let _ = write!(
+                        xml,
+                        r#"      <Enumeration declaredType="{}""#,
+                        escape_xml(declared_type.name)
+                    );
                     if let (true, Some(start)) = (needs_start, start) {
                         let _ = write!(xml, r#" start="{start}""#);
                     }

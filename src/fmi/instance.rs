@@ -113,7 +113,7 @@ impl Instance {
         type_name: &str,
     ) -> Result<(usize, &'static Variable), String> {
         match self.variable(vr) {
-            Ok((index, variable)) if variable.kind.type_name() == type_name => {
+            Ok((index, variable)) if variable.kind.access_type() == type_name => {
                 Ok((index, variable))
             }
             Ok((_, variable)) => Err(format!(

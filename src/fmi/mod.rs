@@ -23,5 +23,6 @@ pub use adapter::{FmuAdapter, Simulation};
 pub use description::{DefaultExperiment, FmuDescription, Identity};
 pub use values::{Inputs, Value, Values};
 pub use variables::{
-    BaseUnit, Causality, DisplayUnit, Initial, UnitDefinition, Variability, Variable, VariableKind,
+    BaseUnit, Causality, DisplayUnit, EnumerationItem, EnumerationType, Initial, UnitDefinition,
+    Variability, Variable, VariableKind,
 };

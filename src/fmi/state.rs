@@ -405,7 +405,8 @@ pub fn deserialize(
                 }
                 Value::Real(value)
             }
-            (VariableKind::Integer { .. }, TAG_INTEGER) => {
+            // Enumerations are stored as their item values (Integers, FMI 2.0 §2.1.7).
+            (VariableKind::Integer { .. } | VariableKind::Enumeration { .. }, TAG_INTEGER) => {
                 let value = reader.i32(&variable.name)?;
                 variable.check_integer(vr, value)?;
                 Value::Integer(value)

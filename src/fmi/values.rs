@@ -34,6 +34,14 @@ impl Values {
             .map(|variable| match variable.kind {
                 VariableKind::Real { start, .. } => Value::Real(start.unwrap_or(0.0)),
                 VariableKind::Integer { start, .. } => Value::Integer(start.unwrap_or(0)),
+                VariableKind::Enumeration {
+                    start,
+                    declared_type,
+                } => Value::Integer(
+                    start
+                        .or_else(|| declared_type.items.first().map(|item| item.value))
+                        .unwrap_or(0),
+                ),
             })
             .collect();
         let names = description

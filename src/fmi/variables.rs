@@ -63,6 +63,56 @@ impl Initial {
     }
 }
 
+/// One `<Item>` of an enumeration type (FMI 2.0 §2.2.3): its name, its value (what
+/// `fmi2GetInteger`/`fmi2SetInteger` exchange) and what it means.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EnumerationItem {
+    pub name: &'static str,
+    pub value: i32,
+    pub description: &'static str,
+}
+
+/// A `<SimpleType>` holding an `<Enumeration>` (FMI 2.0 §2.2.3), written once under
+/// `<TypeDefinitions>` and referred to by the `declaredType` of every variable of that type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EnumerationType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: &'static [EnumerationItem],
+}
+
+impl EnumerationType {
+    /// The item with this value, if there is one.
+    pub fn item(&self, value: i32) -> Option<&'static EnumerationItem> {
+        self.items.iter().find(|item| item.value == value)
+    }
+
+    /// The item with this name, if there is one.
+    pub fn item_named(&self, name: &str) -> Option<&'static EnumerationItem> {
+        self.items.iter().find(|item| item.name == name)
+    }
+
+    /// `rk4 = 1, exponential = 2`: the items for error messages and tables.
+    pub fn items_text(&self) -> String {
+        self.items
+            .iter()
+            .map(|item| format!("{} = {}", item.name, item.value))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// `Err` naming the variable and the legal items when `value` is none of them.
+    pub fn check(&self, variable: &str, value: i32) -> Result<&'static EnumerationItem, String> {
+        self.item(value).ok_or_else(|| {
+            format!(
+                "{variable}: {value} is not an item of the enumeration {} ({})",
+                self.name,
+                self.items_text()
+            )
+        })
+    }
+}
+
 /// The type element of a `<ScalarVariable>` with its attributes.
 #[derive(Clone, Debug, PartialEq)]
 pub enum VariableKind {
@@ -78,13 +128,30 @@ pub enum VariableKind {
         min: Option<i32>,
         max: Option<i32>,
     },
+    /// An enumeration (FMI 2.0 §2.2.7 `<Enumeration declaredType=…>`); its values are the item
+    /// values, read and written with `fmi2GetInteger`/`fmi2SetInteger` (§2.1.7).
+    Enumeration {
+        declared_type: &'static EnumerationType,
+        start: Option<i32>,
+    },
 }
 
 impl VariableKind {
+    /// The element name in modelDescription.xml.
     pub fn type_name(&self) -> &'static str {
         match self {
             VariableKind::Real { .. } => "Real",
             VariableKind::Integer { .. } => "Integer",
+            VariableKind::Enumeration { .. } => "Enumeration",
+        }
+    }
+
+    /// The type of the `fmi2Get*`/`fmi2Set*` functions that access the variable (FMI 2.0
+    /// §2.1.7: enumerations go through the Integer functions).
+    pub fn access_type(&self) -> &'static str {
+        match self {
+            VariableKind::Real { .. } => "Real",
+            VariableKind::Integer { .. } | VariableKind::Enumeration { .. } => "Integer",
         }
     }
 }
@@ -150,6 +217,28 @@ impl Variable {
         }
     }
 
+    /// An enumeration variable of `declared_type` without start.
+    pub fn enumeration(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+        declared_type: &'static EnumerationType,
+    ) -> Variable {
+        Variable {
+            name: name.into(),
+            description: description.into(),
+            causality,
+            variability,
+            initial: None,
+            kind: VariableKind::Enumeration {
+                declared_type,
+                start: None,
+            },
+            dependencies: Vec::new(),
+        }
+    }
+
     /// Start value of a Real variable (ignored on an Integer).
     pub fn start(mut self, value: f64) -> Variable {
         if let VariableKind::Real { start, .. } = &mut self.kind {
@@ -158,10 +247,13 @@ impl Variable {
         self
     }
 
-    /// Start value of an Integer variable (ignored on a Real).
+    /// Start value of an Integer or Enumeration variable (ignored on a Real).
     pub fn start_integer(mut self, value: i32) -> Variable {
-        if let VariableKind::Integer { start, .. } = &mut self.kind {
-            *start = Some(value);
+        match &mut self.kind {
+            VariableKind::Integer { start, .. } | VariableKind::Enumeration { start, .. } => {
+                *start = Some(value)
+            }
+            VariableKind::Real { .. } => {}
         }
         self
     }
@@ -270,6 +362,10 @@ impl Variable {
     pub fn check_integer(&self, vr: impl std::fmt::Display, value: i32) -> Result<(), String> {
         match self.kind {
             VariableKind::Integer { min, max, .. } => self.within(vr, value, min, max),
+            // FMI 2.0 §2.2.3: an enumeration takes only the values of its items.
+            VariableKind::Enumeration { declared_type, .. } => declared_type
+                .check(&format!("{} (value reference {vr})", self.name), value)
+                .map(|_| ()),
             _ => Err(format!(
                 "{} (value reference {vr}) is not an Integer",
                 self.name
@@ -304,7 +400,9 @@ impl Variable {
         }
         match &self.kind {
             VariableKind::Real { start, .. } => start.map(super::xml::format_real),
-            VariableKind::Integer { start, .. } => start.map(|v| v.to_string()),
+            VariableKind::Integer { start, .. } | VariableKind::Enumeration { start, .. } => {
+                start.map(|v| v.to_string())
+            }
         }
     }
 }

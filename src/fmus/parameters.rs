@@ -3,8 +3,10 @@
 //! `Parameters::default()` (Table 1 and scenario S1), so the XML, the FMU and the library share
 //! one source for names and defaults.
 
-use crate::fmi::{Causality, Values, Variability, Variable};
-use crate::model::params::{Flat, Parameters, MAX_FLATS_PER_WHEEL, MAX_MODES, MAX_SLEEPERS};
+use crate::fmi::{Causality, EnumerationItem, EnumerationType, Values, Variability, Variable};
+use crate::model::params::{
+    Flat, Parameters, SolverMethod, MAX_FLATS_PER_WHEEL, MAX_MODES, MAX_SLEEPERS,
+};
 
 /// A Real parameter bound to a field of `Parameters`.
 pub struct RealParameter {
@@ -218,11 +220,57 @@ pub const TRACK: &[RealParameter] = &[
 /// `solver.maxStep`.
 pub const SOLVER: &[RealParameter] = &[real!(
     "solver.maxStep",
-    "Largest RK4 step inside a communication step",
+    "Largest integration step inside a communication step",
     "s",
     None,
     |p| p.solver.max_step
 )];
+
+/// The FMI enumeration of `solver.method`; item names and values come from `SolverMethod`.
+pub static SOLVER_METHOD_TYPE: EnumerationType = EnumerationType {
+    name: "SolverMethod",
+    description: "Integration scheme of the equations of motion",
+    items: &[
+        EnumerationItem {
+            name: SolverMethod::Rk4.name(),
+            value: SolverMethod::Rk4.value(),
+            description: "Classical fourth-order Runge-Kutta on the whole state (the paper's \
+                          scheme); the stiffest rail mode bounds solver.maxStep",
+        },
+        EnumerationItem {
+            name: SolverMethod::Exponential.name(),
+            value: SolverMethod::Exponential.value(),
+            description: "Fourth-order exponential Runge-Kutta: each linear track block is \
+                          propagated exactly, so any track.modeCount runs at any solver.maxStep",
+        },
+    ],
+};
+
+/// `solver.method` (FMUs that hold the track).
+pub fn solver_method_variable() -> Variable {
+    Variable::enumeration(
+        "solver.method",
+        "Integration scheme: rk4 (1) classical Runge-Kutta, its step bounded by the stiffest \
+         rail mode; exponential (2) exact propagation of the linear track, any mode count at \
+         any step",
+        Causality::Parameter,
+        Variability::Fixed,
+        &SOLVER_METHOD_TYPE,
+    )
+    .start_integer(Parameters::default().solver.method.value())
+}
+
+pub fn read_solver_method(values: &Values, params: &mut Parameters) -> Result<(), String> {
+    let value = values.integer("solver.method")?;
+    params.solver.method = SolverMethod::from_value(value).ok_or_else(|| {
+        format!(
+            "solver.method: {value} is not an item of {} ({})",
+            SOLVER_METHOD_TYPE.name,
+            SOLVER_METHOD_TYPE.items_text()
+        )
+    })?;
+    Ok(())
+}
 
 /// Variables for a group of Real parameters, started at the library defaults.
 pub fn real_variables(group: &[RealParameter]) -> Vec<Variable> {
@@ -413,6 +461,10 @@ pub fn start_values(params: &Parameters) -> Vec<(String, StartValue)> {
             StartValue::Integer(i32::try_from(count).unwrap_or(i32::MAX)),
         ));
     }
+    values.push((
+        "solver.method".to_owned(),
+        StartValue::Integer(params.solver.method.value()),
+    ));
     for wheel in 1..=2 {
         let flats = params
             .wheel_flats

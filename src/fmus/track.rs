@@ -107,6 +107,8 @@ fn build() -> (FmuDescription, Layout) {
         rail_displacement[wheel - 1] = table.output(&RAIL_DISPLACEMENT, Some(wheel));
     }
     let monitor = table.outputs(MONITOR, None);
+    // Last, so that adding it moved no value reference of the variables before it.
+    table.push(parameters::solver_method_variable());
     let description = super::fmu_description(
         "Track",
         "Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, \
@@ -146,6 +148,7 @@ impl FmuAdapter for Track {
         parameters::read_reals(CONTACT, values, &mut params)?;
         parameters::read_reals(SOLVER, values, &mut params)?;
         parameters::read_track_integers(values, &mut params)?;
+        parameters::read_solver_method(values, &mut params)?;
         let read = |indices: [usize; 2]| -> Result<[f64; 2], String> {
             Ok([values.real_at(indices[0])?, values.real_at(indices[1])?])
         };
@@ -163,6 +166,11 @@ impl FmuAdapter for Track {
             Some(datum),
         )
         .map_err(|e| e.to_string())?;
+        if params.solver.method != crate::model::params::SolverMethod::Rk4 {
+            return Err(
+                "solver.method: exponential is not available in this version; use rk4".into(),
+            );
+        }
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;

@@ -121,6 +121,8 @@ fn build() -> (FmuDescription, Layout) {
     let wheels = table.wheel_outputs(WHEEL_OUTPUTS);
     let body = table.outputs(BODY_OUTPUTS, None);
     let monitor = table.outputs(MONITOR, None);
+    // Last, so that adding it moved no value reference of the variables before it.
+    table.push(parameters::solver_method_variable());
     let description = super::fmu_description(
         "VehicleTrack",
         "Freight car (5-DOF pitch-plane quarter car) on a ballasted track with \
@@ -157,6 +159,7 @@ impl FmuAdapter for VehicleTrack {
         parameters::read_reals(TRACK, values, &mut params)?;
         parameters::read_reals(SOLVER, values, &mut params)?;
         parameters::read_track_integers(values, &mut params)?;
+        parameters::read_solver_method(values, &mut params)?;
         parameters::read_flats(values, &mut params)?;
         params.speed = values.real_at(layout.speed)?;
         let model = Monolithic::new(&params).map_err(|e| e.to_string())?;

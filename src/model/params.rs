@@ -135,12 +135,56 @@ pub struct Flat {
     pub position: f64,
 }
 
+/// How the equations of motion are integrated over one step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SolverMethod {
+    /// Classical fourth-order Runge–Kutta on the whole state (the paper's scheme); its step
+    /// is bounded by the stiffest rail mode (`MAX_RK4_OMEGA_STEP`).
+    #[default]
+    Rk4,
+    /// Fourth-order exponential Runge–Kutta: every linear track block is propagated exactly,
+    /// only the contact forces (and the vehicle) are integrated, so the step is set by the
+    /// contact and the flat, not by the highest rail mode.
+    Exponential,
+}
+
+impl SolverMethod {
+    /// Every method, in the order of their values.
+    pub const ALL: [SolverMethod; 2] = [SolverMethod::Rk4, SolverMethod::Exponential];
+
+    /// The name used in JSON and as the FMI enumeration item.
+    pub const fn name(self) -> &'static str {
+        match self {
+            SolverMethod::Rk4 => "rk4",
+            SolverMethod::Exponential => "exponential",
+        }
+    }
+
+    /// The value of the FMI enumeration item (`solver.method`).
+    pub const fn value(self) -> i32 {
+        match self {
+            SolverMethod::Rk4 => 1,
+            SolverMethod::Exponential => 2,
+        }
+    }
+
+    pub fn from_value(value: i32) -> Option<SolverMethod> {
+        SolverMethod::ALL
+            .into_iter()
+            .find(|method| method.value() == value)
+    }
+}
+
 /// Integration settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct SolverParams {
-    /// Largest RK4 step (s); MODEL.md's paper uses 78 µs.
+    /// Largest integration step (s); MODEL.md's paper uses 78 µs.
     pub max_step: f64,
+    /// The integration scheme (`solver.method`).
+    #[serde(default)]
+    pub method: SolverMethod,
 }
 
 /// Everything the coupled model needs. Defaults: Table 1 and scenario S1.
@@ -505,7 +549,10 @@ impl Default for ContactParams {
 
 impl Default for SolverParams {
     fn default() -> Self {
-        SolverParams { max_step: 78e-6 }
+        SolverParams {
+            max_step: 78e-6,
+            method: SolverMethod::default(),
+        }
     }
 }
 
@@ -592,8 +639,7 @@ impl Parameters {
         validate_hertz_coefficient(self.contact.hertz_coefficient)?;
         non_negative("speed", self.speed)?;
         validate_acceleration(self.acceleration)?;
-        validate_max_step(self.solver.max_step)?;
-        self.track.validate_step(self.solver.max_step)?;
+        self.solver.validate(&self.track)?;
         let circumference = self.vehicle.wheel_circumference();
         for (index, flats) in self.wheel_flats.iter().enumerate() {
             validate_flats(index + 1, flats, circumference)?;
@@ -621,6 +667,21 @@ pub fn validate_hertz_coefficient(value: f64) -> Result<(), ParameterError> {
         limits::HERTZ_COEFFICIENT,
         "N/m1.5",
     )
+}
+
+impl SolverParams {
+    /// `solver.maxStep` and `solver.method` for a track with `track`'s rail modes.
+    pub fn validate(&self, track: &TrackParams) -> Result<(), ParameterError> {
+        validate_max_step(self.max_step)?;
+        match self.method {
+            // Only RK4 integrates the rail modes explicitly, so only RK4 limits their count.
+            SolverMethod::Rk4 => track.validate_step(self.max_step),
+            SolverMethod::Exponential => Err(reject(
+                "solver.method",
+                "exponential is not available in this version; use rk4".to_owned(),
+            )),
+        }
+    }
 }
 
 /// `solver.maxStep`: positive and not below `MIN_MAX_STEP`.

@@ -195,7 +195,7 @@ class Model:
         self.max_output_derivative_order = int(cs.get("maxOutputDerivativeOrder", "0"))
         self.variables = {}  # name -> (vr, type, causality, variability)
         for sv in root.find("ModelVariables"):
-            kind = next(child.tag for child in sv if child.tag in ("Real", "Integer", "Boolean", "String"))
+            kind = next(child.tag for child in sv if child.tag in ("Real", "Integer", "Enumeration", "Boolean", "String"))
             self.variables[sv.get("name")] = (
                 int(sv.get("valueReference")),
                 kind,
@@ -264,7 +264,7 @@ class Instance:
         worst = OK
         for name, value in values.items():
             vr, kind, _, _ = self.model.variables[name]
-            if kind == "Integer":
+            if kind in ("Integer", "Enumeration"):  # enumerations are set as Integers (FMI 2.0 2.1.7)
                 status = self.lib.fmi2SetInteger(self.c, vr_array([vr]), 1, int_array([value]))
             else:
                 status = self.lib.fmi2SetReal(self.c, vr_array([vr]), 1, real_array([value]))

@@ -815,7 +815,7 @@ def test_a_step_needing_too_many_rk4_steps_is_refused_not_run(vt, log):
 
 
 def sweep_values(kind, start):
-    if kind == "Integer":
+    if kind in ("Integer", "Enumeration"):
         return BAD_INTEGERS
     return NON_FINITE + [0.0, -abs(start) if start else -1.0, 1e300, -1e300]
 
@@ -838,7 +838,7 @@ def test_every_parameter_with_absurd_values(unzipped, log, model_name):
             what = f"{model_name}: {name} = {value!r}"
             if kind == "Real" and not math.isfinite(value):
                 assert phase == "set" and name in errors[0], (what, phase, errors)
-            elif kind == "Integer":  # every value in BAD_INTEGERS is outside the declared range
+            elif kind in ("Integer", "Enumeration"):  # every value in BAD_INTEGERS is outside the declared range or no item
                 assert phase == "set" and name in errors[0], (what, phase, errors)
             elif value <= 0 and any(word in name for word in MUST_BE_POSITIVE):
                 assert phase == "exit" and name in errors[0], (what, phase, errors)

@@ -71,7 +71,7 @@ def set_values(slave, model_description, values):
     by_name = {v.name: v for v in model_description.modelVariables}
     for name, value in values.items():
         var = by_name[name]
-        if var.type == "Integer":
+        if var.type in ("Integer", "Enumeration"):
             slave.setInteger([var.valueReference], [int(value)])
         else:
             slave.setReal([var.valueReference], [float(value)])
@@ -519,6 +519,39 @@ def test_out_of_range_sleeper_count_is_refused_by_the_set_call(
         assert exc.value.status == 3
         errors = LOG.errors_of("huge N")
         assert len(errors) == 1 and "track.sleeperCount" in errors[0][3], LOG.of("huge N")
+    finally:
+        slave.freeInstance()
+
+
+def test_solver_method_is_an_fmi_enumeration(model_description):
+    # FMI 2.0 2.2.3: a SimpleType with the items, referred to by declaredType; fmpy reads both.
+    var = next(v for v in model_description.modelVariables if v.name == "solver.method")
+    assert var.type == "Enumeration" and var.causality == "parameter"
+    assert var.declaredType.name == "SolverMethod"
+    assert {item.name: int(item.value) for item in var.declaredType.items} == {
+        "rk4": 1,
+        "exponential": 2,
+    }
+    assert int(var.start) == 1
+
+
+def test_solver_method_values_other_than_its_items_are_refused_by_the_set_call(
+    unzip_dir, model_description, value_refs
+):
+    slave = new_slave(unzip_dir, model_description, "bad method")
+    slave.instantiate(callbacks=LOG.callbacks)
+    try:
+        slave.setupExperiment(startTime=0.0)
+        with pytest.raises(FMICallException) as exc:
+            slave.setInteger([value_refs["solver.method"]], [3])
+        assert exc.value.status == 3
+        errors = LOG.errors_of("bad method")
+        assert len(errors) == 1 and "solver.method" in errors[0][3], LOG.of("bad method")
+        assert "rk4 = 1, exponential = 2" in errors[0][3]
+        slave.setInteger([value_refs["solver.method"]], [1])
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        assert slave.getInteger([value_refs["solver.method"]]) == [1]
     finally:
         slave.freeInstance()
 
