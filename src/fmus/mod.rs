@@ -112,6 +112,45 @@ pub const SPEED: Input = Input {
     min: Some(0.0),
 };
 
+/// `acceleration`: what the longitudinal load transfer follows (VehicleTrack.fmu, Vehicle.fmu).
+pub const ACCELERATION: Input = Input {
+    name: "acceleration",
+    description: "Forward acceleration of the vehicle (negative when braking) for the \
+                  longitudinal load transfer, pitch moment M_a = -a (M_c h_p + M_t h_t) on the \
+                  bogie; a derivative of speed is never used in its place",
+    unit: "m/s2",
+    display_unit: None,
+    min: None,
+};
+
+/// `wheel[j].slipVelocity`: the wheel's rotation (VehicleTrack.fmu, Vehicle.fmu).
+pub const SLIP_VELOCITY: Input = Input {
+    name: "slipVelocity",
+    description: "Slip velocity v - omega_j R of wheel {j} (0 rolling, = speed locked): its flat \
+                  turns through the rolled distance s_j, the integral of speed - slipVelocity",
+    unit: "m/s",
+    display_unit: None,
+    min: None,
+};
+
+/// The motion over the coming step from the `speed`, `acceleration` and
+/// `wheel[j].slipVelocity` inputs at `speed`, `acceleration`, `slip` (with their derivatives).
+fn motion_signal(
+    inputs: &crate::fmi::Inputs,
+    speed: usize,
+    acceleration: usize,
+    slip: [usize; 2],
+) -> Result<crate::model::Motion, String> {
+    Ok(crate::model::Motion {
+        speed: input_signal(inputs, speed)?,
+        acceleration: input_signal(inputs, acceleration)?,
+        slip: [
+            input_signal(inputs, slip[0])?,
+            input_signal(inputs, slip[1])?,
+        ],
+    })
+}
+
 /// The monitored sleeper (`monitor.sleeper`), reported by VehicleTrack.fmu and Track.fmu.
 pub const MONITOR: &[Output<crate::model::SleeperResponse>] = &[
     Output {

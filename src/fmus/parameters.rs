@@ -109,6 +109,21 @@ pub const VEHICLE: &[RealParameter] = &[
         None,
         |p| p.vehicle.initial_position
     ),
+    real!(
+        "vehicle.pivotHeight",
+        "Height h_p of the car body's pivot on the bogie above the axles (longitudinal load \
+         transfer; 0 = none)",
+        "m",
+        None,
+        |p| p.vehicle.pivot_height
+    ),
+    real!(
+        "vehicle.bogieCentreHeight",
+        "Height h_t of the bogie's centre of mass above the axles (longitudinal load transfer)",
+        "m",
+        None,
+        |p| p.vehicle.bogie_centre_height
+    ),
 ];
 
 /// `contact.*`.

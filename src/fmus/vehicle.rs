@@ -6,14 +6,14 @@ use std::sync::OnceLock;
 
 use super::documentation;
 use super::parameters::{self, SOLVER, VEHICLE};
-use super::{Input, Output, OutputBlock, Table, SPEED};
+use super::{Input, Output, OutputBlock, Table, ACCELERATION, SLIP_VELOCITY, SPEED};
 use crate::fmi::{
     Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
 };
 use crate::model::defects::WheelProfile;
 use crate::model::split::VehicleSubsystem;
 use crate::model::vehicle::Vehicle as VehicleEquations;
-use crate::model::{BodyOutputs, Parameters, VehicleWheelOutputs};
+use crate::model::{BodyOutputs, Motion, Parameters, VehicleWheelOutputs};
 
 pub struct Vehicle;
 
@@ -75,6 +75,16 @@ const WHEEL_OUTPUTS: &[Output<VehicleWheelOutputs>] = &[
         rate: None,
         depends_on: &[],
     },
+    Output {
+        name: "rolledDistance",
+        description: "Rolled distance s_j of the wheel (the integral of speed - slipVelocity), \
+                      {which} wheel",
+        unit: "m",
+        display_unit: None,
+        value: |w| w.rolled_distance,
+        rate: None,
+        depends_on: &[],
+    },
 ];
 
 const BODY_OUTPUTS: &[Output<BodyOutputs>] = &[
@@ -113,6 +123,8 @@ struct Layout {
     static_load: [usize; 2],
     contact: [usize; 2],
     speed: usize,
+    acceleration: usize,
+    slip: [usize; 2],
     wheels: [OutputBlock<VehicleWheelOutputs>; 2],
     body: OutputBlock<BodyOutputs>,
 }
@@ -137,6 +149,8 @@ fn build() -> (FmuDescription, Layout) {
     });
     let contact = table.wheel_inputs(&CONTACT_FORCE, loads);
     let speed = table.input(&SPEED, None, defaults.speed);
+    let acceleration = table.input(&ACCELERATION, None, defaults.acceleration);
+    let slip = table.wheel_inputs(&SLIP_VELOCITY, defaults.slip);
     let wheels = table.wheel_outputs(WHEEL_OUTPUTS);
     let body = table.outputs(BODY_OUTPUTS, None);
     let description = super::fmu_description(
@@ -151,6 +165,8 @@ fn build() -> (FmuDescription, Layout) {
         static_load,
         contact,
         speed,
+        acceleration,
+        slip,
         wheels,
         body,
     };
@@ -174,16 +190,22 @@ impl FmuAdapter for Vehicle {
         parameters::read_reals(VEHICLE, values, &mut params)?;
         parameters::read_reals(SOLVER, values, &mut params)?;
         parameters::read_flats(values, &mut params)?;
-        let speed = values.real_at(layout.speed)?;
+        // The acceleration at initialization is a constant one the equilibrium holds.
+        let motion = Motion::held([
+            values.real_at(layout.speed)?,
+            values.real_at(layout.acceleration)?,
+            values.real_at(layout.slip[0])?,
+            values.real_at(layout.slip[1])?,
+        ]);
         // Datum: the static equilibrium with the treads at 0, i.e. the wheel centres at the
         // defect depth under them at t = 0.
         let centres = [0, 1].map(|j| {
             WheelProfile::new(&params.wheel_flats[j], params.vehicle.wheel_radius).depth(0.0)
         });
-        let model = VehicleSubsystem::new(
+        let model = VehicleSubsystem::with_motion(
             &params.vehicle,
             &params.wheel_flats,
-            speed,
+            motion,
             params.solver.max_step,
             centres,
             [0.0; 2],
@@ -210,9 +232,10 @@ impl Simulation for VehicleSimulation {
             super::input_signal(inputs, self.layout.contact[0])?,
             super::input_signal(inputs, self.layout.contact[1])?,
         ];
-        let speed = super::input_signal(inputs, self.layout.speed)?;
+        let l = &self.layout;
+        let motion = super::motion_signal(inputs, l.speed, l.acceleration, l.slip)?;
         self.model
-            .advance(time + step - self.start_time, contact, speed)
+            .advance_with(time + step - self.start_time, contact, motion)
             .map_err(|e| e.to_string())
     }
 

@@ -4,7 +4,7 @@ use std::sync::OnceLock;
 
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
-use super::{Monitor, Output, OutputBlock, Table, MONITOR, SPEED};
+use super::{Monitor, Output, OutputBlock, Table, ACCELERATION, MONITOR, SLIP_VELOCITY, SPEED};
 use crate::fmi::{FmuAdapter, FmuDescription, Inputs, Simulation, Values};
 use crate::model::{BodyOutputs, Monolithic, Parameters, SleeperResponse, WheelOutputs};
 
@@ -66,6 +66,16 @@ const WHEEL_OUTPUTS: &[Output<WheelOutputs>] = &[
         rate: None,
         depends_on: &[],
     },
+    Output {
+        name: "rolledDistance",
+        description: "Rolled distance s_j of the wheel (the integral of speed - slipVelocity), \
+                      {which} wheel",
+        unit: "m",
+        display_unit: None,
+        value: |w| w.rolled_distance,
+        rate: None,
+        depends_on: &[],
+    },
 ];
 
 const BODY_OUTPUTS: &[Output<BodyOutputs>] = &[
@@ -102,6 +112,8 @@ const BODY_OUTPUTS: &[Output<BodyOutputs>] = &[
 #[derive(Clone, Copy)]
 struct Layout {
     speed: usize,
+    acceleration: usize,
+    slip: [usize; 2],
     wheels: [OutputBlock<WheelOutputs>; 2],
     body: OutputBlock<BodyOutputs>,
     monitor: OutputBlock<SleeperResponse>,
@@ -118,6 +130,8 @@ fn build() -> (FmuDescription, Layout) {
     table.push(parameters::monitor_variable());
     table.extend(parameters::real_variables(SOLVER));
     let speed = table.input(&SPEED, None, defaults.speed);
+    let acceleration = table.input(&ACCELERATION, None, defaults.acceleration);
+    let slip = table.wheel_inputs(&SLIP_VELOCITY, defaults.slip);
     let wheels = table.wheel_outputs(WHEEL_OUTPUTS);
     let body = table.outputs(BODY_OUTPUTS, None);
     let monitor = table.outputs(MONITOR, None);
@@ -131,6 +145,8 @@ fn build() -> (FmuDescription, Layout) {
     );
     let layout = Layout {
         speed,
+        acceleration,
+        slip,
         wheels,
         body,
         monitor,
@@ -159,6 +175,12 @@ impl FmuAdapter for VehicleTrack {
         parameters::read_track_integers(values, &mut params)?;
         parameters::read_flats(values, &mut params)?;
         params.speed = values.real_at(layout.speed)?;
+        // The acceleration at initialization is a constant one the equilibrium holds.
+        params.acceleration = values.real_at(layout.acceleration)?;
+        params.slip = [
+            values.real_at(layout.slip[0])?,
+            values.real_at(layout.slip[1])?,
+        ];
         let model = Monolithic::new(&params).map_err(|e| e.to_string())?;
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
@@ -183,9 +205,12 @@ struct VehicleTrackSimulation {
 
 impl Simulation for VehicleTrackSimulation {
     fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String> {
-        let speed = super::input_signal(inputs, self.layout.speed)?;
+        let l = &self.layout;
+        let motion = super::motion_signal(inputs, l.speed, l.acceleration, l.slip)?;
         let end = time + step - self.start_time;
-        self.model.advance(end, speed).map_err(|e| e.to_string())
+        self.model
+            .advance_with(end, motion)
+            .map_err(|e| e.to_string())
     }
 
     fn clone_box(&self) -> Box<dyn Simulation> {

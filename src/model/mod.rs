@@ -11,6 +11,7 @@ pub mod error;
 pub mod guards;
 pub(crate) mod initial;
 pub mod integrator;
+pub mod motion;
 pub mod outputs;
 pub mod params;
 pub mod scenarios;
@@ -21,6 +22,7 @@ pub mod vehicle;
 
 pub use error::ModelError;
 pub use integrator::InputSignal;
+pub use motion::Motion;
 pub use outputs::{BodyOutputs, ContactOutputs, Outputs, VehicleWheelOutputs, WheelOutputs};
 pub use params::{Flat, ParameterError, Parameters};
 pub use scenarios::Scenario;

@@ -15,6 +15,8 @@ pub struct WheelOutputs {
     pub flat_depth: f64,
     /// Position along the rail `x_j` (m).
     pub position: f64,
+    /// Rolled distance `s_j` (m, MODEL.md "Wheel rotation").
+    pub rolled_distance: f64,
 }
 
 /// The vehicle body quantities.
@@ -46,6 +48,8 @@ pub struct VehicleWheelOutputs {
     pub position: f64,
     /// Its rate, the speed `v` (m/s).
     pub speed: f64,
+    /// Rolled distance `s_j` (m, MODEL.md "Wheel rotation").
+    pub rolled_distance: f64,
     /// Wheel centre displacement `w_wj` (m, downward).
     pub displacement: f64,
     /// Defect depth at the contact point `r_j(s)` (m).

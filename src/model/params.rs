@@ -158,6 +158,10 @@ pub struct Parameters {
     /// and the moving start hold the load transfer of a constant acceleration.
     #[serde(default)]
     pub acceleration: f64,
+    /// Slip velocity `v − ω_j R` of each wheel at t = 0 (m/s): its flat's phase in the moving
+    /// start (MODEL.md "Wheel rotation").
+    #[serde(default)]
+    pub slip: [f64; 2],
     pub solver: SolverParams,
 }
 
@@ -592,6 +596,15 @@ impl Parameters {
         validate_hertz_coefficient(self.contact.hertz_coefficient)?;
         non_negative("speed", self.speed)?;
         validate_acceleration(self.acceleration)?;
+        for (j, slip) in self.slip.iter().enumerate() {
+            finite(&format!("wheel[{}].slipVelocity", j + 1), *slip)?;
+            at_most(
+                &format!("wheel[{}].slipVelocity", j + 1),
+                slip.abs(),
+                crate::model::motion::MAX_SLIP_VELOCITY,
+                "m/s",
+            )?;
+        }
         validate_max_step(self.solver.max_step)?;
         self.track.validate_step(self.solver.max_step)?;
         let circumference = self.vehicle.wheel_circumference();

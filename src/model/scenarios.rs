@@ -77,6 +77,7 @@ impl Scenario {
                     ],
                     speed: 70.0 * KMH,
                     acceleration: 0.0,
+                    slip: [0.0; 2],
                     solver: SolverParams::default(),
                 }
             }
@@ -94,6 +95,7 @@ impl Scenario {
                 ],
                 speed: 27.0 * KMH,
                 acceleration: 0.0,
+                slip: [0.0; 2],
                 solver: SolverParams::default(),
             },
         }

@@ -1,9 +1,9 @@
 //! The model split into two subsystems that each own their state and step on their own
 //! (the basis of Vehicle.fmu and Track.fmu).
 //!
-//! - `VehicleSubsystem` takes the two contact forces and the speed, and gives the wheel tread
-//!   displacements `w_wj − r_j(s)` (wheel centre minus defect depth at the contact point) and the
-//!   wheel positions.
+//! - `VehicleSubsystem` takes the two contact forces and the motion (speed, acceleration, slip
+//!   velocities), and gives the wheel tread displacements `w_wj − r_j(s_j)` (wheel centre minus
+//!   defect depth at the contact point) and the wheel positions.
 //! - `TrackSubsystem` takes the tread displacements and the wheel positions, and gives the
 //!   contact forces `P_j = C_H·max(0, u_j − w_r(x_j))^{3/2}`.
 //!
@@ -15,6 +15,7 @@ use super::error::ModelError;
 use super::guards::{check_dynamic_state, check_input, check_on_track, check_speed, Watched};
 use super::initial::moving_start;
 use super::integrator::{InputSignal, OdeSystem, Trajectory};
+use super::motion::Motion;
 use super::outputs::{BodyOutputs, ContactOutputs, VehicleWheelOutputs};
 use super::params::{ContactParams, Flat, TrackParams, VehicleParams};
 use super::system::{body_outputs, WATCHED_WHEELS};
@@ -35,6 +36,8 @@ const WATCHED_RAIL: [Watched; 1] = [Watched {
 struct VehicleEquations {
     vehicle: Vehicle,
     contact: [InputSignal; 2],
+    /// Forward acceleration over the step (MODEL.md "Longitudinal load transfer").
+    acceleration: InputSignal,
     step_start: f64,
 }
 
@@ -43,24 +46,32 @@ impl OdeSystem for VehicleEquations {
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
         let forces = [self.contact[0].at(tau), self.contact[1].at(tau)];
-        self.vehicle.derivative(state, forces, 0.0, rate);
+        let moment = self.vehicle.pitch_moment(self.acceleration.at(tau));
+        self.vehicle.derivative(state, forces, moment, rate);
     }
 }
 
-/// The vehicle on its own: state, clock and rolled distance.
+/// The vehicle on its own: state, clock, distance travelled and rolled distances.
 #[derive(Debug, Clone)]
 pub struct VehicleSubsystem {
     equations: VehicleEquations,
     profiles: [WheelProfile; 2],
     initial_position: f64,
     trajectory: Trajectory,
+    /// Distance travelled `∫ v dt` (the wheel positions).
     rolled: f64,
-    speed: f64,
+    /// Each wheel's rolled distance `s_j = ∫ (v − slip_j) dt` (its defect profile).
+    wheel_rolled: [f64; 2],
+    /// Speed, acceleration and slip velocities at the current instant (held).
+    motion: Motion,
+    /// Static wheel loads of the initial equilibrium (under its constant acceleration).
+    static_loads: [f64; 2],
 }
 
 impl VehicleSubsystem {
     /// The vehicle in static equilibrium under its static wheel loads, with its wheel centres at
-    /// `wheel_centres` (m, absolute) moving at `wheel_rates` (m/s), at `speed`.
+    /// `wheel_centres` (m, absolute) moving at `wheel_rates` (m/s), at `speed`, with no load
+    /// transfer and rolling wheels.
     pub fn new(
         params: &VehicleParams,
         flats: &[Vec<Flat>; 2],
@@ -69,13 +80,35 @@ impl VehicleSubsystem {
         wheel_centres: [f64; 2],
         wheel_rates: [f64; 2],
     ) -> Result<Self, ModelError> {
+        Self::with_motion(
+            params,
+            flats,
+            Motion::rolling(InputSignal::held(speed)),
+            max_step,
+            wheel_centres,
+            wheel_rates,
+        )
+    }
+
+    /// As `new`, in the static equilibrium under the constant acceleration of `motion`
+    /// (MODEL.md "Longitudinal load transfer"), with its speed and slip velocities held.
+    pub fn with_motion(
+        params: &VehicleParams,
+        flats: &[Vec<Flat>; 2],
+        motion: Motion,
+        max_step: f64,
+        wheel_centres: [f64; 2],
+        wheel_rates: [f64; 2],
+    ) -> Result<Self, ModelError> {
+        let motion = motion.held_at(0.0);
         params.validate()?;
         let circumference = params.wheel_circumference();
         for (index, wheel_flats) in flats.iter().enumerate() {
             super::params::validate_flats(index + 1, wheel_flats, circumference)?;
         }
         super::params::validate_max_step(max_step)?;
-        check_speed(&InputSignal::held(speed), 0.0)?;
+        check_speed(&motion.speed, 0.0)?;
+        motion.check(0.0)?;
         if !(wheel_centres
             .iter()
             .chain(&wheel_rates)
@@ -86,7 +119,8 @@ impl VehicleSubsystem {
             ));
         }
         let vehicle = Vehicle::new(params);
-        let mut state = vehicle.static_state(wheel_centres, 0.0).to_vec();
+        let acceleration = motion.acceleration.value;
+        let mut state = vehicle.static_state(wheel_centres, acceleration).to_vec();
         for j in 0..2 {
             state[RATES + WHEEL[j]] = wheel_rates[j];
         }
@@ -96,11 +130,12 @@ impl VehicleSubsystem {
         state[RATES + super::vehicle::PITCH] = pitch_rate;
         state[RATES + super::vehicle::BOGIE] = wheel_rates[0] - lf * pitch_rate;
         state[RATES + super::vehicle::CAR_BODY] = state[RATES + super::vehicle::BOGIE];
-        let loads = vehicle.static_wheel_loads(0.0);
+        let loads = vehicle.static_wheel_loads(acceleration);
         Ok(VehicleSubsystem {
             equations: VehicleEquations {
                 vehicle,
                 contact: [InputSignal::held(loads[0]), InputSignal::held(loads[1])],
+                acceleration: motion.acceleration,
                 step_start: 0.0,
             },
             profiles: [
@@ -110,12 +145,15 @@ impl VehicleSubsystem {
             initial_position: params.initial_position,
             trajectory: Trajectory::new(state, max_step),
             rolled: 0.0,
-            speed,
+            wheel_rolled: [0.0; 2],
+            motion,
+            static_loads: loads,
         })
     }
 
+    /// Static wheel loads of the initial equilibrium (under its constant acceleration).
     pub fn static_wheel_loads(&self) -> [f64; 2] {
-        self.equations.vehicle.static_wheel_loads(0.0)
+        self.static_loads
     }
 
     pub fn time(&self) -> f64 {
@@ -130,41 +168,75 @@ impl VehicleSubsystem {
         self.rolled
     }
 
-    /// Advances to `end` under the given contact forces and speed.
+    /// Each wheel's rolled distance `s_j` (MODEL.md "Wheel rotation").
+    pub fn wheel_rolled(&self) -> [f64; 2] {
+        self.wheel_rolled
+    }
+
+    /// Advances to `end` under the given contact forces, rolling at `speed` with no load
+    /// transfer.
     pub fn advance(
         &mut self,
         end: f64,
         contact: [InputSignal; 2],
         speed: InputSignal,
     ) -> Result<(), ModelError> {
+        self.advance_with(end, contact, Motion::rolling(speed))
+    }
+
+    /// Advances to `end` under the given contact forces and motion (speed, acceleration and
+    /// slip velocities).
+    pub fn advance_with(
+        &mut self,
+        end: f64,
+        contact: [InputSignal; 2],
+        motion: Motion,
+    ) -> Result<(), ModelError> {
         let span = self.trajectory.span_to(end)?;
-        check_speed(&speed, span)?;
+        check_speed(&motion.speed, span)?;
+        motion.check(span)?;
         for (j, force) in contact.iter().enumerate() {
             check_input(&format!("wheel[{}].contactForce", j + 1), force, "N")?;
         }
         self.equations.contact = contact;
+        self.equations.acceleration = motion.acceleration;
         self.equations.step_start = self.trajectory.time();
-        let covered = self
+        let result = self
             .trajectory
-            .advance(&mut self.equations, end, &WATCHED_WHEELS)?;
-        self.rolled += speed.integral(covered);
-        self.speed = speed.at(covered);
-        Ok(())
+            .advance(&mut self.equations, end, &WATCHED_WHEELS);
+        if let Ok(covered) = result {
+            self.rolled += motion.speed.integral(covered);
+            for j in 0..2 {
+                self.wheel_rolled[j] += motion.rolled(j, covered);
+            }
+            self.motion = motion.held_at(covered);
+        }
+        self.equations.acceleration = self.motion.acceleration;
+        result.map(|_| ())
     }
 
-    /// Everything that changes during a run: time, rolled distance, speed and the state.
+    /// Everything that changes during a run: time, distance travelled, rolled distances, speed,
+    /// acceleration, slip velocities and the state.
     pub fn dynamic_state(&self) -> Vec<f64> {
-        let mut values = vec![self.time(), self.rolled, self.speed];
+        let mut values = vec![
+            self.time(),
+            self.rolled,
+            self.wheel_rolled[0],
+            self.wheel_rolled[1],
+        ];
+        values.extend_from_slice(&self.motion.values());
         values.extend_from_slice(self.trajectory.state());
         values
     }
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 3, self.trajectory.state().len())?;
+        let state = check_dynamic_state(values, 8, self.trajectory.state().len())?;
         self.trajectory.set_time(values[0]);
         self.rolled = values[1];
-        self.speed = values[2];
+        self.wheel_rolled = [values[2], values[3]];
+        self.motion = Motion::held([values[4], values[5], values[6], values[7]]);
+        self.equations.acceleration = self.motion.acceleration;
         self.equations.step_start = values[0];
         self.trajectory.state_mut().copy_from_slice(state);
         Ok(())
@@ -176,11 +248,11 @@ impl VehicleSubsystem {
         [front, front - self.equations.vehicle.params.wheelbase()]
     }
 
-    /// Defect depth at each wheel's contact point `r_j(s)`.
+    /// Defect depth at each wheel's contact point `r_j(s_j)`.
     pub fn flat_depths(&self) -> [f64; 2] {
         [
-            self.profiles[0].depth(self.rolled),
-            self.profiles[1].depth(self.rolled),
+            self.profiles[0].depth(self.wheel_rolled[0]),
+            self.profiles[1].depth(self.wheel_rolled[1]),
         ]
     }
 
@@ -200,12 +272,13 @@ impl VehicleSubsystem {
         ]
     }
 
-    /// Tread velocity `ẇ_wj − v·dr_j/ds`.
+    /// Tread velocity `ẇ_wj − (v − slip_j)·dr_j/ds`.
     pub fn tread_velocities(&self) -> [f64; 2] {
         let mut rates = [0.0; 2];
         for j in 0..2 {
+            let rolling_speed = self.motion.rolling_speed(j, 0.0);
             rates[j] = self.trajectory.state()[RATES + WHEEL[j]]
-                - self.speed * self.profiles[j].slope(self.rolled);
+                - rolling_speed * self.profiles[j].slope(self.wheel_rolled[j]);
         }
         rates
     }
@@ -230,7 +303,8 @@ impl VehicleSubsystem {
             tread_displacement: tread[j],
             tread_velocity: tread_velocity[j],
             position: positions[j],
-            speed: self.speed,
+            speed: self.motion.speed.value,
+            rolled_distance: self.wheel_rolled[j],
             displacement: displacement[j],
             flat_depth: depth[j],
             bearing_force: bearing[j],
@@ -243,7 +317,7 @@ impl VehicleSubsystem {
 
     /// The speed at the current instant.
     pub fn speed(&self) -> f64 {
-        self.speed
+        self.motion.speed.value
     }
 }
 

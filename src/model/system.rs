@@ -1,9 +1,10 @@
 //! The monolithic model: vehicle, track and contact in one right-hand side (the reference).
 //!
-//! State layout: the 10 vehicle states, then the track state. The rolled distance `s` is not
-//! integrated: within a call of `advance` it is the exact integral of the speed polynomial,
-//! so every RK4 stage at the same instant sees bit-identical wheel positions (and reuses the
-//! mode shapes computed there).
+//! State layout: the 10 vehicle states, then the track state. The distance travelled and each
+//! wheel's rolled distance `s_j` are not integrated: within a call of `advance` they are the
+//! exact integrals of the speed and slip polynomials (MODEL.md "Wheel rotation"), so every RK4
+//! stage at the same instant sees bit-identical wheel positions (and reuses the mode shapes
+//! computed there).
 
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
@@ -11,6 +12,7 @@ use super::error::ModelError;
 use super::guards::{all_finite, check_dynamic_state, check_on_track, check_speed, Watched};
 use super::initial::moving_start;
 use super::integrator::{InputSignal, OdeSystem, Trajectory};
+use super::motion::Motion;
 use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
 use super::params::Parameters;
 use super::track::{SleeperProbe, SleeperResponse, Track};
@@ -42,19 +44,29 @@ struct CoupledSystem {
     profiles: [WheelProfile; 2],
     initial_position: f64,
     wheelbase: f64,
-    /// Forward acceleration over the current call of `advance` (MODEL.md "Longitudinal load
-    /// transfer"), a polynomial in the time since `step_start`.
-    acceleration: InputSignal,
-    /// Speed over the current call of `advance`, its start time and the distance rolled then.
-    speed: InputSignal,
+    /// Speed, acceleration and slip velocities over the current call of `advance`, its start
+    /// time, the distance travelled and each wheel's rolled distance `s_j` then.
+    motion: Motion,
     step_start: f64,
     rolled_start: f64,
+    wheel_rolled_start: [f64; 2],
 }
 
 impl CoupledSystem {
-    /// `s(t) = s(t₀) + ∫ v dt` (MODEL.md "Wheel–rail contact").
+    /// Distance travelled `∫ v dt` (MODEL.md "Wheel–rail contact": `x_1 = x_0 + ∫ v dt`).
     fn rolled_at(&self, time: f64) -> f64 {
-        self.rolled_start + self.speed.integral(time - self.step_start)
+        self.rolled_start + self.motion.speed.integral(time - self.step_start)
+    }
+
+    /// Each wheel's rolled distance `s_j(t) = s_j(t₀) + ∫ (v − slip_j) dt` (MODEL.md "Wheel
+    /// rotation"): the argument of its defect profile.
+    #[inline(always)]
+    fn wheel_rolled_at(&self, time: f64) -> [f64; 2] {
+        let tau = time - self.step_start;
+        [
+            self.wheel_rolled_start[0] + self.motion.rolled(0, tau),
+            self.wheel_rolled_start[1] + self.motion.rolled(1, tau),
+        ]
     }
 
     fn positions(&self, rolled: f64) -> [f64; 2] {
@@ -65,8 +77,8 @@ impl CoupledSystem {
     /// Static state with the front wheel at `front` after rolling `rolled` (MODEL.md "Initial
     /// state"): the wheel loads follow from the vehicle's statics, the track is linear, and the
     /// Hertz law is inverted exactly, so the equilibrium holds to round-off.
-    fn static_state(&self, front: f64, rolled: f64) -> Vec<f64> {
-        let acceleration = self.acceleration.value;
+    fn static_state(&self, front: f64, rolled: [f64; 2]) -> Vec<f64> {
+        let acceleration = self.motion.acceleration.value;
         let loads = self.vehicle.static_wheel_loads(acceleration);
         let positions = [front, front - self.wheelbase];
         let track_state = self
@@ -76,7 +88,7 @@ impl CoupledSystem {
         for j in 0..2 {
             let shape = self.track.mode_shape_at(positions[j]);
             centres[j] = self.track.rail_displacement(&track_state, &shape)
-                + self.profiles[j].depth(rolled)
+                + self.profiles[j].depth(rolled[j])
                 + hertz_compression(self.contacts.hertz_coefficient, loads[j]);
         }
         let mut state = Vec::with_capacity(TRACK + track_state.len());
@@ -89,12 +101,12 @@ impl CoupledSystem {
 impl OdeSystem for CoupledSystem {
     #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
-        let rolled = self.rolled_at(time);
-        let positions = self.positions(rolled);
+        let positions = self.positions(self.rolled_at(time));
+        let rolled = self.wheel_rolled_at(time);
         let (vehicle_state, track_state) = state.split_at(VEHICLE_STATES);
         let tread = [
-            vehicle_state[WHEEL[0]] - self.profiles[0].depth(rolled),
-            vehicle_state[WHEEL[1]] - self.profiles[1].depth(rolled),
+            vehicle_state[WHEEL[0]] - self.profiles[0].depth(rolled[0]),
+            vehicle_state[WHEEL[1]] - self.profiles[1].depth(rolled[1]),
         ];
         let (vehicle_rate, track_rate) = rate.split_at_mut(VEHICLE_STATES);
         let forces = self.contacts.track_derivative(
@@ -106,7 +118,7 @@ impl OdeSystem for CoupledSystem {
         );
         let moment = self
             .vehicle
-            .pitch_moment(self.acceleration.at(time - self.step_start));
+            .pitch_moment(self.motion.acceleration.at(time - self.step_start));
         self.vehicle
             .derivative(vehicle_state, forces, moment, vehicle_rate);
     }
@@ -117,7 +129,8 @@ impl OdeSystem for CoupledSystem {
 pub struct Monolithic {
     system: CoupledSystem,
     trajectory: Trajectory,
-    speed: f64,
+    /// Speed, acceleration and slip velocities at the current instant (held).
+    motion_now: Motion,
 }
 
 impl Monolithic {
@@ -125,6 +138,15 @@ impl Monolithic {
     /// `x_0` with the rates of the quasi-static moving start at `params.speed`.
     pub fn new(params: &Parameters) -> Result<Self, ModelError> {
         params.validate()?;
+        let motion_now = Motion {
+            speed: InputSignal::held(params.speed),
+            acceleration: InputSignal::held(params.acceleration),
+            slip: [
+                InputSignal::held(params.slip[0]),
+                InputSignal::held(params.slip[1]),
+            ],
+        };
+        motion_now.check(0.0)?;
         let track = Track::new(&params.track);
         let modes = track.mode_count();
         let system = CoupledSystem {
@@ -136,24 +158,34 @@ impl Monolithic {
             ],
             initial_position: params.vehicle.initial_position,
             wheelbase: params.vehicle.wheelbase(),
-            acceleration: InputSignal::held(params.acceleration),
-            speed: InputSignal::held(params.speed),
+            motion: motion_now,
             step_start: 0.0,
             rolled_start: 0.0,
+            wheel_rolled_start: [0.0; 2],
             track,
         };
+        // Each flat turns with its wheel through the shift of the moving start: by exactly the
+        // shift when rolling ((v − 0)/v is exactly 1), not at all when locked.
+        let turn = |j: usize| {
+            if params.speed == 0.0 {
+                1.0
+            } else {
+                (params.speed - params.slip[j]) / params.speed
+            }
+        };
+        let turns = [turn(0), turn(1)];
         let x0 = system.initial_position;
         let state = moving_start(
             params.speed,
             system.positions(0.0),
             system.track.rail_length(),
             &[VEHICLE, TRACK],
-            |shift| system.static_state(x0 + shift, shift),
+            |shift| system.static_state(x0 + shift, [shift * turns[0], shift * turns[1]]),
         );
         Ok(Monolithic {
             system,
             trajectory: Trajectory::new(state, params.solver.max_step),
-            speed: params.speed,
+            motion_now,
         })
     }
 
@@ -171,7 +203,12 @@ impl Monolithic {
 
     /// Current speed (m/s): the speed signal at the end of the last step.
     pub fn speed(&self) -> f64 {
-        self.speed
+        self.motion_now.speed.value
+    }
+
+    /// Each wheel's rolled distance `s_j` (m, MODEL.md "Wheel rotation").
+    pub fn wheel_rolled(&self) -> [f64; 2] {
+        self.system.wheel_rolled_start
     }
 
     pub fn max_step(&self) -> f64 {
@@ -191,10 +228,18 @@ impl Monolithic {
         Ok(())
     }
 
-    /// Everything that changes during a run: time, rolled distance, speed and the state vector
-    /// (the parameters and caches are not part of it).
+    /// Everything that changes during a run: time, distance travelled, rolled distances, speed,
+    /// acceleration, slip velocities and the state vector (the parameters and caches are not
+    /// part of it).
     pub fn dynamic_state(&self) -> Vec<f64> {
-        let mut values = vec![self.time(), self.system.rolled_start, self.speed];
+        let sys = &self.system;
+        let mut values = vec![
+            self.time(),
+            sys.rolled_start,
+            sys.wheel_rolled_start[0],
+            sys.wheel_rolled_start[1],
+        ];
+        values.extend_from_slice(&self.motion_now.values());
         values.extend_from_slice(self.trajectory.state());
         values
     }
@@ -202,12 +247,13 @@ impl Monolithic {
     /// Restores what `dynamic_state` returned on a model built from the same parameters, so the
     /// run continues bit-identically (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 3, self.trajectory.state().len())?;
+        let state = check_dynamic_state(values, 8, self.trajectory.state().len())?;
         self.trajectory.set_time(values[0]);
         self.system.rolled_start = values[1];
-        self.speed = values[2];
+        self.system.wheel_rolled_start = [values[2], values[3]];
+        self.motion_now = Motion::held([values[4], values[5], values[6], values[7]]);
         self.system.step_start = values[0];
-        self.system.speed = InputSignal::held(self.speed);
+        self.system.motion = self.motion_now;
         self.trajectory.state_mut().copy_from_slice(state);
         Ok(())
     }
@@ -221,37 +267,46 @@ impl Monolithic {
         rate
     }
 
-    /// Advances to `end` with the speed `speed` (a polynomial in the time since now), in RK4
-    /// steps of at most `max_step`. On error (bad input, a wheel that would leave the track,
-    /// divergence) the model is left as it was before the call.
+    /// Advances to `end` rolling at `speed` (a polynomial in the time since now) with no load
+    /// transfer: `advance_with(end, Motion::rolling(speed))`.
     pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<(), ModelError> {
+        self.advance_with(end, Motion::rolling(speed))
+    }
+
+    /// Advances to `end` under `motion` (speed, acceleration and slip velocities, polynomials
+    /// in the time since now), in RK4 steps of at most `max_step`. On error (bad input, a wheel
+    /// that would leave the track, divergence) the model is left as it was before the call.
+    pub fn advance_with(&mut self, end: f64, motion: Motion) -> Result<(), ModelError> {
         let span = self.trajectory.span_to(end)?;
+        let speed = motion.speed;
         check_speed(&speed, span)?;
+        motion.check(span)?;
         let rail_length = self.system.track.rail_length();
         let end_positions = self
             .system
             .positions(self.system.rolled_start + speed.integral(span));
         check_on_track(end, end_positions, rail_length)?;
-        self.system.speed = speed;
+        self.system.motion = motion;
         let result = self
             .trajectory
             .advance(&mut self.system, end, &WATCHED_WHEELS);
         if let Ok(covered) = result {
             let time = self.trajectory.time();
+            self.system.wheel_rolled_start = self.system.wheel_rolled_at(time);
             self.system.rolled_start = self.system.rolled_at(time);
             self.system.step_start = time;
-            self.speed = speed.at(covered);
+            self.motion_now = motion.held_at(covered);
         }
-        // Between calls the speed is held at its value now (also after a refused call).
-        self.system.speed = InputSignal::held(self.speed);
+        // Between calls the inputs are held at their values now (also after a refused call).
+        self.system.motion = self.motion_now;
         result.map(|_| ())
     }
 
     /// Every wheel and body quantity at the current instant.
     pub fn outputs(&self) -> Outputs {
         let sys = &self.system;
-        let rolled = sys.rolled_start;
-        let positions = sys.positions(rolled);
+        let positions = sys.positions(sys.rolled_start);
+        let rolled = sys.wheel_rolled_start;
         let (vehicle_state, track_state) = self.trajectory.state().split_at(VEHICLE_STATES);
         let bearing = sys.vehicle.suspension_forces(vehicle_state).bearing;
         let mut wheels = [WheelOutputs::default(); 2];
@@ -259,7 +314,7 @@ impl Monolithic {
             let rail = sys
                 .contacts
                 .rail_displacement(&sys.track, track_state, j, positions[j]);
-            let flat_depth = sys.profiles[j].depth(rolled);
+            let flat_depth = sys.profiles[j].depth(rolled[j]);
             wheels[j] = WheelOutputs {
                 contact_force: hertz_force(
                     sys.contacts.hertz_coefficient,
@@ -270,6 +325,7 @@ impl Monolithic {
                 rail_displacement: rail,
                 flat_depth,
                 position: positions[j],
+                rolled_distance: rolled[j],
             };
         }
         Outputs {

@@ -1,0 +1,115 @@
+//! What drives the vehicle along the rail over one step: its speed, its acceleration (the load
+//! transfer, MODEL.md "Longitudinal load transfer") and the slip velocity of each wheel (its
+//! rotation, MODEL.md "Wheel rotation"). Each is a polynomial in the time since the start of
+//! the step.
+
+use super::error::ModelError;
+use super::integrator::InputSignal;
+use super::params::limits;
+
+/// Largest slip velocity taken as physical (m/s): a wheel cannot slide faster than any train
+/// runs.
+pub const MAX_SLIP_VELOCITY: f64 = 200.0;
+
+/// The longitudinal inputs of one step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Motion {
+    /// Speed `v` along the rail (m/s).
+    pub speed: InputSignal,
+    /// Forward acceleration `a` (m/s², negative when braking) of the load transfer.
+    pub acceleration: InputSignal,
+    /// Slip velocity `v − ω_j R` of each wheel (m/s): 0 rolling, `v` locked.
+    pub slip: [InputSignal; 2],
+}
+
+impl Motion {
+    /// Pure rolling at `speed`, no load transfer: the paper's model.
+    pub fn rolling(speed: InputSignal) -> Self {
+        Motion {
+            speed,
+            acceleration: InputSignal::held(0.0),
+            slip: [InputSignal::held(0.0); 2],
+        }
+    }
+
+    /// Every input held: speed, acceleration, slip velocity of wheel 1 and of wheel 2.
+    pub fn held(values: [f64; 4]) -> Self {
+        Motion {
+            speed: InputSignal::held(values[0]),
+            acceleration: InputSignal::held(values[1]),
+            slip: [InputSignal::held(values[2]), InputSignal::held(values[3])],
+        }
+    }
+
+    /// The values at the start of the step, in the order of `held`.
+    pub fn values(&self) -> [f64; 4] {
+        [
+            self.speed.value,
+            self.acceleration.value,
+            self.slip[0].value,
+            self.slip[1].value,
+        ]
+    }
+
+    /// Every input held at the value it has `tau` after the start of the step.
+    pub fn held_at(&self, tau: f64) -> Self {
+        Motion {
+            speed: InputSignal::held(self.speed.at(tau)),
+            acceleration: InputSignal::held(self.acceleration.at(tau)),
+            slip: [
+                InputSignal::held(self.slip[0].at(tau)),
+                InputSignal::held(self.slip[1].at(tau)),
+            ],
+        }
+    }
+
+    /// The distance wheel `j` rolls in the first `tau` of the step: `∫ (v − slip_j) dt`
+    /// (with no slip exactly `∫ v dt`, bit for bit).
+    #[inline(always)]
+    pub fn rolled(&self, wheel: usize, tau: f64) -> f64 {
+        self.speed.integral(tau) - self.slip[wheel].integral(tau)
+    }
+
+    /// The rolling speed `ω_j R = v − slip_j` of wheel `j` at `tau`.
+    #[inline(always)]
+    pub fn rolling_speed(&self, wheel: usize, tau: f64) -> f64 {
+        self.speed.at(tau) - self.slip[wheel].at(tau)
+    }
+
+    /// Refuses non-finite or implausible accelerations and slip velocities (at the start and
+    /// the end of a step of length `span`); the speed is checked by the model that moves.
+    pub fn check(&self, span: f64) -> Result<(), ModelError> {
+        let bounded = |name: &str, signal: &InputSignal, max: f64, unit: &str| {
+            let end = signal.at(span);
+            if !signal.is_finite() || !end.is_finite() {
+                return Err(ModelError::Input(format!(
+                    "{name} must be finite, got {} {unit} (rate {}, {})",
+                    signal.value, signal.first, signal.second
+                )));
+            }
+            if signal.value.abs() > max || end.abs() > max {
+                return Err(ModelError::Input(format!(
+                    "{name} must lie within ±{max} {unit}, got {} {unit} at the start and {end} \
+                     {unit} at the end of the step",
+                    signal.value
+                )));
+            }
+            Ok(())
+        };
+        bounded(
+            "acceleration",
+            &self.acceleration,
+            limits::ACCELERATION,
+            "m/s2",
+        )?;
+        for (j, slip) in self.slip.iter().enumerate() {
+            bounded(
+                &format!("wheel[{}].slipVelocity", j + 1),
+                slip,
+                MAX_SLIP_VELOCITY,
+                "m/s",
+            )?;
+        }
+        Ok(())
+    }
+}
