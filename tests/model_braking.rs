@@ -234,8 +234,8 @@ fn rolling_reproduces_s1_to_s4_bit_for_bit() {
                     model.advance(n as f64 * h, speed).expect("advance");
                 }
                 let o = model.outputs();
-                for j in 0..2 {
-                    peak[j] = peak[j].max(o.wheels[j].contact_force);
+                for (peak, wheel) in peak.iter_mut().zip(&o.wheels) {
+                    *peak = peak.max(wheel.contact_force);
                 }
             }
             let o = model.outputs();
