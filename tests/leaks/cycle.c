@@ -90,10 +90,10 @@ int main(int argc, char **argv) {
     LOAD(fmi2Status, fmi2SetDebugLogging, (fmi2Component, int, size_t, const char *const *))
 
     /* VehicleTrack value references (modelDescription.xml). */
-    const fmi2ValueReference vr_counts[] = {26, 27, 46}; /* sleeperCount, modeCount, monitor */
+    const fmi2ValueReference vr_counts[] = {28, 29, 48}; /* sleeperCount, modeCount, monitor */
     const int counts[] = {10, 10, 5};
-    const fmi2ValueReference vr_position = 11, vr_speed = 48;
-    const fmi2ValueReference vr_out[] = {49, 55, 64};
+    const fmi2ValueReference vr_position = 11, vr_speed = 50;
+    const fmi2ValueReference vr_out[] = {54, 61, 71};
     const double position = 3.0, runaway = 1000.0, slow = 10.0;
     const char *all[] = {"logAll"};
     fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
