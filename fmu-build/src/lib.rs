@@ -4,6 +4,7 @@
 //! Unsafe code is denied but in the importer, the C boundary to the FMUs' binaries.
 #![deny(unsafe_code)]
 
+pub mod braking;
 pub mod coupling;
 #[allow(unsafe_code)] // the C boundary: loads the FMU binary and calls it
 pub mod importer;

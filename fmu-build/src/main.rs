@@ -5,7 +5,7 @@
 use std::process::ExitCode;
 
 use fmu_build::master::{self, RunSettings, Scheme};
-use fmu_build::{main_job, package, ssp};
+use fmu_build::{braking, main_job, package, ssp};
 use railvti::model::Scenario;
 
 /// The optional `[scenario]` argument at `position` (S1–S4).
@@ -28,8 +28,43 @@ fn step_arg(position: usize) -> Result<f64, String> {
     }
 }
 
+/// `run S5 [step]` / `split S5 [step]`: braking over a flat, the brake model coupled to
+/// VehicleTrack.fmu or to Vehicle.fmu + Track.fmu.
+fn braking_job(root: &std::path::Path, split: bool) -> Result<(), String> {
+    let step = step_arg(3)?;
+    let fmu_dir = root.join("target").join("fmu");
+    let start = std::time::Instant::now();
+    let (run, params) = braking::run_s5(&fmu_dir, step, split)?;
+    let wall = start.elapsed().as_secs_f64();
+    let label = if split {
+        "Vehicle.fmu + Track.fmu (recommended scheme)"
+    } else {
+        "VehicleTrack.fmu"
+    };
+    let report = braking::s5_report(&run, &params, label)?;
+    let out = root.join("out");
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let csv = out.join(if split { "S5-split.csv" } else { "S5.csv" });
+    run.write_csv(&csv)?;
+    println!(
+        "\n{report}\n(communication step {step} s, {wall:.1} s wall for the braking run; \
+         time histories: {})\n",
+        csv.display()
+    );
+    Ok(())
+}
+
+fn is_s5() -> bool {
+    std::env::args()
+        .nth(2)
+        .is_some_and(|name| name.eq_ignore_ascii_case("S5"))
+}
+
 /// `run [scenario] [step]`.
 fn main_job(root: &std::path::Path) -> Result<(), String> {
+    if is_s5() {
+        return braking_job(root, false);
+    }
     let scenario = scenario_arg(2, Scenario::S1)?;
     let step = step_arg(3)?;
     let fmu = root.join("target").join("fmu").join("VehicleTrack.fmu");
@@ -49,6 +84,9 @@ fn main_job(root: &std::path::Path) -> Result<(), String> {
 
 /// `split [scenario] [step] [scheme]`: the scenario through Vehicle.fmu + Track.fmu.
 fn split_job(root: &std::path::Path) -> Result<(), String> {
+    if is_s5() {
+        return braking_job(root, true);
+    }
     let scenario = scenario_arg(2, Scenario::S1)?;
     let step = step_arg(3)?;
     let scheme = match std::env::args().nth(4) {
@@ -111,14 +149,16 @@ fn convergence_job(root: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4] [step_s]
-                 | split [S1|S2|S3|S4] [step_s] [recommended|gauss-seidel|jacobi|iterative
+const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4|S5] [step_s]
+                 | split [S1|S2|S3|S4|S5] [step_s] [recommended|gauss-seidel|jacobi|iterative
                                            |iterative-three-point]
                  | convergence [S4] [scheme] | ssp>
   xml      write modelDescription/<ModelIdentifier>.xml for every FMU
   package  build the release binary and write target/fmu/<ModelIdentifier>.fmu
   run      package, then run a MODEL.md scenario (default S1, step 78 us) through
-           target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv
+           target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv;
+           S5 (braking over a flat) couples a brake model and prints the stopping
+           distance and time and each flat passage's peak against a constant-speed run
   split    package, then run the scenario through Vehicle.fmu + Track.fmu coupled by a
            master (default recommended scheme; iterative = strong coupling with state
            rollback, prints its fixed-point iterations per step; iterative-three-point =

@@ -129,9 +129,10 @@ fn the_shipped_generators_are_those_functions_of_the_shipped_descriptions() {
             "<ssd:Connection startConnector=\"speed\" endElement=\"{element}\" endConnector=\"speed\"/>"
         )));
     }
-    // Every Real output of VehicleTrack.fmu is recorded, in table order.
+    // Every Real output of VehicleTrack.fmu is recorded, in table order (7 per wheel, 3 of the
+    // bodies, 5 of the monitor).
     let recorded = recorded_outputs(vehicle_track_description());
-    assert_eq!(recorded.len(), 20);
+    assert_eq!(recorded.len(), 22);
     assert_eq!(
         recorded.first().map(String::as_str),
         Some("wheel[1].contactForce")

@@ -43,18 +43,34 @@ ballast force F_sb,i = F_b,i + S_i                               (eq. 10)
 <pre>
 P_j = C_H max(0, w_wj − w_r(x_j) − r_j(s))^1.5
 u = (s − s_0) mod 2πR,  r = D/2 (1 − cos(2πu/L)) for 0 ≤ u &lt; L, else 0
-x_1 = x_0 + ∫v dt,  x_2 = x_1 − (l_f + l_r),  s = ∫v dt
+x_1 = x_0 + ∫v dt,  x_2 = x_1 − (l_f + l_r),  s_j = ∫(v − slipVelocity_j) dt
+J_t ψ̈ = −l_f F_1 + l_r F_r + M_a,  M_a = −a (M_c h_p + M_t h_t)
 </pre>
 <p>Initial state: static equilibrium at x_0 (exact), with the rates of the quasi-static moving start
 ẏ(0) = v ∂y_static/∂x_0. Integration: classical RK4 with steps of at most <code>solver.maxStep</code>,
 landing exactly on every communication point.</p>
 "#;
 
+const BRAKING: &str = r#"
+<h2>Braking and traction</h2>
+<ul>
+<li><code>acceleration</code> (m/s², forward positive, default 0) drives the longitudinal load transfer,
+the pitch moment M_a on the bogie with the heights <code>vehicle.pivotHeight</code> (h_p) and
+<code>vehicle.bogieCentreHeight</code> (h_t) above the axles (default 0: no transfer). The load transfer
+follows this input alone: a derivative of <code>speed</code> moves the wheels but never loads them. Its
+value at the end of initialization is a constant acceleration the static equilibrium holds.</li>
+<li><code>wheel[j].slipVelocity</code> (m/s, v − ω_j R, default 0 = rolling, = speed for a locked wheel)
+turns the wheel's flat through its own rolled distance <code>wheel[j].rolledDistance</code>; a locked
+wheel's flat stays at the contact.</li>
+<li>Every input accepts first and second derivatives (fmi2SetRealInputDerivatives).</li>
+</ul>
+"#;
+
 pub fn vehicle_track() -> String {
     format!(
         "<p>The whole coupled system in one FMU: the reference and the fast path. Drive it with \
          the <code>speed</code> input (m/s); read contact, bearing, pad and ballast forces.</p>\
-         {CONVENTIONS}{EQUATIONS}"
+         {BRAKING}{CONVENTIONS}{EQUATIONS}"
     )
 }
 
@@ -80,7 +96,7 @@ displacement interpolated between the vehicle's old and new values
 pub fn vehicle() -> String {
     format!(
         "<p>The vehicle on its own, to be coupled to Track.fmu or to another track model.</p>\
-         {EXCHANGE}{CONVENTIONS}{EQUATIONS}"
+         {EXCHANGE}{BRAKING}{CONVENTIONS}{EQUATIONS}"
     )
 }
 
