@@ -82,7 +82,8 @@ def jacobi_from_initial_values(ssp_filename, stop_time, step_size, speed):
     for connector in connectors:
         parent = connector.parent
         if isinstance(parent, System):
-            connector.value = speed(0.0)
+            # The system's speed; its braking inputs (acceleration, slip velocities) at 0.
+            connector.value = speed(0.0) if connector.name == "speed" else 0.0
         else:
             connector.value = ssp_sim.get_value(parent, connector.name)
     # The system's speed reaches the components' inputs at once.
@@ -93,7 +94,8 @@ def jacobi_from_initial_values(ssp_filename, stop_time, step_size, speed):
     try:
         while time < stop_time - 0.5 * step_size:
             for connector in ssd.system.connectors:
-                connector.value = speed(time)
+                if connector.name == "speed":
+                    connector.value = speed(time)
             for start, end in connections:
                 if isinstance(start.parent, System):
                     end.value = start.value
