@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{4efbb355-d046-87e6-4abc-9dd3250a2cfb}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{45c52bc0-5b0c-0c1a-c08f-6d3791e4eefd}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -103,161 +103,184 @@
       <Real unit="m" start="10"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="12" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="vehicle.pivotHeight" valueReference="12" description="Height h_p of the car body&apos;s pivot on the bogie above the axles (longitudinal load transfer; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="wheel[1].flat[1].length" valueReference="13" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="vehicle.bogieCentreHeight" valueReference="13" description="Height h_t of the bogie&apos;s centre of mass above the axles (longitudinal load transfer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="wheel[1].flat[1].position" valueReference="14" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="14" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="15" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].length" valueReference="15" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="wheel[1].flat[2].length" valueReference="16" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[1].position" valueReference="16" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="wheel[1].flat[2].position" valueReference="17" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="17" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="18" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].length" valueReference="18" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="wheel[1].flat[3].length" valueReference="19" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[2].position" valueReference="19" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="wheel[1].flat[3].position" valueReference="20" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="20" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="21" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0004"/>
+    <ScalarVariable name="wheel[1].flat[3].length" valueReference="21" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="wheel[2].flat[1].length" valueReference="22" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.052"/>
+    <ScalarVariable name="wheel[1].flat[3].position" valueReference="22" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="wheel[2].flat[1].position" valueReference="23" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.7850621709845735"/>
+    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="23" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="24" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[2].flat[1].length" valueReference="24" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.052"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="wheel[2].flat[2].length" valueReference="25" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[2].flat[1].position" valueReference="25" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7850621709845735"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="wheel[2].flat[2].position" valueReference="26" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
-    </ScalarVariable>
-    <!-- 28 -->
-    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="27" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="26" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
-    <!-- 29 -->
-    <ScalarVariable name="wheel[2].flat[3].length" valueReference="28" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+    <!-- 28 -->
+    <ScalarVariable name="wheel[2].flat[2].length" valueReference="27" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
-    <!-- 30 -->
-    <ScalarVariable name="wheel[2].flat[3].position" valueReference="29" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 29 -->
+    <ScalarVariable name="wheel[2].flat[2].position" valueReference="28" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="29" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="solver.maxStep" valueReference="30" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.000078"/>
+    <ScalarVariable name="wheel[2].flat[3].length" valueReference="30" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="wheel[1].staticLoad" valueReference="31" description="Static wheel load of wheel 1 (M_w g + its bearing force at rest)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[2].flat[3].position" valueReference="31" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="wheel[2].staticLoad" valueReference="32" description="Static wheel load of wheel 2 (M_w g + its bearing force at rest)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="solver.maxStep" valueReference="32" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="wheel[1].contactForce" valueReference="33" description="Total wheel-rail contact force on wheel 1, static part included" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="102514.5"/>
-    </ScalarVariable>
-    <!-- 35 -->
-    <ScalarVariable name="wheel[2].contactForce" valueReference="34" description="Total wheel-rail contact force on wheel 2, static part included" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="102514.5"/>
-    </ScalarVariable>
-    <!-- 36 -->
-    <ScalarVariable name="speed" valueReference="35" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
-    </ScalarVariable>
-    <!-- 37 -->
-    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="36" description="Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- 38 -->
-    <ScalarVariable name="wheel[1].position" valueReference="37" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- 39 -->
-    <ScalarVariable name="wheel[1].displacement" valueReference="38" description="Wheel centre displacement (downward), in the vehicle datum where the treads are 0 in the static equilibrium at t = 0, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- 40 -->
-    <ScalarVariable name="wheel[1].flatDepth" valueReference="39" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- 41 -->
-    <ScalarVariable name="wheel[1].bearingForce" valueReference="40" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].staticLoad" valueReference="33" description="Static wheel load of wheel 1 (M_w g + its bearing force at rest)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="wheel[2].staticLoad" valueReference="34" description="Static wheel load of wheel 2 (M_w g + its bearing force at rest)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="wheel[1].contactForce" valueReference="35" description="Total wheel-rail contact force on wheel 1, static part included" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="wheel[2].contactForce" valueReference="36" description="Total wheel-rail contact force on wheel 2, static part included" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="speed" valueReference="37" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="acceleration" valueReference="38" description="Forward acceleration of the vehicle (negative when braking) for the longitudinal load transfer, pitch moment M_a = -a (M_c h_p + M_t h_t) on the bogie; a derivative of speed is never used in its place" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="wheel[1].slipVelocity" valueReference="39" description="Slip velocity v - omega_j R of wheel 1 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="wheel[2].slipVelocity" valueReference="40" description="Slip velocity v - omega_j R of wheel 2 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="41" description="Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0, rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="41" description="Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="wheel[2].position" valueReference="42" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].position" valueReference="42" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="wheel[2].displacement" valueReference="43" description="Wheel centre displacement (downward), in the vehicle datum where the treads are 0 in the static equilibrium at t = 0, rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].displacement" valueReference="43" description="Wheel centre displacement (downward), in the vehicle datum where the treads are 0 in the static equilibrium at t = 0, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="wheel[2].flatDepth" valueReference="44" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].flatDepth" valueReference="44" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="wheel[2].bearingForce" valueReference="45" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].bearingForce" valueReference="45" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="carBody.displacement" valueReference="46" description="Car body displacement w_c (downward), in the vehicle datum" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].rolledDistance" valueReference="46" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="bogie.displacement" valueReference="47" description="Bogie displacement w_t (downward), in the vehicle datum" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="47" description="Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0, rear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="bogie.pitch" valueReference="48" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].position" valueReference="48" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="wheel[2].displacement" valueReference="49" description="Wheel centre displacement (downward), in the vehicle datum where the treads are 0 in the static equilibrium at t = 0, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="wheel[2].flatDepth" valueReference="50" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="wheel[2].bearingForce" valueReference="51" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="wheel[2].rolledDistance" valueReference="52" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="carBody.displacement" valueReference="53" description="Car body displacement w_c (downward), in the vehicle datum" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="bogie.displacement" valueReference="54" description="Bogie displacement w_t (downward), in the vehicle datum" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="bogie.pitch" valueReference="55" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
@@ -266,15 +289,17 @@
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
@@ -283,6 +308,13 @@
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{2a9bc392-fe51-d3fe-8a28-fd63a1d1be21}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{2e41ade4-5043-0138-ff15-c35d46be6f91}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -103,241 +103,264 @@
       <Real unit="m" start="10"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="contact.hertzCoefficient" valueReference="12" description="Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m1.5" start="87000000000"/>
+    <ScalarVariable name="vehicle.pivotHeight" valueReference="12" description="Height h_p of the car body&apos;s pivot on the bogie above the axles (longitudinal load transfer; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="track.railMassPerLength" valueReference="13" description="Rail mass per length m_r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" start="60.64"/>
+    <ScalarVariable name="vehicle.bogieCentreHeight" valueReference="13" description="Height h_t of the bogie&apos;s centre of mass above the axles (longitudinal load transfer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="track.railBendingStiffness" valueReference="14" description="Rail bending stiffness EI" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m2" start="6620000"/>
+    <ScalarVariable name="contact.hertzCoefficient" valueReference="14" description="Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" start="87000000000"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="track.sleeperMass" valueReference="15" description="Half sleeper mass M_s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="118.5"/>
+    <ScalarVariable name="track.railMassPerLength" valueReference="15" description="Rail mass per length m_r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="60.64"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="track.ballastMass" valueReference="16" description="Ballast block mass M_b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="739"/>
+    <ScalarVariable name="track.railBendingStiffness" valueReference="16" description="Rail bending stiffness EI" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" start="6620000"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="track.padStiffness" valueReference="17" description="Rail pad stiffness K_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="120000000"/>
+    <ScalarVariable name="track.sleeperMass" valueReference="17" description="Half sleeper mass M_s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="118.5"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="track.padDamping" valueReference="18" description="Rail pad damping C_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" displayUnit="kN.s/m" start="75000"/>
+    <ScalarVariable name="track.ballastMass" valueReference="18" description="Ballast block mass M_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="739"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="track.ballastStiffness" valueReference="19" description="Ballast stiffness K_b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="182000000"/>
+    <ScalarVariable name="track.padStiffness" valueReference="19" description="Rail pad stiffness K_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="120000000"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="track.ballastDamping" valueReference="20" description="Ballast damping C_b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" displayUnit="kN.s/m" start="58800"/>
+    <ScalarVariable name="track.padDamping" valueReference="20" description="Rail pad damping C_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="75000"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="track.ballastShearStiffness" valueReference="21" description="Ballast shear stiffness K_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="147000000"/>
+    <ScalarVariable name="track.ballastStiffness" valueReference="21" description="Ballast stiffness K_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="182000000"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="track.ballastShearDamping" valueReference="22" description="Ballast shear damping C_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" displayUnit="kN.s/m" start="80000"/>
+    <ScalarVariable name="track.ballastDamping" valueReference="22" description="Ballast damping C_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="58800"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="track.subgradeStiffness" valueReference="23" description="Subgrade stiffness K_f" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="78400000"/>
+    <ScalarVariable name="track.ballastShearStiffness" valueReference="23" description="Ballast shear stiffness K_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="147000000"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="track.subgradeDamping" valueReference="24" description="Subgrade damping C_f" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" displayUnit="kN.s/m" start="31150"/>
+    <ScalarVariable name="track.ballastShearDamping" valueReference="24" description="Ballast shear damping C_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="80000"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="track.sleeperSpacing" valueReference="25" description="Sleeper spacing l_s (sleeper i at x = i l_s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.6"/>
+    <ScalarVariable name="track.subgradeStiffness" valueReference="25" description="Subgrade stiffness K_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="78400000"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="track.sleeperCount" valueReference="26" description="Number N of sleepers; the rail is (N + 1) l_s long, simply supported at both ends" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="10000" start="100"/>
+    <ScalarVariable name="track.subgradeDamping" valueReference="26" description="Subgrade damping C_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="31150"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="track.modeCount" valueReference="27" description="Number K of rail sine modes" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="40000" start="100"/>
+    <ScalarVariable name="track.sleeperSpacing" valueReference="27" description="Sleeper spacing l_s (sleeper i at x = i l_s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="28" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="track.sleeperCount" valueReference="28" description="Number N of sleepers; the rail is (N + 1) l_s long, simply supported at both ends" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="100"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="wheel[1].flat[1].length" valueReference="29" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="track.modeCount" valueReference="29" description="Number K of rail sine modes" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="40000" start="100"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="wheel[1].flat[1].position" valueReference="30" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="30" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="31" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].length" valueReference="31" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="wheel[1].flat[2].length" valueReference="32" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[1].position" valueReference="32" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="wheel[1].flat[2].position" valueReference="33" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="33" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="34" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].length" valueReference="34" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="wheel[1].flat[3].length" valueReference="35" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[2].position" valueReference="35" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="wheel[1].flat[3].position" valueReference="36" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="36" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="37" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0004"/>
+    <ScalarVariable name="wheel[1].flat[3].length" valueReference="37" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="wheel[2].flat[1].length" valueReference="38" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.052"/>
+    <ScalarVariable name="wheel[1].flat[3].position" valueReference="38" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="wheel[2].flat[1].position" valueReference="39" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.7850621709845735"/>
+    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="39" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="40" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[2].flat[1].length" valueReference="40" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.052"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="wheel[2].flat[2].length" valueReference="41" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[2].flat[1].position" valueReference="41" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7850621709845735"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="wheel[2].flat[2].position" valueReference="42" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
-    </ScalarVariable>
-    <!-- 44 -->
-    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="43" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="42" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
-    <!-- 45 -->
-    <ScalarVariable name="wheel[2].flat[3].length" valueReference="44" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+    <!-- 44 -->
+    <ScalarVariable name="wheel[2].flat[2].length" valueReference="43" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
-    <!-- 46 -->
-    <ScalarVariable name="wheel[2].flat[3].position" valueReference="45" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 45 -->
+    <ScalarVariable name="wheel[2].flat[2].position" valueReference="44" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="45" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="monitor.sleeper" valueReference="46" description="Index (1..N) of the sleeper reported by the monitor.* outputs" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="10000" start="22"/>
+    <ScalarVariable name="wheel[2].flat[3].length" valueReference="46" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="solver.maxStep" valueReference="47" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.000078"/>
+    <ScalarVariable name="wheel[2].flat[3].position" valueReference="47" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="speed" valueReference="48" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    <ScalarVariable name="monitor.sleeper" valueReference="48" description="Index (1..N) of the sleeper reported by the monitor.* outputs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="22"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="wheel[1].contactForce" valueReference="49" description="Wheel-rail contact force P_j (&gt;= 0), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="solver.maxStep" valueReference="49" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="wheel[1].bearingForce" valueReference="50" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="speed" valueReference="50" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="wheel[1].displacement" valueReference="51" description="Wheel centre displacement w_wj (downward), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="acceleration" valueReference="51" description="Forward acceleration of the vehicle (negative when braking) for the longitudinal load transfer, pitch moment M_a = -a (M_c h_p + M_t h_t) on the bogie; a derivative of speed is never used in its place" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="wheel[1].railDisplacement" valueReference="52" description="Rail displacement under the wheel w_r(x_j) (downward), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].slipVelocity" valueReference="52" description="Slip velocity v - omega_j R of wheel 1 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="wheel[1].flatDepth" valueReference="53" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].slipVelocity" valueReference="53" description="Slip velocity v - omega_j R of wheel 2 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="wheel[1].position" valueReference="54" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel[1].contactForce" valueReference="54" description="Wheel-rail contact force P_j (&gt;= 0), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="wheel[2].contactForce" valueReference="55" description="Wheel-rail contact force P_j (&gt;= 0), rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].bearingForce" valueReference="55" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="wheel[2].bearingForce" valueReference="56" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[1].displacement" valueReference="56" description="Wheel centre displacement w_wj (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="wheel[2].displacement" valueReference="57" description="Wheel centre displacement w_wj (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].railDisplacement" valueReference="57" description="Rail displacement under the wheel w_r(x_j) (downward), front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="wheel[2].railDisplacement" valueReference="58" description="Rail displacement under the wheel w_r(x_j) (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].flatDepth" valueReference="58" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="wheel[2].flatDepth" valueReference="59" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].position" valueReference="59" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="wheel[2].position" valueReference="60" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].rolledDistance" valueReference="60" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="carBody.displacement" valueReference="61" description="Car body displacement w_c (downward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].contactForce" valueReference="61" description="Wheel-rail contact force P_j (&gt;= 0), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="bogie.displacement" valueReference="62" description="Bogie displacement w_t (downward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].bearingForce" valueReference="62" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="bogie.pitch" valueReference="63" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheel[2].displacement" valueReference="63" description="Wheel centre displacement w_wj (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="monitor.padForce" valueReference="64" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[2].railDisplacement" valueReference="64" description="Rail displacement under the wheel w_r(x_j) (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="monitor.ballastForce" valueReference="65" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[2].flatDepth" valueReference="65" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="monitor.railDisplacement" valueReference="66" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].position" valueReference="66" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="67" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].rolledDistance" valueReference="67" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="monitor.ballastDisplacement" valueReference="68" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carBody.displacement" valueReference="68" description="Car body displacement w_c (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="bogie.displacement" valueReference="69" description="Bogie displacement w_t (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="bogie.pitch" valueReference="70" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="monitor.padForce" valueReference="71" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="monitor.ballastForce" valueReference="72" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="monitor.railDisplacement" valueReference="73" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="74" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="monitor.ballastDisplacement" valueReference="75" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
@@ -353,13 +376,15 @@
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
@@ -375,6 +400,13 @@
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
