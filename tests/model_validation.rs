@@ -216,9 +216,44 @@ fn sleeper_count_out_of_range_is_rejected() {
         );
     }
     assert_valid(
-        &with(|p| p.track.sleeper_count = MAX_SLEEPERS),
-        "sleeperCount = MAX_SLEEPERS",
+        &with(|p| {
+            p.track.sleeper_count = MAX_SLEEPERS;
+            p.track.mode_count = MAX_SLEEPERS;
+        }),
+        "sleeperCount = modeCount = MAX_SLEEPERS",
     );
+}
+
+/// Fewer rail modes than sleepers cannot resolve the rail between the pads (N = 350, K = 100
+/// gives S1's rear peak 395 kN instead of 181.7 kN): refused, naming both parameters and why.
+#[test]
+fn fewer_modes_than_sleepers_are_refused_by_name() {
+    for (sleepers, modes) in [(350, 100), (101, 100), (2, 1)] {
+        let p = with(|p| {
+            p.track.sleeper_count = sleepers;
+            p.track.mode_count = modes;
+        });
+        let error = p.validate().expect_err("K < N must be refused");
+        assert_eq!(error.parameter, "track.modeCount");
+        for needle in [
+            "track.sleeperCount",
+            "fewer rail modes than sleepers",
+            "deflection",
+            &format!("{modes} rail modes"),
+            &format!("{sleepers} sleepers"),
+        ] {
+            assert!(error.message.contains(needle), "{needle}: {error}");
+        }
+    }
+    for (sleepers, modes) in [(100, 100), (100, 101), (350, 350), (50, 90)] {
+        assert_valid(
+            &with(|p| {
+                p.track.sleeper_count = sleepers;
+                p.track.mode_count = modes;
+            }),
+            &format!("N = {sleepers}, K = {modes}"),
+        );
+    }
 }
 
 #[test]

@@ -465,6 +465,19 @@ impl TrackParams {
                 ),
             ));
         }
+        if self.mode_count < self.sleeper_count {
+            // Below one mode per sleeper the shortest rail wave is longer than two bays: the
+            // rail cannot bend between the pads, the pad forces alias onto the few modes there
+            // are, and the contact forces come out wrong without any sign of it (N = 350,
+            // K = 100 gives S1's rear peak 395 kN instead of 181.7 kN).
+            return Err(reject(
+                "track.modeCount",
+                format!(
+                    "{} rail modes are fewer than the {} sleepers of track.sleeperCount: with                      fewer rail modes than sleepers the rail's deflection under a wheel and                      between the pads cannot be resolved and the forces are silently wrong;                      use track.modeCount >= track.sleeperCount (K = N is the paper's choice)",
+                    self.mode_count, self.sleeper_count
+                ),
+            ));
+        }
         Ok(())
     }
 

@@ -137,7 +137,7 @@ impl Fmu {
     fn small(&self) {
         if self.has("track.sleeperCount") {
             self.set_integer("track.sleeperCount", 30);
-            self.set_integer("track.modeCount", 20);
+            self.set_integer("track.modeCount", 30);
             self.set_integer("monitor.sleeper", 15);
         }
     }
