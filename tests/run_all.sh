@@ -5,7 +5,9 @@
 #   2. the Rust tests of the workspace;
 #   3. a private Python environment (.venv, ignored by git) with pinned fmpy, pytest and the
 #      studies package of python/ (Dask, pyarrow, matplotlib);
-#   4. the Python tests, which drive the packaged FMU through fmpy as a real importer would.
+#   4. the Python tests, which drive the packaged FMU through fmpy as a real importer would;
+#   5. the FMI Compliance Checker on every FMU at 78 us and 1 ms (tests/fmucheck.sh), when
+#      FMUCHECK names the fmuCheck.linux64 binary (.ci/run builds it); skipped otherwise.
 # Any failure stops the run with a non-zero exit code. Set PYTHON to choose the interpreter.
 set -euo pipefail
 
@@ -22,18 +24,18 @@ part_done() {
     printf -- '---- %s: ok (%d s)\n' "$1" "$((SECONDS - $2))"
 }
 
-heading "1/4 Build and package the FMUs and the SSP (cargo run --release -p fmu-build -- ssp)"
+heading "1/5 Build and package the FMUs and the SSP (cargo run --release -p fmu-build -- ssp)"
 t=$SECONDS
 # `ssp` packages the three FMUs first, then writes target/fmu/VehicleTrack-split.ssp.
 cargo run --release -p fmu-build -- ssp
 part_done "package" "$t"
 
-heading "2/4 Rust tests (cargo test --workspace --release)"
+heading "2/5 Rust tests (cargo test --workspace --release)"
 t=$SECONDS
 cargo test --workspace --release
 part_done "cargo test" "$t"
 
-heading "3/4 Python environment (.venv, tests/python/requirements.txt)"
+heading "3/5 Python environment (.venv, tests/python/requirements.txt)"
 t=$SECONDS
 if [[ ! -x "$root/.venv/bin/python" ]]; then
     "$python" -m venv "$root/.venv"
@@ -46,7 +48,7 @@ fi
     | grep -iE '^(fmpy|pytest|numpy|dask|distributed|pyarrow|matplotlib|railvti) '
 part_done "python environment" "$t"
 
-heading "4/4 Python tests through fmpy (pytest tests/python)"
+heading "4/5 Python tests through fmpy (pytest tests/python)"
 t=$SECONDS
 # The cache plugin is off so that a run leaves no .pytest_cache in the work tree.
 set +e
@@ -62,5 +64,10 @@ elif [[ $rc -ne 0 ]]; then
     exit "$rc"
 fi
 part_done "pytest" "$t"
+
+heading "5/5 FMI Compliance Checker (tests/fmucheck.sh, FMUCHECK=${FMUCHECK:-unset})"
+t=$SECONDS
+bash tests/fmucheck.sh target/fmu
+part_done "fmuCheck" "$t"
 
 heading "All tests passed ($((SECONDS - suite_start)) s)"

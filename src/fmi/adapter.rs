@@ -15,12 +15,30 @@ pub trait FmuAdapter: Send + Sync + 'static {
     fn initialize(&self, values: &Values, start_time: f64) -> Result<Box<dyn Simulation>, String>;
 }
 
+/// Where and why a step stopped short because the model cannot go on (not an error: the
+/// results up to `time` are valid).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DomainEnd {
+    /// FMU time the step reached (between the step's start and its end).
+    pub time: f64,
+    pub reason: String,
+}
+
 /// The running model of one instance.
 pub trait Simulation: Send {
     /// Advance from `time` to `time + step`. `inputs` gives the current input values (and
     /// tunable parameters) and, when the host set them with `fmi2SetRealInputDerivatives`,
     /// their 1st/2nd derivatives at `time` (0 otherwise). `Err` → `fmi2Error`, error state.
     fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String>;
+
+    /// Asked after every successful `do_step`: `Some` when the model's domain ended inside
+    /// that step (e.g. a wheel reached the end of a finite rail), so the step stopped short at
+    /// `DomainEnd::time`. The instance then returns `fmi2Discard`, reports that time as
+    /// `fmi2LastSuccessfulTime` and `fmi2Terminated` = true (FMI 2.0 §4.2.3; FMI.md "When a
+    /// run cannot go on"). `None`, the default, means the step reached its end.
+    fn domain_end(&self) -> Option<DomainEnd> {
+        None
+    }
 
     /// Write the current outputs and calculated parameters into `values`.
     fn write_outputs(&self, values: &mut Values);

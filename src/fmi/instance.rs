@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2ValueReference};
+use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2True, fmi2ValueReference};
 
 use super::adapter::{FmuAdapter, Simulation};
 use super::description::FmuDescription;
@@ -605,10 +605,27 @@ impl Instance {
         match simulation.do_step(&inputs, current, step) {
             Ok(()) => {
                 simulation.write_outputs(&mut self.values);
-                self.time = end;
                 self.input_derivatives
                     .iter_mut()
                     .for_each(|d| *d = [0.0; 2]);
+                if let Some(stop) = simulation.domain_end() {
+                    // FMI 2.0 §4.2.2/§4.2.3: a partial step is fmi2Discard; the instance is in
+                    // stepFailed, where the master reads fmi2Terminated (true) and
+                    // fmi2LastSuccessfulTime, the outputs at that time, and terminates.
+                    self.time = stop.time;
+                    self.state = State::StepFailed;
+                    self.logger.log(
+                        fmi2Status::Discard,
+                        super::logging::LogCategory::StatusWarning,
+                        &format!(
+                            "the step from t = {current} by {step} stopped at t = {}: {}; the \
+                             results up to that time are valid and the simulation cannot go on",
+                            stop.time, stop.reason
+                        ),
+                    );
+                    return Ok(fmi2Status::Discard);
+                }
+                self.time = end;
                 Ok(fmi2Status::Ok)
             }
             Err(message) => {
@@ -657,9 +674,14 @@ impl Instance {
         out: &mut fmi2Boolean,
     ) -> Result<fmi2Status, String> {
         match kind {
-            // The FMU never asks the master to stop the simulation.
+            // True after a step stopped at the end of the model's domain (fmi2Discard): the
+            // only way into stepFailed. The master must then stop (FMI 2.0 §4.2.3).
             StatusKind::Terminated => {
-                *out = fmi2False;
+                *out = if self.state == State::StepFailed {
+                    fmi2True
+                } else {
+                    fmi2False
+                };
                 Ok(fmi2Status::Ok)
             }
             other => self.discard("fmi2GetBooleanStatus", other),

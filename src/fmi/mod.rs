@@ -19,7 +19,7 @@ pub mod values;
 pub mod variables;
 pub mod xml;
 
-pub use adapter::{FmuAdapter, Simulation};
+pub use adapter::{DomainEnd, FmuAdapter, Simulation};
 pub use description::{DefaultExperiment, FmuDescription, Identity};
 pub use values::{Inputs, Value, Values};
 pub use variables::{

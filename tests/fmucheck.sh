@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The FMI Compliance Checker (fmuCheck.linux64, the FMI project's own checker) on every packaged
+# FMU, at the paper's 78 us and at 1 ms communication steps. Any error or warning, from the
+# checker or logged by the FMU, fails the run.
+#
+#   usage: tests/fmucheck.sh [FMU_DIR]     (default target/fmu)
+#   the checker binary comes from $FMUCHECK (.ci/run builds it from ../shared/tools/fmucheck);
+#   without it this check says that it is skipped and succeeds.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+fmu_dir="${1:-target/fmu}"
+
+if [[ -z "${FMUCHECK:-}" ]]; then
+    echo "FMI Compliance Checker: SKIPPED (set FMUCHECK to the path of fmuCheck.linux64 to run it;"
+    echo "  .ci/run builds it with ../shared/tools/fmucheck/build.sh)"
+    exit 0
+fi
+if [[ ! -x "$FMUCHECK" ]]; then
+    echo "FAILED: FMUCHECK=$FMUCHECK is not an executable" >&2
+    exit 1
+fi
+
+shopt -s nullglob
+fmus=("$fmu_dir"/*.fmu)
+if [[ ${#fmus[@]} -eq 0 ]]; then
+    echo "FAILED: no FMU in $fmu_dir" >&2
+    exit 1
+fi
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+failed=0
+for fmu in "${fmus[@]}"; do
+    for step in 7.8e-5 1e-3; do
+        name="$(basename "$fmu" .fmu)-$step"
+        log="$work/$name.log"
+        mkdir -p "$work/tmp-$name"
+        # -l 3: report warnings and errors; -s: S1's duration rounded down to 0.25 s.
+        set +e
+        "$FMUCHECK" -k cs -h "$step" -s 0.25 -l 3 -o "$work/$name.csv" -t "$work/tmp-$name" \
+            "$fmu" >"$log" 2>&1
+        rc=$?
+        set -e
+        # The summary spans several lines: "FMU reported: <n> warning(s) and error(s)",
+        # "Checker reported: <n> Warning(s) <n> Error(s)".
+        summary="$(sed -n '/FMU check summary/,$p' "$log" | tr -s '\n\t ' ' ')"
+        rows=$(($(wc -l <"$work/$name.csv" 2>/dev/null || echo 1) - 1))
+        problems="$(grep -E '\[(WARNING|ERROR|FATAL)\]' "$log" || true)"
+        counts_ok=1
+        [[ "$summary" == *"FMU reported: 0 warning(s) and error(s)"* ]] || counts_ok=0
+        [[ "$summary" == *"Checker reported: 0 Warning(s) 0 Error(s)"* ]] || counts_ok=0
+        if [[ $rc -ne 0 || $counts_ok -ne 1 || -n "$problems" || $rows -lt 10 ]]; then
+            echo "FAILED: fmuCheck on $(basename "$fmu") at h = $step s (exit $rc, $rows output rows): $summary" >&2
+            echo "$problems" | head -20 >&2
+            tail -20 "$log" >&2
+            failed=1
+        else
+            echo "fmuCheck $(basename "$fmu") h = $step s: $rows output rows; $summary"
+        fi
+    done
+done
+exit $failed
