@@ -19,7 +19,7 @@ const SPAN: f64 = 0.2;
 const WARM_UP_RUNS: usize = 1;
 const TIMED_RUNS: usize = 7;
 /// Sleeper whose response an FMU reports (S1's flat meets the rail above it).
-const PROBED_SLEEPER: usize = 22;
+const PROBED_SLEEPER: i64 = 22;
 
 struct Case {
     name: String,

@@ -412,7 +412,9 @@ fn divergence_is_reported_not_returned() {
     let mut before = model.dynamic_state();
     for n in 1..=4000 {
         before = model.dynamic_state();
-        outcome = model.advance(n as f64 * 78e-6, InputSignal::held(params.speed));
+        outcome = model
+            .advance(n as f64 * 78e-6, InputSignal::held(params.speed))
+            .map(|_| ());
         if outcome.is_err() {
             break;
         }

@@ -65,11 +65,12 @@ const NON_NEGATIVE: &[(&str, Field)] = &[
         &mut p.track.ballast_shear_damping
     }),
     ("track.subgradeDamping", |p| &mut p.track.subgrade_damping),
-    ("speed", |p| &mut p.speed),
 ];
 
-/// Any finite value: positions. The flat fields are those of S1's rear-wheel flat.
+/// Any finite value: positions and the speed (standstill and running backwards are fine).
+/// The flat fields are those of S1's rear-wheel flat.
 const FINITE_ONLY: &[(&str, Field)] = &[
+    ("speed", |p| &mut p.speed),
     ("vehicle.initialPosition", |p| {
         &mut p.vehicle.initial_position
     }),

@@ -40,6 +40,16 @@ pub trait Simulation: Send {
         None
     }
 
+    /// After a successful step, before `write_outputs`: the inputs as the model used them at
+    /// the point the step reached (FMI.md "Inputs across a step": a direct-feedthrough output
+    /// read right after `fmi2DoStep` is evaluated with them). The instance has already set each
+    /// Real input to its value extrapolated with the derivatives the host gave
+    /// (`u + u̇h + ½üh²`, held when it gave none); a model that moves an input otherwise (e.g.
+    /// wheel positions integrated from `speed`) writes its own value here. Default: nothing.
+    fn write_step_end_inputs(&self, values: &mut Values) {
+        let _ = values;
+    }
+
     /// Write the current outputs and calculated parameters into `values`.
     fn write_outputs(&self, values: &mut Values);
 

@@ -604,11 +604,27 @@ impl Instance {
         let inputs = Inputs::new(&self.values, &self.input_derivatives);
         match simulation.do_step(&inputs, current, step) {
             Ok(()) => {
+                let stop = simulation.domain_end();
+                let reached = stop.as_ref().map_or(step, |stop| stop.time - current);
+                // FMI.md "Inputs across a step": the inputs as the FMU used them where the
+                // step ended, so that outputs read now do not depend on the step size.
+                for (index, variable) in self.description.variables.iter().enumerate() {
+                    let [first, second] = self.input_derivatives[index];
+                    if variable.causality == Causality::Input && (first != 0.0 || second != 0.0) {
+                        if let Ok(value) = self.values.real_at(index) {
+                            let end = value + reached * (first + 0.5 * reached * second);
+                            if end.is_finite() {
+                                let _ = self.values.set_real_at(index, end);
+                            }
+                        }
+                    }
+                }
+                simulation.write_step_end_inputs(&mut self.values);
                 simulation.write_outputs(&mut self.values);
                 self.input_derivatives
                     .iter_mut()
                     .for_each(|d| *d = [0.0; 2]);
-                if let Some(stop) = simulation.domain_end() {
+                if let Some(stop) = stop {
                     // FMI 2.0 §4.2.2/§4.2.3: a partial step is fmi2Discard; the instance is in
                     // stepFailed, where the master reads fmi2Terminated (true) and
                     // fmi2LastSuccessfulTime, the outputs at that time, and terminates.

@@ -106,10 +106,11 @@ pub struct Input {
 /// The `speed` input every FMU has.
 pub const SPEED: Input = Input {
     name: "speed",
-    description: "Vehicle speed along the rail (pure rolling); >= 0",
+    description: "Vehicle speed along the rail (pure rolling); 0 = standstill, negative = \
+                  running backwards",
     unit: "m/s",
     display_unit: Some("km/h"),
-    min: Some(0.0),
+    min: None,
 };
 
 /// The monitored sleeper (`monitor.sleeper`), reported by VehicleTrack.fmu and Track.fmu.
@@ -343,7 +344,7 @@ impl Monitor {
     pub(crate) fn new<E: std::fmt::Display>(
         values: &crate::fmi::Values,
         outputs: OutputBlock<crate::model::SleeperResponse>,
-        probe: impl FnOnce(usize) -> Result<crate::model::SleeperProbe, E>,
+        probe: impl FnOnce(i64) -> Result<crate::model::SleeperProbe, E>,
     ) -> Result<Monitor, String> {
         let sleeper = parameters::read_monitor(values)?;
         let probe = probe(sleeper).map_err(|e| format!("monitor.sleeper: {e}"))?;
@@ -352,6 +353,11 @@ impl Monitor {
 
     pub(crate) fn probe(&self) -> &crate::model::SleeperProbe {
         &self.probe
+    }
+
+    /// The probe, for the model to make it fit the window after it moved.
+    pub(crate) fn probe_mut(&mut self) -> &mut crate::model::SleeperProbe {
+        &mut self.probe
     }
 
     pub(crate) fn write(

@@ -292,23 +292,21 @@ fn count(values: &Values, name: &str) -> Result<usize, String> {
     usize::try_from(value).map_err(|_| format!("{name} must be positive, got {value}"))
 }
 
-/// `monitor.sleeper`: the sleeper whose pad and ballast forces are reported.
+/// `monitor.sleeper`: the sleeper whose pad and ballast forces are reported, any sleeper of
+/// the line (MODEL.md "Running any distance"); on a fixed rail one of 1..N.
 pub fn monitor_variable() -> Variable {
     Variable::integer(
         "monitor.sleeper",
-        "Index (1..N) of the sleeper reported by the monitor.* outputs",
+        "Sleeper i of the line (at x = i l_s, any integer) reported by the monitor.* outputs; \
+         they are 0 while the travelling window does not hold it (on a fixed rail: 1..N)",
         Causality::Parameter,
         Variability::Fixed,
-    )
-    .integer_bounds(
-        Some(1),
-        Some(i32::try_from(MAX_SLEEPERS).unwrap_or(i32::MAX)),
     )
     .start_integer(22)
 }
 
-pub fn read_monitor(values: &Values) -> Result<usize, String> {
-    count(values, "monitor.sleeper")
+pub fn read_monitor(values: &Values) -> Result<i64, String> {
+    values.integer("monitor.sleeper").map(i64::from)
 }
 
 fn flat_name(wheel: usize, slot: usize, field: &str) -> String {

@@ -8,7 +8,8 @@ use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
 use super::{Input, Monitor, Output, OutputBlock, Table, MONITOR, SPEED};
 use crate::fmi::{
-    Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
+    Causality, DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability,
+    Variable,
 };
 use crate::model::split::TrackSubsystem;
 use crate::model::vehicle::Vehicle;
@@ -173,6 +174,7 @@ impl FmuAdapter for Track {
             layout,
             tread_rates: [0.0; 2],
             speed_now: speed,
+            stopped: None,
         }))
     }
 }
@@ -187,6 +189,8 @@ struct TrackSimulation {
     /// for the contact-force rate.
     tread_rates: [f64; 2],
     speed_now: f64,
+    /// Where the last step stopped short (the end of a fixed rail).
+    stopped: Option<DomainEnd>,
 }
 
 impl Simulation for TrackSimulation {
@@ -205,12 +209,31 @@ impl Simulation for TrackSimulation {
             })
         });
         let positions = [positions[0].clone()?, positions[1].clone()?];
-        self.model
+        let advanced = self
+            .model
             .advance(time + step - self.start_time, tread, positions)
             .map_err(|e| e.to_string())?;
-        self.tread_rates = [tread[0].rate_at(step), tread[1].rate_at(step)];
-        self.speed_now = speed.at(step);
+        self.model.refresh_probe(self.monitor.probe_mut());
+        let reached = self.model.time() + self.start_time - time;
+        self.tread_rates = [tread[0].rate_at(reached), tread[1].rate_at(reached)];
+        self.speed_now = speed.at(reached);
+        self.stopped = advanced.stop_reason().map(|reason| DomainEnd {
+            time: self.model.time() + self.start_time,
+            reason,
+        });
         Ok(())
+    }
+
+    fn domain_end(&self) -> Option<DomainEnd> {
+        self.stopped.clone()
+    }
+
+    /// The wheels moved with `speed` inside the step (the position inputs' own derivatives
+    /// are accepted and not used): their positions at the step's end are the model's.
+    fn write_step_end_inputs(&self, values: &mut Values) {
+        for (&index, x) in self.layout.position.iter().zip(self.model.positions()) {
+            let _ = values.set_real_at(index, x);
+        }
     }
 
     fn clone_box(&self) -> Box<dyn Simulation> {
@@ -237,6 +260,7 @@ impl Simulation for TrackSimulation {
             .map_err(|e| e.to_string())?;
         self.tread_rates = [adapter[0], adapter[1]];
         self.speed_now = adapter[2];
+        self.model.refresh_probe(self.monitor.probe_mut());
         Ok(())
     }
 

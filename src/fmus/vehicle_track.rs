@@ -5,7 +5,7 @@ use std::sync::OnceLock;
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
 use super::{Monitor, Output, OutputBlock, Table, MONITOR, SPEED};
-use crate::fmi::{FmuAdapter, FmuDescription, Inputs, Simulation, Values};
+use crate::fmi::{DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values};
 use crate::model::{BodyOutputs, Monolithic, Parameters, SleeperResponse, WheelOutputs};
 
 pub struct VehicleTrack;
@@ -168,6 +168,7 @@ impl FmuAdapter for VehicleTrack {
             monitor,
             start_time,
             layout,
+            stopped: None,
         }))
     }
 }
@@ -179,13 +180,25 @@ struct VehicleTrackSimulation {
     /// The model's clock starts at 0 at the FMU's start time.
     start_time: f64,
     layout: Layout,
+    /// Where the last step stopped short (the end of a fixed rail).
+    stopped: Option<DomainEnd>,
 }
 
 impl Simulation for VehicleTrackSimulation {
     fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String> {
         let speed = super::input_signal(inputs, self.layout.speed)?;
         let end = time + step - self.start_time;
-        self.model.advance(end, speed).map_err(|e| e.to_string())
+        let advanced = self.model.advance(end, speed).map_err(|e| e.to_string())?;
+        self.model.refresh_probe(self.monitor.probe_mut());
+        self.stopped = advanced.stop_reason().map(|reason| DomainEnd {
+            time: self.model.time() + self.start_time,
+            reason,
+        });
+        Ok(())
+    }
+
+    fn domain_end(&self) -> Option<DomainEnd> {
+        self.stopped.clone()
     }
 
     fn clone_box(&self) -> Box<dyn Simulation> {
@@ -199,7 +212,9 @@ impl Simulation for VehicleTrackSimulation {
     fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String> {
         self.model
             .restore_dynamic_state(state)
-            .map_err(|e| e.to_string())
+            .map_err(|e| e.to_string())?;
+        self.model.refresh_probe(self.monitor.probe_mut());
+        Ok(())
     }
 
     fn write_outputs(&self, values: &mut Values) {

@@ -39,20 +39,14 @@ pub fn check_span(time: f64, end: f64, max_step: f64) -> Result<f64, ModelError>
     Ok(span)
 }
 
-/// A finite speed that is not negative at the start nor at the end of a step of `span`.
+/// A finite speed over a step. Any sign is fine: standstill and running backwards are part
+/// of the model (MODEL.md "Wheel rotation"), so a polynomial that touches or crosses zero, or
+/// ends at −1e-16 m/s after round-off, is never refused.
 pub fn check_speed(speed: &InputSignal, span: f64) -> Result<(), ModelError> {
-    if !speed.is_finite() {
+    if !speed.is_finite() || !speed.at(span).is_finite() {
         return Err(ModelError::Input(format!(
             "speed must be finite, got {} m/s (rate {}, {})",
             speed.value, speed.first, speed.second
-        )));
-    }
-    let end_speed = speed.at(span);
-    if speed.value < 0.0 || end_speed < 0.0 {
-        return Err(ModelError::Input(format!(
-            "speed must not be negative (the vehicle runs towards +x), got {} m/s at the start \
-             and {end_speed} m/s at the end of the step",
-            speed.value
         )));
     }
     Ok(())

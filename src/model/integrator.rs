@@ -8,6 +8,13 @@ use super::guards::{check_finite, check_span, Watched};
 /// A first-order system `ẏ = f(t, y)`. `&mut self` lets a system keep work space and caches.
 pub trait OdeSystem {
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]);
+
+    /// Called between two steps, after the step that ended at `time` passed its checks: an
+    /// exact change of the state's coordinates the system may make there (the travelling
+    /// window's shift, MODEL.md "Running any distance"). The default changes nothing.
+    fn between_steps(&mut self, time: f64, state: &mut [f64]) {
+        let _ = (time, state);
+    }
 }
 
 /// One explicit step of a one-step scheme.
@@ -149,6 +156,7 @@ where
         stepper.step(system, *time, state, step);
         *time = if last { end } else { *time + step };
         check(*time, state)?;
+        system.between_steps(*time, state);
         if last {
             return Ok(());
         }

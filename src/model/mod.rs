@@ -18,6 +18,7 @@ pub mod split;
 pub mod system;
 pub mod track;
 pub mod vehicle;
+pub mod window;
 
 pub use error::ModelError;
 pub use integrator::InputSignal;

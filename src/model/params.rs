@@ -100,6 +100,14 @@ pub struct TrackParams {
     pub sleeper_count: usize,
     /// `K`.
     pub mode_count: usize,
+    /// `true`: the window of `N` sleepers travels with the vehicle along an unbounded line
+    /// (MODEL.md "Running any distance"); `false`: the paper's fixed finite rail.
+    #[serde(default = "travelling_by_default")]
+    pub travelling: bool,
+}
+
+fn travelling_by_default() -> bool {
+    true
 }
 
 impl TrackParams {
@@ -307,6 +315,11 @@ impl VehicleParams {
         self.front_wheel_distance + self.rear_wheel_distance
     }
 
+    /// Bogie centre at t = 0 (the mean of the two wheel positions, on the line).
+    pub fn bogie_centre_at_start(&self) -> f64 {
+        self.initial_position - 0.5 * self.wheelbase()
+    }
+
     /// Wheel circumference `2πR`: the period of a flat.
     pub fn wheel_circumference(&self) -> f64 {
         2.0 * PI * self.wheel_radius
@@ -391,6 +404,7 @@ impl Default for TrackParams {
             sleeper_spacing: 0.6,
             sleeper_count: 100,
             mode_count: 100,
+            travelling: true,
         }
     }
 }
@@ -603,7 +617,7 @@ impl Parameters {
         self.vehicle.validate()?;
         self.track.validate()?;
         validate_hertz_coefficient(self.contact.hertz_coefficient)?;
-        non_negative("speed", self.speed)?;
+        finite("speed", self.speed)?;
         validate_acceleration(self.acceleration)?;
         validate_max_step(self.solver.max_step)?;
         self.track.validate_step(self.solver.max_step)?;

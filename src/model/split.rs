@@ -20,6 +20,7 @@ use super::params::{ContactParams, Flat, TrackParams, VehicleParams};
 use super::system::{body_outputs, WATCHED_WHEELS};
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
+use super::window::{Advanced, TrackWindow};
 
 /// The track subsystem's value watched for divergence: the first rail mode, which carries
 /// most of the rail's static deflection.
@@ -259,19 +260,37 @@ struct TrackEquations {
     /// Added to the tread inputs to make them absolute (see `TrackSubsystem::new`).
     tread_offset: [f64; 2],
     step_start: f64,
+    /// The sleepers the track state holds; it follows the wheel positions.
+    window: TrackWindow,
+}
+
+impl TrackEquations {
+    /// Wheel positions on the line at `tau` into the step.
+    #[inline(always)]
+    fn positions_at(&self, tau: f64) -> [f64; 2] {
+        [self.positions[0].at(tau), self.positions[1].at(tau)]
+    }
 }
 
 impl OdeSystem for TrackEquations {
     #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
-        let positions = [self.positions[0].at(tau), self.positions[1].at(tau)];
+        let [front, rear] = self.positions_at(tau);
+        let positions = [self.window.local(front), self.window.local(rear)];
         let tread = [
             self.tread[0].at(tau) + self.tread_offset[0],
             self.tread[1].at(tau) + self.tread_offset[1],
         ];
         self.contacts
             .track_derivative(&mut self.track, state, positions, tread, rate);
+    }
+
+    /// The window follows the wheels' mean position (MODEL.md "Running any distance").
+    fn between_steps(&mut self, time: f64, state: &mut [f64]) {
+        let [front, rear] = self.positions_at(time - self.step_start);
+        self.window
+            .follow(&mut self.track, state, 0.5 * (front + rear));
     }
 }
 
@@ -348,6 +367,7 @@ impl TrackSubsystem {
                 ],
                 tread_offset,
                 step_start: 0.0,
+                window: TrackWindow::new(track_params, 0.5 * (positions[0] + positions[1])),
             },
             trajectory: Trajectory::new(state, max_step),
             tread_now,
@@ -380,23 +400,39 @@ impl TrackSubsystem {
     /// Rate of the tread displacement that keeps the static contact compression at `speed`:
     /// `d/dt w_r(x_j(t)) = ∂w_r/∂t + v·∂w_r/∂x` (the wheel rates of a quasi-static start).
     pub fn static_tread_rates(&self, speed: f64) -> [f64; 2] {
-        let track = &self.equations.track;
         let slope = self.rail_slopes();
         let mut rates = [0.0; 2];
         for j in 0..2 {
-            let shape = track.mode_shape_at(self.positions_now[j]);
-            rates[j] = track.rail_velocity(self.trajectory.state(), &shape) + speed * slope[j];
+            rates[j] = self.rail_velocity_at(self.positions_now[j]) + speed * slope[j];
         }
         rates
     }
 
-    /// Advances to `end` with the tread displacements and wheel positions given as signals.
+    /// `∂w_r/∂t` at the line position `x` (0 off the window: the track there is at rest).
+    fn rail_velocity_at(&self, x: f64) -> f64 {
+        let eq = &self.equations;
+        if !eq.window.holds(x) {
+            return 0.0;
+        }
+        let shape = eq.track.mode_shape_at(eq.window.local(x));
+        eq.track.rail_velocity(self.trajectory.state(), &shape)
+    }
+
+    /// The track window: which sleepers of the line the track state holds.
+    pub fn window(&self) -> &TrackWindow {
+        &self.equations.window
+    }
+
+    /// Advances to `end` with the tread displacements and wheel positions (on the line) given
+    /// as signals; the travelling window follows the wheels, also when the position inputs
+    /// jumped since the last step. On a fixed rail a wheel that would pass a rail support stops
+    /// the run there (`Advanced::RailEnd`). On error nothing changes.
     pub fn advance(
         &mut self,
         end: f64,
         tread: [InputSignal; 2],
         positions: [InputSignal; 2],
-    ) -> Result<(), ModelError> {
+    ) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
         for j in 0..2 {
             check_input(
@@ -406,26 +442,54 @@ impl TrackSubsystem {
             )?;
             check_input(&format!("wheel[{}].position", j + 1), &positions[j], "m")?;
         }
-        let rail_length = self.equations.track.rail_length();
-        check_on_track(
-            self.time(),
-            [positions[0].value, positions[1].value],
-            rail_length,
-        )?;
-        check_on_track(
-            end,
-            [positions[0].at(span), positions[1].at(span)],
-            rail_length,
-        )?;
+        let rail_end =
+            self.equations
+                .window
+                .rail_end_within(span, self.trajectory.max_step(), |tau| {
+                    [positions[0].at(tau), positions[1].at(tau)]
+                });
+        let start = self.time();
+        let target = rail_end.map_or(end, |stop| start + stop.tau);
+        // The inputs may have moved the wheels since the last step: the window follows first
+        // (kept transactional: the state and the window come back if the step fails).
+        let saved_window = self.equations.window.clone();
+        let centre = 0.5 * (positions[0].value + positions[1].value);
+        let saved_state = if saved_window.would_move(centre) {
+            let state = self.trajectory.state().to_vec();
+            let eq = &mut self.equations;
+            eq.window
+                .follow(&mut eq.track, self.trajectory.state_mut(), centre);
+            Some(state)
+        } else {
+            None
+        };
         self.equations.tread = tread;
         self.equations.positions = positions;
-        self.equations.step_start = self.trajectory.time();
-        let tau = self
+        self.equations.step_start = start;
+        let tau = match self
             .trajectory
-            .advance(&mut self.equations, end, &WATCHED_RAIL)?;
+            .advance(&mut self.equations, target, &WATCHED_RAIL)
+        {
+            Ok(tau) => tau,
+            Err(error) => {
+                self.equations.window = saved_window;
+                if let Some(state) = saved_state {
+                    self.trajectory.state_mut().copy_from_slice(&state);
+                }
+                return Err(error);
+            }
+        };
         self.tread_now = [tread[0].at(tau), tread[1].at(tau)];
         self.positions_now = [positions[0].at(tau), positions[1].at(tau)];
-        Ok(())
+        Ok(match rail_end {
+            Some(stop) => Advanced::RailEnd {
+                time: self.time(),
+                wheel: stop.wheel,
+                position: stop.position,
+                rail_length: self.equations.window.rail_length(),
+            },
+            None => Advanced::Completed,
+        })
     }
 
     /// Everything that changes during a run: time, inputs of the current instant, the tread
@@ -435,13 +499,15 @@ impl TrackSubsystem {
         values.extend_from_slice(&self.tread_now);
         values.extend_from_slice(&self.positions_now);
         values.extend_from_slice(&self.equations.tread_offset);
+        values.push(self.equations.window.offset() as f64);
         values.extend_from_slice(self.trajectory.state());
         values
     }
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 7, self.trajectory.state().len())?;
+        let state = check_dynamic_state(values, 8, self.trajectory.state().len())?;
+        self.equations.window.set_offset(values[7])?;
         self.trajectory.set_time(values[0]);
         self.tread_now = [values[1], values[2]];
         self.positions_now = [values[3], values[4]];
@@ -465,8 +531,12 @@ impl TrackSubsystem {
     pub fn rail_displacements_at(&self, positions: [f64; 2]) -> [f64; 2] {
         let eq = &self.equations;
         [0, 1].map(|j| {
+            if !eq.window.holds(positions[j]) {
+                return 0.0; // off the window the rail is at rest
+            }
+            let local = eq.window.local(positions[j]);
             eq.contacts
-                .rail_displacement(&eq.track, self.trajectory.state(), j, positions[j])
+                .rail_displacement(&eq.track, self.trajectory.state(), j, local)
         })
     }
 
@@ -521,10 +591,13 @@ impl TrackSubsystem {
 
     /// `∂w_r/∂x` at the given wheel positions.
     pub fn rail_slopes_at(&self, positions: [f64; 2]) -> [f64; 2] {
-        let track = &self.equations.track;
+        let (track, window) = (&self.equations.track, &self.equations.window);
         let mut slope_shape = vec![0.0; track.mode_count()];
         positions.map(|x| {
-            track.mode_slope(x, &mut slope_shape);
+            if !window.holds(x) {
+                return 0.0;
+            }
+            track.mode_slope(window.local(x), &mut slope_shape);
             track.rail_displacement(self.trajectory.state(), &slope_shape)
         })
     }
@@ -533,29 +606,37 @@ impl TrackSubsystem {
     pub fn contact_force_rates(&self, tread_rates: [f64; 2], speed: f64) -> [f64; 2] {
         let k = self.contact_stiffness();
         let slope = self.rail_slopes();
-        let track = &self.equations.track;
         let mut rates = [0.0; 2];
         for j in 0..2 {
-            let shape = track.mode_shape_at(self.positions_now[j]);
-            let rail_rate = track.rail_velocity(self.trajectory.state(), &shape);
+            let rail_rate = self.rail_velocity_at(self.positions_now[j]);
             rates[j] = k[j] * (tread_rates[j] - rail_rate - speed * slope[j]);
         }
         rates
     }
 
-    pub fn sleeper_probe(&self, sleeper: usize) -> Result<SleeperProbe, ModelError> {
-        let track = &self.equations.track;
-        track.sleeper_probe(sleeper).ok_or_else(|| {
-            ModelError::Input(format!(
-                "sleeper {sleeper} does not exist (the track has sleepers 1 to {})",
-                track.sleeper_count()
-            ))
-        })
+    /// A probe for sleeper `sleeper` of the line (on a fixed rail only 1..N exist).
+    pub fn sleeper_probe(&self, sleeper: i64) -> Result<SleeperProbe, ModelError> {
+        let eq = &self.equations;
+        eq.window.check_sleeper(sleeper)?;
+        Ok(eq.window.probe(&eq.track, sleeper))
     }
 
+    /// Makes `probe` fit the window as it is now (after the window moved).
+    pub fn refresh_probe(&self, probe: &mut SleeperProbe) {
+        let eq = &self.equations;
+        if probe.offset != eq.window.offset() {
+            *probe = eq.window.probe(&eq.track, probe.line_sleeper);
+        }
+    }
+
+    /// The response at the probed sleeper (0 while the window does not hold it).
     pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
-        self.equations
-            .track
-            .sleeper_response(self.trajectory.state(), probe)
+        let eq = &self.equations;
+        if probe.offset == eq.window.offset() {
+            eq.track.sleeper_response(self.trajectory.state(), probe)
+        } else {
+            let fresh = eq.window.probe(&eq.track, probe.line_sleeper);
+            eq.track.sleeper_response(self.trajectory.state(), &fresh)
+        }
     }
 }

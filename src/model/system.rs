@@ -8,13 +8,14 @@
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::guards::{all_finite, check_dynamic_state, check_on_track, check_speed, Watched};
+use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
 use super::initial::moving_start;
 use super::integrator::{InputSignal, OdeSystem, Trajectory};
 use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
 use super::params::Parameters;
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, VEHICLE_STATES, WHEEL};
+use super::window::{Advanced, TrackWindow};
 
 pub use super::guards::{ABSURD_DISPLACEMENT, MAX_STEPS_PER_CALL};
 
@@ -40,6 +41,8 @@ struct CoupledSystem {
     track: Track,
     contacts: WheelRailContacts,
     profiles: [WheelProfile; 2],
+    /// The sleepers the track state holds (MODEL.md "Running any distance").
+    window: TrackWindow,
     initial_position: f64,
     wheelbase: f64,
     /// Forward acceleration over the current call of `advance` (MODEL.md "Longitudinal load
@@ -57,9 +60,17 @@ impl CoupledSystem {
         self.rolled_start + self.speed.integral(time - self.step_start)
     }
 
+    /// Wheel positions on the line.
     fn positions(&self, rolled: f64) -> [f64; 2] {
         let front = self.initial_position + rolled;
         [front, front - self.wheelbase]
+    }
+
+    /// Wheel positions in the window's coordinate (what the track's equations see).
+    #[inline(always)]
+    fn local_positions(&self, rolled: f64) -> [f64; 2] {
+        let [front, rear] = self.positions(rolled);
+        [self.window.local(front), self.window.local(rear)]
     }
 
     /// Static state with the front wheel at `front` after rolling `rolled` (MODEL.md "Initial
@@ -90,7 +101,7 @@ impl OdeSystem for CoupledSystem {
     #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let rolled = self.rolled_at(time);
-        let positions = self.positions(rolled);
+        let positions = self.local_positions(rolled);
         let (vehicle_state, track_state) = state.split_at(VEHICLE_STATES);
         let tread = [
             vehicle_state[WHEEL[0]] - self.profiles[0].depth(rolled),
@@ -109,6 +120,14 @@ impl OdeSystem for CoupledSystem {
             .pitch_moment(self.acceleration.at(time - self.step_start));
         self.vehicle
             .derivative(vehicle_state, forces, moment, vehicle_rate);
+    }
+
+    /// The window follows the bogie centre (MODEL.md "Running any distance").
+    fn between_steps(&mut self, time: f64, state: &mut [f64]) {
+        let [front, rear] = self.positions(self.rolled_at(time));
+        let centre = 0.5 * (front + rear);
+        self.window
+            .follow(&mut self.track, &mut state[TRACK..], centre);
     }
 }
 
@@ -134,6 +153,7 @@ impl Monolithic {
                 WheelProfile::new(&params.wheel_flats[0], params.vehicle.wheel_radius),
                 WheelProfile::new(&params.wheel_flats[1], params.vehicle.wheel_radius),
             ],
+            window: TrackWindow::new(&params.track, params.vehicle.bogie_centre_at_start()),
             initial_position: params.vehicle.initial_position,
             wheelbase: params.vehicle.wheelbase(),
             acceleration: InputSignal::held(params.acceleration),
@@ -191,18 +211,29 @@ impl Monolithic {
         Ok(())
     }
 
-    /// Everything that changes during a run: time, rolled distance, speed and the state vector
-    /// (the parameters and caches are not part of it).
+    /// Everything that changes during a run: time, rolled distance, speed, the window offset
+    /// and the state vector (the parameters and caches are not part of it).
     pub fn dynamic_state(&self) -> Vec<f64> {
-        let mut values = vec![self.time(), self.system.rolled_start, self.speed];
+        let mut values = vec![
+            self.time(),
+            self.system.rolled_start,
+            self.speed,
+            self.system.window.offset() as f64,
+        ];
         values.extend_from_slice(self.trajectory.state());
         values
+    }
+
+    /// The track window: which sleepers of the line the track state holds.
+    pub fn window(&self) -> &TrackWindow {
+        &self.system.window
     }
 
     /// Restores what `dynamic_state` returned on a model built from the same parameters, so the
     /// run continues bit-identically (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 3, self.trajectory.state().len())?;
+        let state = check_dynamic_state(values, 4, self.trajectory.state().len())?;
+        self.system.window.set_offset(values[3])?;
         self.trajectory.set_time(values[0]);
         self.system.rolled_start = values[1];
         self.speed = values[2];
@@ -221,30 +252,52 @@ impl Monolithic {
         rate
     }
 
-    /// Advances to `end` with the speed `speed` (a polynomial in the time since now), in RK4
-    /// steps of at most `max_step`. On error (bad input, a wheel that would leave the track,
-    /// divergence) the model is left as it was before the call.
-    pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<(), ModelError> {
+    /// Advances to `end` with the speed `speed` (a polynomial in the time since now, of any
+    /// sign: standstill and reversing are fine), in RK4 steps of at most `max_step`; the
+    /// travelling window follows the vehicle between steps. On a fixed rail
+    /// (`track.travelling = false`) a wheel that would pass a rail support stops the run there:
+    /// the model advances as far as the rail allows and says so (`Advanced::RailEnd`). On
+    /// error (bad input, divergence) the model is left as it was before the call.
+    pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
         check_speed(&speed, span)?;
-        let rail_length = self.system.track.rail_length();
-        let end_positions = self
-            .system
-            .positions(self.system.rolled_start + speed.integral(span));
-        check_on_track(end, end_positions, rail_length)?;
+        let (start, rolled_start) = (self.time(), self.system.rolled_start);
+        let rail_end = {
+            let system = &self.system;
+            system
+                .window
+                .rail_end_within(span, self.trajectory.max_step(), |tau| {
+                    system.positions(rolled_start + speed.integral(tau))
+                })
+        };
+        let target = rail_end.map_or(end, |stop| start + stop.tau);
+        let window = self.system.window.clone();
         self.system.speed = speed;
         let result = self
             .trajectory
-            .advance(&mut self.system, end, &WATCHED_WHEELS);
-        if let Ok(covered) = result {
-            let time = self.trajectory.time();
-            self.system.rolled_start = self.system.rolled_at(time);
-            self.system.step_start = time;
-            self.speed = speed.at(covered);
+            .advance(&mut self.system, target, &WATCHED_WHEELS);
+        match result {
+            Ok(covered) => {
+                let time = self.trajectory.time();
+                self.system.rolled_start = self.system.rolled_at(time);
+                self.system.step_start = time;
+                self.speed = speed.at(covered);
+            }
+            // A failed call leaves the window where it was, with the state.
+            Err(_) => self.system.window = window,
         }
         // Between calls the speed is held at its value now (also after a refused call).
         self.system.speed = InputSignal::held(self.speed);
-        result.map(|_| ())
+        result?;
+        Ok(match rail_end {
+            Some(stop) => Advanced::RailEnd {
+                time: self.time(),
+                wheel: stop.wheel,
+                position: stop.position,
+                rail_length: self.system.window.rail_length(),
+            },
+            None => Advanced::Completed,
+        })
     }
 
     /// Every wheel and body quantity at the current instant.
@@ -252,13 +305,14 @@ impl Monolithic {
         let sys = &self.system;
         let rolled = sys.rolled_start;
         let positions = sys.positions(rolled);
+        let local = sys.local_positions(rolled);
         let (vehicle_state, track_state) = self.trajectory.state().split_at(VEHICLE_STATES);
         let bearing = sys.vehicle.suspension_forces(vehicle_state).bearing;
         let mut wheels = [WheelOutputs::default(); 2];
         for j in 0..2 {
             let rail = sys
                 .contacts
-                .rail_displacement(&sys.track, track_state, j, positions[j]);
+                .rail_displacement(&sys.track, track_state, j, local[j]);
             let flat_depth = sys.profiles[j].depth(rolled);
             wheels[j] = WheelOutputs {
                 contact_force: hertz_force(
@@ -278,21 +332,34 @@ impl Monolithic {
         }
     }
 
-    /// A probe for sleeper `sleeper` (1-based).
-    pub fn sleeper_probe(&self, sleeper: usize) -> Result<SleeperProbe, ModelError> {
-        self.system.track.sleeper_probe(sleeper).ok_or_else(|| {
-            ModelError::Input(format!(
-                "sleeper {sleeper} does not exist (the track has sleepers 1 to {})",
-                self.system.track.sleeper_count()
-            ))
-        })
+    /// A probe for sleeper `sleeper` of the line (sleeper `i` at `x = i·l_s`; on a fixed rail
+    /// only 1..N exist).
+    pub fn sleeper_probe(&self, sleeper: i64) -> Result<SleeperProbe, ModelError> {
+        self.system.window.check_sleeper(sleeper)?;
+        Ok(self.system.window.probe(&self.system.track, sleeper))
     }
 
-    /// Pad and ballast forces and displacements at the probed sleeper.
+    /// Makes `probe` fit the window as it is now (after the window moved).
+    pub fn refresh_probe(&self, probe: &mut SleeperProbe) {
+        if probe.offset != self.system.window.offset() {
+            *probe = self
+                .system
+                .window
+                .probe(&self.system.track, probe.line_sleeper);
+        }
+    }
+
+    /// Pad and ballast forces and displacements at the probed sleeper (0 while the window does
+    /// not hold it: the track there is at rest).
     pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
-        self.system
-            .track
-            .sleeper_response(&self.trajectory.state()[TRACK..], probe)
+        let state = &self.trajectory.state()[TRACK..];
+        let track = &self.system.track;
+        if probe.offset == self.system.window.offset() {
+            track.sleeper_response(state, probe)
+        } else {
+            let fresh = self.system.window.probe(track, probe.line_sleeper);
+            track.sleeper_response(state, &fresh)
+        }
     }
 }
 

@@ -57,8 +57,13 @@ pub struct SleeperResponse {
 /// What is needed to evaluate one sleeper's response quickly at every output instant.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SleeperProbe {
-    /// 1-based sleeper index.
-    pub sleeper: usize,
+    /// Sleeper of the line (any integer: sleeper `i` sits at `x = i·l_s`).
+    pub line_sleeper: i64,
+    /// The window offset `o` this probe was made for.
+    pub offset: i64,
+    /// 1-based index in the window, `None` while the window does not hold the sleeper (it is
+    /// then at rest and its response is 0).
+    pub sleeper: Option<usize>,
     /// `sin(kπx_i/l)`, k = 1..K.
     rail_shape: Vec<f64>,
     /// `S_im = sin(mπi/(N+1))`, m = 1..N.
@@ -444,24 +449,43 @@ impl Track {
         state
     }
 
-    /// A probe for sleeper `sleeper` (1-based, `1 ≤ sleeper ≤ N`).
+    /// A probe for sleeper `sleeper` (1-based, `1 ≤ sleeper ≤ N`) of the window at `o = 0`.
     pub fn sleeper_probe(&self, sleeper: usize) -> Option<SleeperProbe> {
         if sleeper == 0 || sleeper > self.sleepers {
             return None;
         }
-        let x = sleeper as f64 * self.params.sleeper_spacing;
-        let n1 = self.sleepers as f64 + 1.0;
-        Some(SleeperProbe {
-            sleeper,
-            rail_shape: self.mode_shape_at(x),
-            sleeper_row: (1..=self.sleepers)
-                .map(|m| (PI * (m * sleeper) as f64 / n1).sin())
-                .collect(),
-        })
+        Some(self.line_probe(sleeper as i64, 0, Some(sleeper)))
     }
 
-    /// Pad force, ballast force (eq. 10) and displacements at the probed sleeper.
+    /// A probe for sleeper `line_sleeper` of the line, which is window sleeper `local` (or
+    /// outside the window: `None`) while the window offset is `offset`.
+    pub fn line_probe(&self, line_sleeper: i64, offset: i64, local: Option<usize>) -> SleeperProbe {
+        let local = local.filter(|&i| (1..=self.sleepers).contains(&i));
+        let n1 = self.sleepers as f64 + 1.0;
+        let (rail_shape, sleeper_row) = match local {
+            Some(i) => (
+                self.mode_shape_at(i as f64 * self.params.sleeper_spacing),
+                (1..=self.sleepers)
+                    .map(|m| (PI * (m * i) as f64 / n1).sin())
+                    .collect(),
+            ),
+            None => (Vec::new(), Vec::new()),
+        };
+        SleeperProbe {
+            line_sleeper,
+            offset,
+            sleeper: local,
+            rail_shape,
+            sleeper_row,
+        }
+    }
+
+    /// Pad force, ballast force (eq. 10) and displacements at the probed sleeper (all 0 for a
+    /// sleeper outside the window, which is at rest).
     pub fn sleeper_response(&self, state: &[f64], probe: &SleeperProbe) -> SleeperResponse {
+        if probe.sleeper.is_none() {
+            return SleeperResponse::default();
+        }
         let (k_modes, n) = (self.modes, self.sleepers);
         let p = &self.params;
         let rates = self.positions_len();

@@ -94,7 +94,7 @@ int main(int argc, char **argv) {
     const int counts[] = {10, 10, 5};
     const fmi2ValueReference vr_position = 11, vr_speed = 48;
     const fmi2ValueReference vr_out[] = {49, 55, 64};
-    const double position = 3.0, runaway = 1000.0, slow = 10.0;
+    const double position = 3.0, fast = 100.0, slow = 10.0;
     const char *all[] = {"logAll"};
     fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
     double out[3], total = 0.0;
@@ -131,9 +131,10 @@ int main(int argc, char **argv) {
         EXPECT(fmi2DeSerializeFMUstate(c, bytes, size, &refused), 3);
         free(bytes);
 
-        /* An error: the wheel runs off the rail; then back with the saved state. */
-        EXPECT(fmi2SetReal(c, &vr_speed, 1, &runaway), 0);
-        EXPECT(fmi2DoStep(c, t, 1e-2, 1), 3);
+        /* An error: a step of 1000 s, beyond the RK4 steps one call may take; then back with
+           the saved state. */
+        EXPECT(fmi2SetReal(c, &vr_speed, 1, &fast), 0);
+        EXPECT(fmi2DoStep(c, t, 1e3, 1), 3);
         EXPECT(fmi2DoStep(c, t, 1e-3, 1), 3); /* not allowed in the error state */
         EXPECT(fmi2SetFMUstate(c, copy), 0);
         EXPECT(fmi2SetReal(c, &vr_speed, 1, &slow), 0);

@@ -30,7 +30,7 @@ from fmi_ctypes import DISCARD, ERROR, OK, Instance, Log, Model, int_array, real
 REPO_ROOT = Path(__file__).resolve().parents[2]
 
 # A small track: rail (N + 1) * 0.6 m = 6.6 m long, front wheel at 3 m, the rear one 1.25 m
-# behind it; both stay on the rail for the short runs below. monitor.sleeper must be <= N.
+# behind it; the window travels with the vehicle.
 SMALL = {
     "track.sleeperCount": 10,
     "track.modeCount": 10,
@@ -40,8 +40,12 @@ SMALL = {
 SMALL_TRACK = {"track.sleeperCount": 10, "track.modeCount": 10, "monitor.sleeper": 5}
 H = 1e-3  # communication step used throughout (13 RK4 steps of 78 us)
 
-# The speed that drives the front wheel off the 6.6 m rail within one step of 0.01 s.
-RUNAWAY_SPEED = 1000.0
+# A speed set before the failing step, and that step: 1000 s needs more RK4 steps than one
+# call may take, so fmi2DoStep refuses it with fmi2Error (the window travels: no speed drives
+# the wheels off the rail).
+RUNAWAY_SPEED = 100.0
+FAILING_STEP = 1e3
+FAILING_STEP_MESSAGE = "RK4 steps"
 
 
 @pytest.fixture(scope="module")
@@ -112,12 +116,12 @@ def reach(model, log, state):
     """A fresh instance in `state`, reached the way a master would."""
     inst = Instance(model, log, fresh_name("sm"), logging_on=False)
     if state == ERR_INIT:
-        # monitor.sleeper beyond N: accepted by SetInteger (within its declared range), refused
-        # when the model is built.
-        assert inst.set({**SMALL, "monitor.sleeper": 50}) == OK
+        # Fewer rail modes than sleepers: accepted by SetInteger (within its declared range),
+        # refused when the model is built (monitor.sleeper 50 marks the instance).
+        assert inst.set({**SMALL, "monitor.sleeper": 50, "track.modeCount": 5}) == OK
         assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK
         assert inst.lib.fmi2ExitInitializationMode(inst.c) == ERROR
-        assert error_lines(log, inst.name, "fmi2ExitInitializationMode", "monitor.sleeper")
+        assert error_lines(log, inst.name, "fmi2ExitInitializationMode", "track.modeCount")
         return inst
     assert inst.set(SMALL) == OK
     if state == INST:
@@ -133,8 +137,8 @@ def reach(model, log, state):
         assert inst.lib.fmi2Terminate(inst.c) == OK
     elif state == ERR_STEP:
         assert inst.set({"speed": RUNAWAY_SPEED}) == OK
-        assert inst.lib.fmi2DoStep(inst.c, inst.time, 0.01, 1) == ERROR
-        assert error_lines(log, inst.name, "fmi2DoStep", "outside the modelled rail")
+        assert inst.lib.fmi2DoStep(inst.c, inst.time, FAILING_STEP, 1) == ERROR
+        assert error_lines(log, inst.name, "fmi2DoStep", FAILING_STEP_MESSAGE)
     elif state == RESET:
         assert inst.lib.fmi2Reset(inst.c) == OK
     return inst
@@ -838,6 +842,9 @@ def test_every_parameter_with_absurd_values(unzipped, log, model_name):
             what = f"{model_name}: {name} = {value!r}"
             if kind == "Real" and not math.isfinite(value):
                 assert phase == "set" and name in errors[0], (what, phase, errors)
+            elif kind == "Integer" and name == "monitor.sleeper":
+                # Any integer names a sleeper of the line (the window travels): it runs.
+                assert phase == "ran" and status == OK, (what, phase, errors)
             elif kind == "Integer":  # every value in BAD_INTEGERS is outside the declared range
                 assert phase == "set" and name in errors[0], (what, phase, errors)
             elif value <= 0 and any(word in name for word in MUST_BE_POSITIVE):
@@ -938,8 +945,8 @@ def test_rollback_after_a_failed_step(vt, log):
     saved = failing.get_state()
     data = failing.serialize(saved)
     assert failing.set({"speed": RUNAWAY_SPEED}) == OK
-    assert failing.lib.fmi2DoStep(failing.c, failing.time, 0.01, 1) == ERROR
-    assert error_lines(log, failing.name, "fmi2DoStep", "outside the modelled rail")
+    assert failing.lib.fmi2DoStep(failing.c, failing.time, FAILING_STEP, 1) == ERROR
+    assert error_lines(log, failing.name, "fmi2DoStep", FAILING_STEP_MESSAGE)
     assert failing.step(H) == ERROR  # error state
     assert failing.lib.fmi2SetFMUstate(failing.c, saved) == OK
     expected = run_steps(clean, 4)
@@ -1069,7 +1076,7 @@ def life_cycle(model, log, k):
     copy = F.fmi2FMUstate()
     assert model.lib.fmi2DeSerializeFMUstate(inst.c, data, len(data), byref(copy)) == OK
     assert inst.set({"speed": RUNAWAY_SPEED}) == OK
-    assert model.lib.fmi2DoStep(inst.c, inst.time, 0.01, 1) == ERROR
+    assert model.lib.fmi2DoStep(inst.c, inst.time, FAILING_STEP, 1) == ERROR
     assert model.lib.fmi2SetFMUstate(inst.c, copy) == OK
     inst.free_state(state)
     inst.free_state(copy)
