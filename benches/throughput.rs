@@ -1,6 +1,8 @@
 //! Throughput of the monolithic model as an FMU host drives it: `advance` in communication
-//! steps of 78 µs (one RK4 step each at the default `solver.maxStep`), for scenario S1 and for
-//! growing tracks N = K, to show the cost per step grows linearly with the track size.
+//! steps of 78 µs (one RK4 step each at the default `solver.maxStep`), for scenario S1, for
+//! growing tracks N = K, to show the cost per step grows linearly with the track size, and for
+//! runs of 1, 10 and 100 simulated seconds at 70 km/h with the travelling window, to show that
+//! neither the cost per simulated second nor the resident memory grows with the distance.
 //!
 //! `cargo bench --bench throughput`. A hand-written harness (no criterion) keeps the
 //! dependency tree short; each case is built untimed, run once to warm caches and the branch
@@ -27,12 +29,29 @@ struct Case {
     duration: f64,
     /// Read the outputs and the probed sleeper after every step, as an FMU's `fmi2GetReal`.
     read_outputs: bool,
+    timed_runs: usize,
 }
 
 struct Timing {
     best: Duration,
     median: Duration,
     steps: usize,
+    /// Resident memory at the end of the runs (kB), largest over the runs.
+    resident_kb: u64,
+}
+
+/// `VmRSS` of this process (kB), 0 where /proc is not there.
+fn resident_kb() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|status| {
+            status
+                .lines()
+                .find(|l| l.starts_with("VmRSS:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|v| v.parse().ok())
+        })
+        .unwrap_or(0)
 }
 
 /// Number of `advance` calls of one run (the last one may be shorter).
@@ -41,10 +60,11 @@ fn communication_steps(duration: f64) -> usize {
     (duration / COMMUNICATION_STEP * (1.0 - 1e-12)).ceil() as usize
 }
 
-/// One run from the initial state; only the stepping is timed, not the set-up.
-fn run_once(case: &Case) -> Duration {
+/// One run from the initial state; only the stepping is timed, not the set-up. Also returns
+/// the resident memory at its end, with the model alive.
+fn run_once(case: &Case) -> (Duration, u64) {
     let mut model = Monolithic::new(&case.params).expect("benchmark parameters are valid");
-    let probe = model
+    let mut probe = model
         .sleeper_probe(PROBED_SLEEPER)
         .expect("the track has sleeper 22");
     let speed = InputSignal::held(case.params.speed);
@@ -54,25 +74,28 @@ fn run_once(case: &Case) -> Duration {
         let t = (n as f64 * COMMUNICATION_STEP).min(case.duration);
         model.advance(t, speed).expect("the run does not fail");
         if case.read_outputs {
+            model.refresh_probe(&mut probe);
             black_box(model.outputs());
             black_box(model.sleeper_response(&probe));
         }
     }
     let elapsed = start.elapsed();
     black_box(model.state());
-    elapsed
+    (elapsed, resident_kb())
 }
 
 fn time(case: &Case) -> Timing {
     for _ in 0..WARM_UP_RUNS {
         run_once(case);
     }
-    let mut runs: Vec<Duration> = (0..TIMED_RUNS).map(|_| run_once(case)).collect();
+    let results: Vec<(Duration, u64)> = (0..case.timed_runs).map(|_| run_once(case)).collect();
+    let mut runs: Vec<Duration> = results.iter().map(|r| r.0).collect();
     runs.sort();
     Timing {
         best: runs[0],
         median: runs[runs.len() / 2],
         steps: communication_steps(case.duration),
+        resident_kb: results.iter().map(|r| r.1).max().unwrap_or(0),
     }
 }
 
@@ -87,6 +110,23 @@ fn track_case(size: usize) -> Case {
         params,
         duration: SPAN,
         read_outputs: false,
+        timed_runs: TIMED_RUNS,
+    }
+}
+
+/// 70 km/h with the travelling window (N = K = 100, S1's flat) for `seconds`, outputs read at
+/// every step as an FMU host does.
+fn distance_case(seconds: f64) -> Case {
+    let params = Scenario::S1.parameters();
+    Case {
+        name: format!(
+            "70 km/h, travelling, {seconds} s ({:.0} m)",
+            seconds * params.speed
+        ),
+        params,
+        duration: seconds,
+        read_outputs: true,
+        timed_runs: if seconds > 50.0 { 3 } else { 5 },
     }
 }
 
@@ -99,12 +139,14 @@ fn main() {
             params: s1.parameters(),
             duration: s1.duration(),
             read_outputs: false,
+            timed_runs: TIMED_RUNS,
         },
         Case {
             name: "S1, outputs read every step".into(),
             params: s1.parameters(),
             duration: s1.duration(),
             read_outputs: true,
+            timed_runs: TIMED_RUNS,
         },
     ];
     let sizes = [100, 200, 400, 800];
@@ -144,4 +186,34 @@ fn main() {
         let ((n0, c0), (n1, c1)) = (pair[0], pair[1]);
         println!("| {n0} → {n1} | {:.2} |", c1 / c0);
     }
+
+    // Any distance: the window moves a bay every 31 ms at 70 km/h; neither the cost per
+    // simulated second nor the memory may grow with the distance run.
+    println!(
+        "\nTravelling window, 78 µs communication steps, outputs read at every step (best and \
+         median of 5 runs, 3 for 100 s):\n"
+    );
+    println!("| case | ms per simulated s (best) | ms per simulated s (median) | resident memory at the end (kB) |");
+    println!("|---|---:|---:|---:|");
+    let mut best = Vec::new();
+    for seconds in [1.0, 10.0, 100.0] {
+        let case = distance_case(seconds);
+        let timing = time(&case);
+        let ms = |d: Duration| d.as_secs_f64() * 1e3 / case.duration;
+        best.push(ms(timing.best));
+        println!(
+            "| {} | {:.2} | {:.2} | {} |",
+            case.name,
+            ms(timing.best),
+            ms(timing.median),
+            timing.resident_kb
+        );
+    }
+    let (low, high) = best
+        .iter()
+        .fold((f64::MAX, 0.0f64), |(l, h), v| (l.min(*v), h.max(*v)));
+    println!(
+        "\nspread of the best figures: {:.1} %",
+        100.0 * (high - low) / low
+    );
 }

@@ -177,7 +177,7 @@ const STEP: f64 = 78e-6;
 const KMH: f64 = 1.0 / 3.6;
 
 fn static_load(params: &Parameters) -> f64 {
-    Vehicle::new(&params.vehicle).static_wheel_loads()[0]
+    Vehicle::new(&params.vehicle).static_wheel_loads(0.0)[0]
 }
 
 /// S1–S4 with the travelling window (the default) and with the fixed rail give the same bits:
@@ -377,9 +377,9 @@ fn second_differences(forces: &[[f64; 2]], at: impl Iterator<Item = usize>) -> f
         if n == 0 || n + 1 >= forces.len() {
             continue;
         }
-        for j in 0..2 {
-            let d = forces[n + 1][j] - 2.0 * forces[n][j] + forces[n - 1][j];
-            worst = worst.max(d.abs());
+        let (before, now, after) = (forces[n - 1], forces[n], forces[n + 1]);
+        for ((a, b), c) in after.iter().zip(now).zip(before) {
+            worst = worst.max((a - 2.0 * b + c).abs());
         }
     }
     worst

@@ -143,6 +143,8 @@ pub struct CsFmu {
     get_real: GetReal,
     set_real: SetReal,
     set_integer: SetInteger,
+    /// `fmi2SetBoolean` has the signature of `fmi2SetInteger` (`fmi2Boolean` is an `int`).
+    set_boolean: SetInteger,
     set_input_derivatives: SetRealInputDerivatives,
     get_output_derivatives: GetRealOutputDerivatives,
     do_step: DoStep,
@@ -253,6 +255,7 @@ impl CsFmu {
             get_real: symbol(library, "fmi2GetReal")?,
             set_real: symbol(library, "fmi2SetReal")?,
             set_integer: symbol(library, "fmi2SetInteger")?,
+            set_boolean: symbol(library, "fmi2SetBoolean")?,
             set_input_derivatives: symbol(library, "fmi2SetRealInputDerivatives")?,
             get_output_derivatives: symbol(library, "fmi2GetRealOutputDerivatives")?,
             do_step: symbol(library, "fmi2DoStep")?,
@@ -307,6 +310,13 @@ impl CsFmu {
                     // SAFETY: one value reference, one value.
                     let status = unsafe { (self.set_integer)(self.component.pointer, &vr, 1, v) };
                     check(status, &format!("fmi2SetInteger({name})"), &self.name)?;
+                }
+                StartValue::Boolean(v) => {
+                    let value = i32::from(*v);
+                    // SAFETY: one value reference, one value.
+                    let status =
+                        unsafe { (self.set_boolean)(self.component.pointer, &vr, 1, &value) };
+                    check(status, &format!("fmi2SetBoolean({name})"), &self.name)?;
                 }
             }
         }

@@ -211,6 +211,7 @@ pub fn documentation_html(description: &FmuDescription) -> String {
             VariableKind::Integer { min, max, .. } => {
                 (min.map(|v| v.to_string()), max.map(|v| v.to_string()))
             }
+            VariableKind::Boolean { .. } => (None, None),
         };
         let _ = writeln!(
             html,

@@ -47,6 +47,8 @@ pub struct RunSettings {
     /// Constant added to every tread displacement passed to Track, from initialization on:
     /// Track takes its datum at initialization, so a shifted vehicle datum must not matter.
     pub tread_offset: f64,
+    /// Further start values, set after those of `params` (e.g. `monitor.sleeper`).
+    pub extra_start_values: Vec<(String, StartValue)>,
 }
 
 impl RunSettings {
@@ -57,13 +59,16 @@ impl RunSettings {
             step,
             speed: SpeedProfile::constant(params.speed),
             tread_offset: 0.0,
+            extra_start_values: Vec::new(),
         }
     }
 
     pub fn start_values(&self) -> Vec<(String, StartValue)> {
         let mut params = self.params.clone();
         params.speed = self.speed.initial;
-        start_values(&params)
+        let mut values = start_values(&params);
+        values.extend(self.extra_start_values.iter().cloned());
+        values
     }
 
     /// The communication steps `(start, length)` from 0 to `stop`.

@@ -235,6 +235,20 @@ impl FmuDescription {
                     }
                     problems.extend(bound_problems(&variable.name, *start, *min, *max));
                 }
+                VariableKind::Boolean { start } => {
+                    if variable.needs_start() != start.is_some() {
+                        problems.push(format!(
+                            "{}: start is {} for causality {}",
+                            variable.name,
+                            if start.is_some() {
+                                "forbidden"
+                            } else {
+                                "required"
+                            },
+                            variable.causality.as_str()
+                        ));
+                    }
+                }
             }
             if !variable.dependencies.is_empty() && !matches!(variable.causality, Causality::Output)
             {
@@ -440,6 +454,13 @@ impl FmuDescription {
                     if let Some(max) = max {
                         let _ = write!(xml, r#" max="{max}""#);
                     }
+                    if let (true, Some(start)) = (needs_start, start) {
+                        let _ = write!(xml, r#" start="{start}""#);
+                    }
+                    let _ = writeln!(xml, "/>");
+                }
+                VariableKind::Boolean { start } => {
+                    let _ = write!(xml, "      <Boolean");
                     if let (true, Some(start)) = (needs_start, start) {
                         let _ = write!(xml, r#" start="{start}""#);
                     }

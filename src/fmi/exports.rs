@@ -402,8 +402,8 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> fmi2Status {
     call(c, Call::GetBoolean, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        unsafe { output_slice(value, nvr, "value") }?;
-        instance.check_no_such_variables(vrs, "Boolean")
+        let out = unsafe { output_slice(value, nvr, "value") }?;
+        instance.get_boolean(vrs, out)
     })
 }
 
@@ -458,8 +458,8 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 ) -> fmi2Status {
     call(c, Call::SetBoolean, |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        unsafe { input_slice(value, nvr, "value") }?;
-        instance.check_no_such_variables(vrs, "Boolean")
+        let values = unsafe { input_slice(value, nvr, "value") }?;
+        instance.set_boolean(vrs, values)
     })
 }
 

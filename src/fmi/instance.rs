@@ -121,7 +121,7 @@ impl Instance {
                 variable.name,
                 variable.kind.type_name()
             )),
-            // No Boolean or String variables exist, so those calls only see this branch.
+            // No String variables exist, so those calls only see this branch.
             Err(_) => Err(format!("unknown {type_name} value reference {vr}")),
         }
     }
@@ -293,6 +293,7 @@ impl Instance {
             match value {
                 Value::Real(value) => values.set_real_at(index, *value)?,
                 Value::Integer(value) => values.set_integer_at(index, *value)?,
+                Value::Boolean(value) => values.set_boolean_at(index, *value)?,
             }
         }
         let simulation = match &decoded.dynamic_state {
@@ -423,7 +424,42 @@ impl Instance {
         Ok(fmi2Status::Ok)
     }
 
-    /// There are no Boolean or String variables: every value reference is unknown.
+    pub fn get_boolean(
+        &self,
+        vrs: &[fmi2ValueReference],
+        out: &mut [fmi2Boolean],
+    ) -> Result<fmi2Status, String> {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let (index, _) = self.typed_variable(*vr, "Boolean")?;
+            *slot = if self.values.boolean_at(index)? {
+                fmi2True
+            } else {
+                fmi2False
+            };
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    /// FMI 2.0 §2.1.2: any non-zero `fmi2Boolean` is true. All values are checked before any
+    /// is stored, so a refused call changes nothing.
+    pub fn set_boolean(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        values: &[fmi2Boolean],
+    ) -> Result<fmi2Status, String> {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let (index, variable) = self.typed_variable(*vr, "Boolean")?;
+            self.check_settable(*vr, variable)?;
+            checked.push((index, *value != fmi2False));
+        }
+        for (index, value) in checked {
+            self.values.set_boolean_at(index, value)?;
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    /// There are no String variables: every value reference is unknown.
     pub fn check_no_such_variables(
         &self,
         vrs: &[fmi2ValueReference],

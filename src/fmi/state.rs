@@ -20,7 +20,7 @@
 //! | state code (u8, see `state_code`) | 1 |
 //! | time, start time (f64) | 16 |
 //! | stop time defined (u8 0/1), stop time (f64, only if defined) | 1 (+ 8) |
-//! | value count (u32) = number of variables; then per variable, in table order: type tag (u8: 1 Real, 2 Integer) and the value (f64 / i32) | 4 + Σ (9 / 5) |
+//! | value count (u32) = number of variables; then per variable, in table order: type tag (u8: 1 Real, 2 Integer, 3 Boolean) and the value (f64 / i32 / u8 0 or 1) | 4 + Σ (9 / 5 / 2) |
 //! | input-derivative count (u32) = number of variables; then 1st and 2nd derivative (f64) of each | 4 + 16 n |
 //! | simulation present (u8 0/1); if present: count (u64) and the `Simulation::dynamic_state` values (f64) | 1 (+ 8 + 8 m) |
 //! | checksum: FNV-1a 64 (u64) of every byte before it | 8 |
@@ -76,6 +76,7 @@ pub const FORMAT_VERSION: u32 = 1;
 
 const TAG_REAL: u8 = 1;
 const TAG_INTEGER: u8 = 2;
+const TAG_BOOLEAN: u8 = 3;
 
 /// The object behind an `fmi2FMUstate` (FMI 2.0 §2.1.8). `repr(C)` keeps `magic` first, so
 /// that it is read before anything else.
@@ -203,6 +204,10 @@ pub fn serialize(guid: &str, snapshot: &Snapshot, dynamic_state: Option<&[f64]>)
             Some(Value::Integer(value)) => {
                 out.push(TAG_INTEGER);
                 out.extend_from_slice(&value.to_le_bytes());
+            }
+            Some(Value::Boolean(value)) => {
+                out.push(TAG_BOOLEAN);
+                out.push(u8::from(value));
             }
             // Not reachable: `index < len`. A 0 tag makes the buffer unreadable, never wrong.
             None => out.push(0),
@@ -410,6 +415,16 @@ pub fn deserialize(
                 variable.check_integer(vr, value)?;
                 Value::Integer(value)
             }
+            (VariableKind::Boolean { .. }, TAG_BOOLEAN) => match reader.u8(&variable.name)? {
+                0 => Value::Boolean(false),
+                1 => Value::Boolean(true),
+                other => {
+                    return Err(format!(
+                        "{} (value reference {vr}): {other} is not a Boolean (0 or 1)",
+                        variable.name
+                    ))
+                }
+            },
             (kind, tag) => {
                 return Err(format!(
                     "{} (value reference {vr}) is a {}, but the type tag is {tag}",

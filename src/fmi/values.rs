@@ -12,6 +12,7 @@ use super::variables::VariableKind;
 pub enum Value {
     Real(f64),
     Integer(i32),
+    Boolean(bool),
 }
 
 /// Every variable's current value, indexed like the variable table (= value reference).
@@ -34,6 +35,7 @@ impl Values {
             .map(|variable| match variable.kind {
                 VariableKind::Real { start, .. } => Value::Real(start.unwrap_or(0.0)),
                 VariableKind::Integer { start, .. } => Value::Integer(start.unwrap_or(0)),
+                VariableKind::Boolean { start } => Value::Boolean(start.unwrap_or(false)),
             })
             .collect();
         let names = description
@@ -80,7 +82,7 @@ impl Values {
     pub fn real_at(&self, index: usize) -> Result<f64, String> {
         match self.slots.get(index) {
             Some(Value::Real(value)) => Ok(*value),
-            Some(Value::Integer(_)) => Err(format!("variable {index} is not a Real")),
+            Some(_) => Err(format!("variable {index} is not a Real")),
             None => Err(format!("no variable with index {index}")),
         }
     }
@@ -88,7 +90,31 @@ impl Values {
     pub fn integer_at(&self, index: usize) -> Result<i32, String> {
         match self.slots.get(index) {
             Some(Value::Integer(value)) => Ok(*value),
-            Some(Value::Real(_)) => Err(format!("variable {index} is not an Integer")),
+            Some(_) => Err(format!("variable {index} is not an Integer")),
+            None => Err(format!("no variable with index {index}")),
+        }
+    }
+
+    pub fn boolean_at(&self, index: usize) -> Result<bool, String> {
+        match self.slots.get(index) {
+            Some(Value::Boolean(value)) => Ok(*value),
+            Some(_) => Err(format!("variable {index} is not a Boolean")),
+            None => Err(format!("no variable with index {index}")),
+        }
+    }
+
+    pub fn boolean(&self, name: &str) -> Result<bool, String> {
+        self.boolean_at(self.index_of(name)?)
+            .map_err(|_| format!("variable \"{name}\" is not a Boolean"))
+    }
+
+    pub fn set_boolean_at(&mut self, index: usize, value: bool) -> Result<(), String> {
+        match self.slots.get_mut(index) {
+            Some(Value::Boolean(slot)) => {
+                *slot = value;
+                Ok(())
+            }
+            Some(_) => Err(format!("variable {index} is not a Boolean")),
             None => Err(format!("no variable with index {index}")),
         }
     }
@@ -109,7 +135,7 @@ impl Values {
                 *slot = value;
                 Ok(())
             }
-            Some(Value::Integer(_)) => Err(format!("variable {index} is not a Real")),
+            Some(_) => Err(format!("variable {index} is not a Real")),
             None => Err(format!("no variable with index {index}")),
         }
     }
@@ -120,7 +146,7 @@ impl Values {
                 *slot = value;
                 Ok(())
             }
-            Some(Value::Real(_)) => Err(format!("variable {index} is not an Integer")),
+            Some(_) => Err(format!("variable {index} is not an Integer")),
             None => Err(format!("no variable with index {index}")),
         }
     }

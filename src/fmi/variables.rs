@@ -78,6 +78,9 @@ pub enum VariableKind {
         min: Option<i32>,
         max: Option<i32>,
     },
+    Boolean {
+        start: Option<bool>,
+    },
 }
 
 impl VariableKind {
@@ -85,6 +88,7 @@ impl VariableKind {
         match self {
             VariableKind::Real { .. } => "Real",
             VariableKind::Integer { .. } => "Integer",
+            VariableKind::Boolean { .. } => "Boolean",
         }
     }
 }
@@ -148,6 +152,32 @@ impl Variable {
             },
             dependencies: Vec::new(),
         }
+    }
+
+    /// A Boolean variable without start.
+    pub fn boolean(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        Variable {
+            name: name.into(),
+            description: description.into(),
+            causality,
+            variability,
+            initial: None,
+            kind: VariableKind::Boolean { start: None },
+            dependencies: Vec::new(),
+        }
+    }
+
+    /// Start value of a Boolean variable (ignored on the other types).
+    pub fn start_boolean(mut self, value: bool) -> Variable {
+        if let VariableKind::Boolean { start } = &mut self.kind {
+            *start = Some(value);
+        }
+        self
     }
 
     /// Start value of a Real variable (ignored on an Integer).
@@ -305,6 +335,7 @@ impl Variable {
         match &self.kind {
             VariableKind::Real { start, .. } => start.map(super::xml::format_real),
             VariableKind::Integer { start, .. } => start.map(|v| v.to_string()),
+            VariableKind::Boolean { start } => start.map(|v| v.to_string()),
         }
     }
 }

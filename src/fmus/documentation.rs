@@ -106,7 +106,7 @@ pub fn markdown_variables(description: &crate::fmi::FmuDescription) -> String {
          |---|---|---|---|---|---|---|\n",
     );
     for v in &description.variables {
-        let kind = if v.is_real() { "Real" } else { "Integer" };
+        let kind = v.kind.type_name();
         let (unit, start) = (v.unit_label(), v.start_text().unwrap_or_default());
         text.push_str(&format!(
             "| `{}` | {} | {} | {kind} | {unit} | {start} | {} |\n",

@@ -256,7 +256,7 @@ pub fn read_reals(
 }
 
 /// `track.sleeperCount` and `track.modeCount`, bounded so that absurd values are refused by the
-/// set call itself, before anything is allocated.
+/// set call itself, before anything is allocated, and `track.travelling`.
 pub fn track_integer_variables() -> Vec<Variable> {
     let defaults = Parameters::default();
     let max_sleepers = i32::try_from(MAX_SLEEPERS).unwrap_or(i32::MAX);
@@ -278,12 +278,23 @@ pub fn track_integer_variables() -> Vec<Variable> {
         )
         .integer_bounds(Some(1), Some(max_modes))
         .start_integer(i32::try_from(defaults.track.mode_count).unwrap_or(100)),
+        Variable::boolean(
+            "track.travelling",
+            "true: a window of N sleepers travels with the vehicle along an unbounded line \
+             (any distance, standstill, reversing); false: the fixed rail of N sleepers, the \
+             run ends where a wheel reaches a rail support",
+            Causality::Parameter,
+            Variability::Fixed,
+        )
+        .start_boolean(defaults.track.travelling),
     ]
 }
 
+/// `track.sleeperCount`, `track.modeCount` and `track.travelling`.
 pub fn read_track_integers(values: &Values, params: &mut Parameters) -> Result<(), String> {
     params.track.sleeper_count = count(values, "track.sleeperCount")?;
     params.track.mode_count = count(values, "track.modeCount")?;
+    params.track.travelling = values.boolean("track.travelling")?;
     Ok(())
 }
 
@@ -390,6 +401,7 @@ pub fn read_flats(values: &Values, params: &mut Parameters) -> Result<(), String
 pub enum StartValue {
     Real(f64),
     Integer(i32),
+    Boolean(bool),
 }
 
 /// Every parameter of `params` (and the `speed` input) under its FMU name, for hosts that set
@@ -411,6 +423,10 @@ pub fn start_values(params: &Parameters) -> Vec<(String, StartValue)> {
             StartValue::Integer(i32::try_from(count).unwrap_or(i32::MAX)),
         ));
     }
+    values.push((
+        "track.travelling".to_owned(),
+        StartValue::Boolean(params.track.travelling),
+    ));
     for wheel in 1..=2 {
         let flats = params
             .wheel_flats

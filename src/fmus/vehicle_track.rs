@@ -5,7 +5,10 @@ use std::sync::OnceLock;
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
 use super::{Monitor, Output, OutputBlock, Table, MONITOR, SPEED};
-use crate::fmi::{DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values};
+use crate::fmi::{
+    Causality, DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability,
+    Variable,
+};
 use crate::model::{BodyOutputs, Monolithic, Parameters, SleeperResponse, WheelOutputs};
 
 pub struct VehicleTrack;
@@ -101,6 +104,7 @@ const BODY_OUTPUTS: &[Output<BodyOutputs>] = &[
 /// Where the inputs and outputs sit in the table (value references).
 #[derive(Clone, Copy)]
 struct Layout {
+    static_load: [usize; 2],
     speed: usize,
     wheels: [OutputBlock<WheelOutputs>; 2],
     body: OutputBlock<BodyOutputs>,
@@ -117,6 +121,20 @@ fn build() -> (FmuDescription, Layout) {
     table.extend(parameters::flat_variables());
     table.push(parameters::monitor_variable());
     table.extend(parameters::real_variables(SOLVER));
+    let static_load = [1, 2].map(|wheel| {
+        table.push(
+            Variable::real(
+                super::wheel_name(wheel, "staticLoad"),
+                format!(
+                    "Static wheel load of wheel {wheel} (M_w g + its bearing force at rest); set \
+                     a load W through vehicle.carBodyMass = 2 (W/g - M_w) - M_t"
+                ),
+                Causality::CalculatedParameter,
+                Variability::Fixed,
+            )
+            .unit("N", Some("kN")),
+        )
+    });
     let speed = table.input(&SPEED, None, defaults.speed);
     let wheels = table.wheel_outputs(WHEEL_OUTPUTS);
     let body = table.outputs(BODY_OUTPUTS, None);
@@ -130,6 +148,7 @@ fn build() -> (FmuDescription, Layout) {
         documentation::vehicle_track(),
     );
     let layout = Layout {
+        static_load,
         speed,
         wheels,
         body,
@@ -223,6 +242,14 @@ impl Simulation for VehicleTrackSimulation {
             block.write(values, wheel);
         }
         self.layout.body.write(values, &outputs.body);
+        for (&index, load) in self
+            .layout
+            .static_load
+            .iter()
+            .zip(self.model.static_wheel_loads())
+        {
+            let _ = values.set_real_at(index, load);
+        }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
     }

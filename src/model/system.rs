@@ -224,6 +224,12 @@ impl Monolithic {
         values
     }
 
+    /// Static wheel loads (front, rear) without acceleration: `M_w g` plus each bearing force
+    /// at rest (MODEL.md: `W = ((M_c + M_t)/2 + M_w) g` for `l_f = l_r`).
+    pub fn static_wheel_loads(&self) -> [f64; 2] {
+        self.system.vehicle.static_wheel_loads(0.0)
+    }
+
     /// The track window: which sleepers of the line the track state holds.
     pub fn window(&self) -> &TrackWindow {
         &self.system.window

@@ -176,7 +176,7 @@ impl Fmu {
             .filter(|(_, v)| v.causality == Causality::Input && v.is_real())
             .map(|(vr, v)| match v.kind {
                 VariableKind::Real { start, .. } => (vr as u32, start.unwrap_or(0.0)),
-                VariableKind::Integer { .. } => (vr as u32, 0.0),
+                _ => (vr as u32, 0.0),
             })
             .collect()
     }

@@ -89,11 +89,11 @@ int main(int argc, char **argv) {
     LOAD(fmi2Status, fmi2DeSerializeFMUstate, (fmi2Component, const char *, size_t, fmi2FMUstate *))
     LOAD(fmi2Status, fmi2SetDebugLogging, (fmi2Component, int, size_t, const char *const *))
 
-    /* VehicleTrack value references (modelDescription.xml). */
-    const fmi2ValueReference vr_counts[] = {26, 27, 46}; /* sleeperCount, modeCount, monitor */
+    /* VehicleTrack value references, from modelDescription.xml (run.sh passes them). */
+    const fmi2ValueReference vr_counts[] = {VR_SLEEPER_COUNT, VR_MODE_COUNT, VR_MONITOR};
     const int counts[] = {10, 10, 5};
-    const fmi2ValueReference vr_position = 11, vr_speed = 48;
-    const fmi2ValueReference vr_out[] = {49, 55, 64};
+    const fmi2ValueReference vr_position = VR_POSITION, vr_speed = VR_SPEED;
+    const fmi2ValueReference vr_out[] = {VR_FRONT_FORCE, VR_REAR_FORCE, VR_PAD_FORCE};
     const double position = 3.0, fast = 100.0, slow = 10.0;
     const char *all[] = {"logAll"};
     fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};

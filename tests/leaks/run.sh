@@ -26,7 +26,21 @@ trap 'rm -rf "$work"' EXIT
 unzip -q "$fmu" -d "$work/fmu"
 guid="$(sed -n 's/.*<fmiModelDescription[^>]* guid="\([^"]*\)".*/\1/p' "$work/fmu/modelDescription.xml")"
 [[ -n "$guid" ]] || { echo "run.sh: no guid in modelDescription.xml" >&2; exit 2; }
-gcc -std=c11 -D_GNU_SOURCE -O1 -g -Wall -Wextra -Werror -o "$work/cycle" tests/leaks/cycle.c -ldl
+# The value references the driver uses, from the model description (they move when variables
+# are added).
+vr() {
+    grep -F "name=\"$1\" valueReference=" "$work/fmu/modelDescription.xml" |
+        sed -n 's/.* valueReference="\([0-9]*\)".*/\1/p' | head -n 1 | grep . ||
+        { echo "run.sh: no variable $1 in modelDescription.xml" >&2; exit 2; }
+}
+defines=(
+    -DVR_SLEEPER_COUNT="$(vr track.sleeperCount)" -DVR_MODE_COUNT="$(vr track.modeCount)"
+    -DVR_MONITOR="$(vr monitor.sleeper)" -DVR_POSITION="$(vr vehicle.initialPosition)"
+    -DVR_SPEED="$(vr speed)" -DVR_FRONT_FORCE="$(vr 'wheel[1].contactForce')"
+    -DVR_REAR_FORCE="$(vr 'wheel[2].contactForce')" -DVR_PAD_FORCE="$(vr monitor.padForce)"
+)
+gcc -std=c11 -D_GNU_SOURCE -O1 -g -Wall -Wextra -Werror "${defines[@]}" -o "$work/cycle" \
+    tests/leaks/cycle.c -ldl
 
 run() {  # run <cycles> <log file>: the driver under memcheck
     valgrind --quiet --leak-check=full --show-leak-kinds=definite,indirect,possible \

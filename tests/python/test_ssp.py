@@ -3,9 +3,9 @@
 The archive is built by `cargo run --release -p fmu-build -- ssp`; this file builds nothing.
 
 fmpy's `simulate_ssp` is a fixed-step Jacobi master whose connectors all start at 0 and are
-never set before the first step. For this pair that means Track's wheel positions are 0 m (the
-rail's left support) in the first step, which Track rejects with fmi2Error: the stock runner
-cannot run the system. The same archive runs with fmpy's SSP reader and FMU handling once the
+never set before the first step. For this pair that means Track's wheel positions are 0 m and
+Vehicle's contact forces 0 N in the first step: the stock runner runs the system, but with a
+start-up jolt. The same archive runs cleanly with fmpy's SSP reader and FMU handling once the
 connectors start from the FMUs' initial values, which is what a master owes coupled FMUs.
 """
 
@@ -13,10 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy.fmi1 import FMICallException
 from fmpy.ssp import simulation as ssp_sim
 from fmpy.ssp.ssd import System, read_ssd
-from fmi_log import LOG
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 SSP_PATH = REPO_ROOT / "target" / "fmu" / "VehicleTrack-split.ssp"
@@ -57,15 +55,20 @@ def test_system_structure_is_valid_ssp_1_0(ssp_path):
     assert (None, "speed", "Track", "speed") in wiring
 
 
-def test_stock_simulate_ssp_fails_at_the_first_step(ssp_path):
-    with pytest.raises(FMICallException) as failure:
-        ssp_sim.simulate_ssp(
-            str(ssp_path), stop_time=0.01, step_size=STEP, input={"speed": lambda t: SPEED}
-        )
-    assert "fmi2DoStep" in str(failure.value)
-    # Track's own message names the cause: the zero-initialized position connector.
-    messages = [record[3] or "" for record in LOG.records]
-    assert any("wheel 1 reached x = 0.0000 m, outside the modelled rail" in m for m in messages)
+def test_stock_simulate_ssp_runs_but_starts_with_a_jolt(ssp_path):
+    # The stock runner starts every connector at 0: Track.fmu steps first with its wheels at
+    # x = 0 m (its travelling window follows them there and back) and Vehicle.fmu with 0 N of
+    # contact force. It runs, but the first exchanged contact force is a jolt of more than ten
+    # static loads, and 0.05 s later the forces are still more than 1 % off the static load.
+    result = ssp_sim.simulate_ssp(
+        str(ssp_path), stop_time=0.05, step_size=STEP, input={"speed": lambda t: SPEED}
+    )
+    for j in (1, 2):
+        force = result[f"Track.wheel[{j}].contactForce"]
+        assert np.all(np.isfinite(force))
+        assert force[0] > 10 * STATIC_LOAD, force[:3]
+        assert abs(force[-1] - STATIC_LOAD) > 0.01 * STATIC_LOAD, force[-1]
+    assert result["Track.wheel[1].position"][-1] == pytest.approx(10.0 + SPEED * 0.05, abs=1e-3)
 
 
 def jacobi_from_initial_values(ssp_filename, stop_time, step_size, speed):
