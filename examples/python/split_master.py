@@ -327,6 +327,7 @@ def run_split(
     scheme: str = "recommended",
     speed: Optional[SpeedProfile] = None,
     tread_offset: float = 0.0,
+    refresh_track_inputs: bool = True,
 ) -> Run:
     """Co-simulate Vehicle.fmu and Track.fmu with a fixed communication step.
 
@@ -340,6 +341,11 @@ def run_split(
         initialization on. Track takes its datum from the tread at initialization, so any
         offset must leave the result unchanged (a check that the datum is handled, and what a
         vehicle model measuring from another reference would do).
+    refresh_track_inputs: after each step, set Track's tread and position to the vehicle's
+        new values before reading its contact force (step 4 of the recommended scheme). With
+        False the force is read as Track left it: evaluated with the inputs extrapolated to
+        the step's end (FMI.md "Inputs across a step"), which for the recommended scheme are
+        the same values.
     """
     if scheme not in SCHEMES:
         raise ValueError(f"scheme {scheme!r} is not one of {SCHEMES}")
@@ -450,8 +456,9 @@ def run_split(
 
             # Track's contact force at t_n+1 is its state at t_n+1 with the vehicle's tread and
             # position at t_n+1: refresh the inputs (direct feedthrough) before reading it.
-            t.setReal(t_tread, new_tread)
-            t.setReal(t_pos, v.getReal(v_pos))
+            if refresh_track_inputs:
+                t.setReal(t_tread, new_tread)
+                t.setReal(t_pos, v.getReal(v_pos))
             rows.append(record())
     finally:
         track.close()

@@ -333,17 +333,21 @@ impl TrackSubsystem {
         }
         check_speed(&InputSignal::held(speed), 0.0)?;
         let track = Track::new(track_params);
-        check_on_track(0.0, positions, track.rail_length())?;
-        let state = moving_start(speed, positions, track.rail_length(), &[0], |shift| {
+        // On the line the window starts where the wheels are (at o = 0 when that holds them);
+        // on a fixed rail they must be on it.
+        let window = TrackWindow::around(track_params, positions);
+        let local = [window.local(positions[0]), window.local(positions[1])];
+        check_on_track(0.0, local, track.rail_length())?;
+        let state = moving_start(speed, local, track.rail_length(), &[0], |shift| {
             track.static_state(&[
-                (positions[0] + shift, static_loads[0]),
-                (positions[1] + shift, static_loads[1]),
+                (local[0] + shift, static_loads[0]),
+                (local[1] + shift, static_loads[1]),
             ])
         });
         let mut tread_offset = [0.0; 2];
         let mut tread_now = [0.0; 2];
         for j in 0..2 {
-            let absolute = track.rail_displacement(&state, &track.mode_shape_at(positions[j]))
+            let absolute = track.rail_displacement(&state, &track.mode_shape_at(local[j]))
                 + hertz_compression(contact.hertz_coefficient, static_loads[j]);
             match tread_datum {
                 Some(datum) => {
@@ -367,7 +371,7 @@ impl TrackSubsystem {
                 ],
                 tread_offset,
                 step_start: 0.0,
-                window: TrackWindow::new(track_params, 0.5 * (positions[0] + positions[1])),
+                window,
             },
             trajectory: Trajectory::new(state, max_step),
             tread_now,
@@ -499,15 +503,19 @@ impl TrackSubsystem {
         values.extend_from_slice(&self.tread_now);
         values.extend_from_slice(&self.positions_now);
         values.extend_from_slice(&self.equations.tread_offset);
-        values.push(self.equations.window.offset() as f64);
+        let window = &self.equations.window;
+        let (start_offset, start_centre) = window.start();
+        values.extend_from_slice(&[window.offset() as f64, start_offset, start_centre]);
         values.extend_from_slice(self.trajectory.state());
         values
     }
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 8, self.trajectory.state().len())?;
-        self.equations.window.set_offset(values[7])?;
+        let state = check_dynamic_state(values, 10, self.trajectory.state().len())?;
+        self.equations
+            .window
+            .restore(values[7], (values[8], values[9]))?;
         self.trajectory.set_time(values[0]);
         self.tread_now = [values[1], values[2]];
         self.positions_now = [values[3], values[4]];

@@ -26,6 +26,9 @@ pub struct TrackWindow {
     /// passes `max(c₀, l/2) + l_s/2`, and back when it falls below `min(c₀, l/2) − l_s/2`.
     forward_limit: f64,
     backward_limit: f64,
+    /// The bogie centre at t = 0 on the line, and the offset the window started with.
+    initial_centre: f64,
+    start_offset: i64,
 }
 
 /// What `TrackWindow::follow` did.
@@ -38,18 +41,69 @@ pub struct Moved {
 impl TrackWindow {
     /// The window at `o = 0` for a bogie centre at `initial_centre` (on the line, m).
     pub fn new(params: &TrackParams, initial_centre: f64) -> Self {
+        Self::starting_at(params, 0, initial_centre)
+    }
+
+    /// The window at its start for wheels at `positions` (on the line): `o = 0` (MODEL.md)
+    /// when that window holds both wheels or the rail is fixed; otherwise, on the line, the
+    /// window centred on the bogie (a track subsystem may be started anywhere).
+    pub fn around(params: &TrackParams, positions: [f64; 2]) -> Self {
+        let centre = 0.5 * (positions[0] + positions[1]);
+        let first = Self::new(params, centre);
+        if !params.travelling || positions.iter().all(|&x| first.holds(x)) {
+            return first;
+        }
+        let offset = ((centre - 0.5 * first.rail_length) / first.spacing).round();
+        if !offset.is_finite() || offset.abs() >= 9.0e15 {
+            return first;
+        }
+        Self::starting_at(params, offset as i64, centre)
+    }
+
+    fn starting_at(params: &TrackParams, offset: i64, initial_centre: f64) -> Self {
         let rail_length = params.rail_length();
         let half = 0.5 * rail_length;
         let margin = 0.5 * params.sleeper_spacing;
+        let c0 = initial_centre - offset as f64 * params.sleeper_spacing;
         TrackWindow {
             travelling: params.travelling,
-            offset: 0,
+            offset,
             spacing: params.sleeper_spacing,
             sleepers: params.sleeper_count,
             rail_length,
-            forward_limit: initial_centre.max(half) + margin,
-            backward_limit: initial_centre.min(half) - margin,
+            forward_limit: c0.max(half) + margin,
+            backward_limit: c0.min(half) - margin,
+            initial_centre,
+            start_offset: offset,
         }
+    }
+
+    /// Where the window started, `(o at t = 0, bogie centre at t = 0)`: what sets where it
+    /// moves (saved with the state).
+    pub fn start(&self) -> (f64, f64) {
+        (self.start_offset as f64, self.initial_centre)
+    }
+
+    /// Restores a saved window: its offset `o` now and its `start()`.
+    pub fn restore(&mut self, offset: f64, start: (f64, f64)) -> Result<(), ModelError> {
+        let (start_offset, initial_centre) = start;
+        if !initial_centre.is_finite() {
+            return Err(ModelError::Input(format!(
+                "a saved bogie start position must be finite, got {initial_centre}"
+            )));
+        }
+        let mut check = self.clone();
+        check.set_offset(start_offset)?;
+        check.set_offset(offset)?;
+        let spacing = self.spacing;
+        let half = 0.5 * self.rail_length;
+        let c0 = initial_centre - start_offset * spacing;
+        self.forward_limit = c0.max(half) + 0.5 * spacing;
+        self.backward_limit = c0.min(half) - 0.5 * spacing;
+        self.initial_centre = initial_centre;
+        self.start_offset = start_offset as i64;
+        self.offset = offset as i64;
+        Ok(())
     }
 
     pub fn is_travelling(&self) -> bool {

@@ -308,3 +308,18 @@ def test_iterative_scheme_with_decelerating_speed(paths):
     for w in (0, 1):
         peak = ref.contact_force[:, w].max()
         assert abs(run.contact_force[:, w].max() - peak) / peak <= 1e-3
+
+
+@pytest.mark.parametrize("step", [PAPER_STEP, 312e-6])
+def test_reading_track_before_resetting_its_inputs_equals_resetting_first(paths, step):
+    # FMI.md "Inputs across a step": after fmi2DoStep, Track's contact force is evaluated with
+    # its inputs extrapolated to the step's end. A Gauss-Seidel master that reads it before
+    # giving Track the vehicle's new tread and position therefore gets the same forces as one
+    # that sets them first (the recommended scheme's tread slope (u_n+1 - u_n)/h lands on
+    # u_n+1; the wheels move with the speed). S4, through the impact.
+    first = split(paths, S4, S4_IMPACT_STOP, step)
+    read_before = split(paths, S4, S4_IMPACT_STOP, step, refresh_track_inputs=False)
+    peak = first.contact_force.max()
+    worst = np.max(np.abs(read_before.contact_force - first.contact_force)) / peak
+    print(f"S4 at {step * 1e6:.0f} us: read before re-setting vs after, {worst:.2e} of the peak")
+    assert worst < 1e-9

@@ -278,3 +278,91 @@ def test_track_outputs_read_before_new_inputs_do_not_depend_on_the_step():
     after = track_run(312e-6, read_first=False)
     for t in runs[312e-6]:
         assert runs[312e-6][t] == pytest.approx(after[t], rel=1e-12)
+
+
+# --------------------------------------------------------------------------------------------
+# The window offset is part of the FMU state.
+
+SMALL = {"track.sleeperCount": 10, "track.modeCount": 10, "vehicle.initialPosition": 3.0,
+         "monitor.sleeper": 30}
+
+
+def run_steps(s, time, count, h=1e-3):
+    rows = []
+    for _ in range(count):
+        s.fmu.doStep(currentCommunicationPoint=time, communicationStepSize=h)
+        time += h
+        rows.append(s.get("wheel[1].contactForce", "wheel[2].contactForce", "monitor.padForce",
+                          "wheel[1].railDisplacement"))
+    return time, rows
+
+
+@pytest.mark.parametrize("name", ["VehicleTrack", "Track"])
+def test_window_offset_is_saved_restored_serialized_and_reset(name):
+    # A 6.6 m window: at 70 km/h it moves a bay every 31 ms; after 0.5 s it has moved some
+    # 15 bays, and monitor.sleeper 30 (18 m) comes into it at about 0.6 s.
+    small = dict(SMALL)
+    if name == "Track":
+        del small["vehicle.initialPosition"]
+        small.update({"wheel[1].position": 3.0, "wheel[2].position": 1.75})
+    s = Slave(name, f"state{name}", small).initialize()
+    if name == "Track":
+        # Track's wheels follow its position inputs: move them with the speed.
+        def drive(time):
+            for j, x0 in ((1, 3.0), (2, 1.75)):
+                s.fmu.setReal([s.vr(f"wheel[{j}].position")], [x0 + V70 * time])
+    else:
+        def drive(time):
+            pass
+    time = 0.0
+    for _ in range(500):
+        drive(time)
+        time, _ = run_steps(s, time, 1)
+    saved = s.fmu.getFMUstate()
+    data = s.fmu.serializeFMUstate(saved)
+    expected = []
+    t = time
+    for _ in range(200):
+        drive(t)
+        t, rows = run_steps(s, t, 1)
+        expected += rows
+    assert any(r[2] != 0.0 for r in expected), "the monitored sleeper came into the window"
+    assert all(np.isfinite(r).all() for r in expected)
+    # Rollback: the same steps again give the same bits.
+    s.fmu.setFMUstate(saved)
+    again = []
+    t = time
+    for _ in range(200):
+        drive(t)
+        t, rows = run_steps(s, t, 1)
+        again += rows
+    assert again == expected
+    # Serialized into another instance, which never ran.
+    other = Slave(name, f"other{name}", small).initialize()
+    state = other.fmu.deSerializeFMUstate(data)
+    other.fmu.setFMUstate(state)
+    s, keep = other, s
+    copied = []
+    t = time
+    for _ in range(200):
+        drive(t)
+        t, rows = run_steps(s, t, 1)
+        copied += rows
+    assert copied == expected
+    s = keep
+    # Reset: back to the start values, the window at its start (offset 0).
+    other.fmu.freeFMUstate(state)
+    s.fmu.freeFMUstate(saved)
+    s.fmu.reset()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.set(small)
+    s.initialize()
+    fresh = Slave(name, f"fresh{name}", small).initialize()
+    for slave in (s, fresh):
+        slave.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert s.get("wheel[1].contactForce", "monitor.padForce") == fresh.get(
+        "wheel[1].contactForce", "monitor.padForce")
+    assert fresh.get("monitor.padForce") == 0.0  # sleeper 30 is not in the first window
+    fresh.free()
+    s.free()
+    other.free()
