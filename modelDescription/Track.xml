@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{d7977a94-2b42-830e-a1ad-6aa95d43145d}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{b3c578be-8864-18ef-08d7-39eb0884c62e}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -115,104 +115,108 @@
       <Integer min="1" max="40000" start="100"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="contact.hertzCoefficient" valueReference="15" description="Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m1.5" start="87000000000"/>
+    <ScalarVariable name="track.travelling" valueReference="15" description="true: a window of N sleepers travels with the vehicle along an unbounded line (any distance, standstill, reversing); false: the fixed rail of N sleepers, the run ends where a wheel reaches a rail support" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="wheel[1].staticLoad" valueReference="16" description="Static load of wheel 1: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    <ScalarVariable name="contact.hertzCoefficient" valueReference="16" description="Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" start="87000000000"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="wheel[2].staticLoad" valueReference="17" description="Static load of wheel 2: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[1].staticLoad" valueReference="17" description="Static load of wheel 1: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" start="102514.5"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="monitor.sleeper" valueReference="18" description="Index (1..N) of the sleeper reported by the monitor.* outputs" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="10000" start="22"/>
+    <ScalarVariable name="wheel[2].staticLoad" valueReference="18" description="Static load of wheel 2: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="solver.maxStep" valueReference="19" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.000078"/>
+    <ScalarVariable name="monitor.sleeper" valueReference="19" description="Sleeper i of the line (at x = i l_s, any integer) reported by the monitor.* outputs; they are 0 while the travelling window does not hold it (on a fixed rail: 1..N)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="22"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="20" description="Tread displacement of wheel 1 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="solver.maxStep" valueReference="20" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="wheel[1].position" valueReference="21" description="Position of wheel 1 along the rail" causality="input" variability="continuous">
-      <Real unit="m" start="10"/>
-    </ScalarVariable>
-    <!-- 23 -->
-    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="22" description="Tread displacement of wheel 2 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="21" description="Tread displacement of wheel 1 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="wheel[1].position" valueReference="22" description="Position of wheel 1 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="10"/>
+    </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="wheel[2].position" valueReference="23" description="Position of wheel 2 along the rail" causality="input" variability="continuous">
-      <Real unit="m" start="8.75"/>
+    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="23" description="Tread displacement of wheel 2 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="speed" valueReference="24" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    <ScalarVariable name="wheel[2].position" valueReference="24" description="Position of wheel 2 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="8.75"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="wheel[1].contactForce" valueReference="25" description="Wheel-rail contact force on wheel 1 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="speed" valueReference="25" description="Vehicle speed along the rail (pure rolling); 0 = standstill, negative = running backwards" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="19.444444444444446"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="wheel[1].railDisplacement" valueReference="26" description="Rail displacement under wheel 1 (downward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].contactForce" valueReference="26" description="Wheel-rail contact force on wheel 1 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="wheel[2].contactForce" valueReference="27" description="Wheel-rail contact force on wheel 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- 29 -->
-    <ScalarVariable name="wheel[2].railDisplacement" valueReference="28" description="Rail displacement under wheel 2 (downward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].railDisplacement" valueReference="27" description="Rail displacement under wheel 1 (downward)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- 30 -->
-    <ScalarVariable name="monitor.padForce" valueReference="29" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
+    <!-- 29 -->
+    <ScalarVariable name="wheel[2].contactForce" valueReference="28" description="Wheel-rail contact force on wheel 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="wheel[2].railDisplacement" valueReference="29" description="Rail displacement under wheel 2 (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="monitor.ballastForce" valueReference="30" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.padForce" valueReference="30" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="monitor.railDisplacement" valueReference="31" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="monitor.ballastForce" valueReference="31" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="32" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.railDisplacement" valueReference="32" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="monitor.ballastDisplacement" valueReference="33" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="33" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="monitor.ballastDisplacement" valueReference="34" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies="21 22"/>
-      <Unknown index="27" dependencies="22"/>
-      <Unknown index="28" dependencies="23 24"/>
-      <Unknown index="29" dependencies="24"/>
-      <Unknown index="30" dependencies=""/>
+      <Unknown index="27" dependencies="22 23"/>
+      <Unknown index="28" dependencies="23"/>
+      <Unknown index="29" dependencies="24 25"/>
+      <Unknown index="30" dependencies="25"/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="26" dependencies="21 22"/>
-      <Unknown index="27" dependencies="22"/>
-      <Unknown index="28" dependencies="23 24"/>
-      <Unknown index="29" dependencies="24"/>
-      <Unknown index="30" dependencies=""/>
+      <Unknown index="27" dependencies="22 23"/>
+      <Unknown index="28" dependencies="23"/>
+      <Unknown index="29" dependencies="24 25"/>
+      <Unknown index="30" dependencies="25"/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

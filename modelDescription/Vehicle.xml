@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{4efbb355-d046-87e6-4abc-9dd3250a2cfb}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{db906bf2-e4db-c338-33eb-76541abd691f}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -195,8 +195,8 @@
       <Real unit="N" displayUnit="kN" start="102514.5"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="speed" valueReference="35" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    <ScalarVariable name="speed" valueReference="35" description="Vehicle speed along the rail (pure rolling); 0 = standstill, negative = running backwards" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="19.444444444444446"/>
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="wheel[1].treadDisplacement" valueReference="36" description="Tread displacement: wheel centre minus defect depth at the contact point (downward), 0 in the static equilibrium at t = 0, front wheel" causality="output" variability="continuous" initial="calculated">

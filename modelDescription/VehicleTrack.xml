@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{2a9bc392-fe51-d3fe-8a28-fd63a1d1be21}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{99ec8462-7e90-e9b7-a52a-dd4de78109ae}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -167,175 +167,184 @@
       <Integer min="1" max="40000" start="100"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="28" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="track.travelling" valueReference="28" description="true: a window of N sleepers travels with the vehicle along an unbounded line (any distance, standstill, reversing); false: the fixed rail of N sleepers, the run ends where a wheel reaches a rail support" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="wheel[1].flat[1].length" valueReference="29" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="29" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="wheel[1].flat[1].position" valueReference="30" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].length" valueReference="30" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="31" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].position" valueReference="31" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="wheel[1].flat[2].length" valueReference="32" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="32" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="wheel[1].flat[2].position" valueReference="33" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].length" valueReference="33" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="34" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].position" valueReference="34" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="wheel[1].flat[3].length" valueReference="35" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="35" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="wheel[1].flat[3].position" valueReference="36" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[3].length" valueReference="36" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="37" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0004"/>
+    <ScalarVariable name="wheel[1].flat[3].position" valueReference="37" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="wheel[2].flat[1].length" valueReference="38" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.052"/>
+    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="38" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="wheel[2].flat[1].position" valueReference="39" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.7850621709845735"/>
+    <ScalarVariable name="wheel[2].flat[1].length" valueReference="39" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.052"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="40" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[2].flat[1].position" valueReference="40" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7850621709845735"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="wheel[2].flat[2].length" valueReference="41" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
-    </ScalarVariable>
-    <!-- 43 -->
-    <ScalarVariable name="wheel[2].flat[2].position" valueReference="42" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
-    </ScalarVariable>
-    <!-- 44 -->
-    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="43" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="41" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
-    <!-- 45 -->
-    <ScalarVariable name="wheel[2].flat[3].length" valueReference="44" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+    <!-- 43 -->
+    <ScalarVariable name="wheel[2].flat[2].length" valueReference="42" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
-    <!-- 46 -->
-    <ScalarVariable name="wheel[2].flat[3].position" valueReference="45" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 44 -->
+    <ScalarVariable name="wheel[2].flat[2].position" valueReference="43" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="44" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="wheel[2].flat[3].length" valueReference="45" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="monitor.sleeper" valueReference="46" description="Index (1..N) of the sleeper reported by the monitor.* outputs" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="10000" start="22"/>
+    <ScalarVariable name="wheel[2].flat[3].position" valueReference="46" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="solver.maxStep" valueReference="47" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.000078"/>
+    <ScalarVariable name="monitor.sleeper" valueReference="47" description="Sleeper i of the line (at x = i l_s, any integer) reported by the monitor.* outputs; they are 0 while the travelling window does not hold it (on a fixed rail: 1..N)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="22"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="speed" valueReference="48" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    <ScalarVariable name="solver.maxStep" valueReference="48" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="wheel[1].contactForce" valueReference="49" description="Wheel-rail contact force P_j (&gt;= 0), front wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].staticLoad" valueReference="49" description="Static wheel load of wheel 1 (M_w g + its bearing force at rest); set a load W through vehicle.carBodyMass = 2 (W/g - M_w) - M_t" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="wheel[1].bearingForce" valueReference="50" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].staticLoad" valueReference="50" description="Static wheel load of wheel 2 (M_w g + its bearing force at rest); set a load W through vehicle.carBodyMass = 2 (W/g - M_w) - M_t" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="wheel[1].displacement" valueReference="51" description="Wheel centre displacement w_wj (downward), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="speed" valueReference="51" description="Vehicle speed along the rail (pure rolling); 0 = standstill, negative = running backwards" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="19.444444444444446"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="wheel[1].railDisplacement" valueReference="52" description="Rail displacement under the wheel w_r(x_j) (downward), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].contactForce" valueReference="52" description="Wheel-rail contact force P_j (&gt;= 0), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="wheel[1].flatDepth" valueReference="53" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].bearingForce" valueReference="53" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="wheel[1].position" valueReference="54" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel[1].displacement" valueReference="54" description="Wheel centre displacement w_wj (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="wheel[2].contactForce" valueReference="55" description="Wheel-rail contact force P_j (&gt;= 0), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[1].railDisplacement" valueReference="55" description="Rail displacement under the wheel w_r(x_j) (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="wheel[2].bearingForce" valueReference="56" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[1].flatDepth" valueReference="56" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="wheel[2].displacement" valueReference="57" description="Wheel centre displacement w_wj (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- 59 -->
-    <ScalarVariable name="wheel[2].railDisplacement" valueReference="58" description="Rail displacement under the wheel w_r(x_j) (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- 60 -->
-    <ScalarVariable name="wheel[2].flatDepth" valueReference="59" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- 61 -->
-    <ScalarVariable name="wheel[2].position" valueReference="60" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[1].position" valueReference="57" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="wheel[2].contactForce" valueReference="58" description="Wheel-rail contact force P_j (&gt;= 0), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="wheel[2].bearingForce" valueReference="59" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="wheel[2].displacement" valueReference="60" description="Wheel centre displacement w_wj (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="carBody.displacement" valueReference="61" description="Car body displacement w_c (downward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].railDisplacement" valueReference="61" description="Rail displacement under the wheel w_r(x_j) (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="bogie.displacement" valueReference="62" description="Bogie displacement w_t (downward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].flatDepth" valueReference="62" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="bogie.pitch" valueReference="63" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheel[2].position" valueReference="63" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="monitor.padForce" valueReference="64" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="carBody.displacement" valueReference="64" description="Car body displacement w_c (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="monitor.ballastForce" valueReference="65" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="bogie.displacement" valueReference="65" description="Bogie displacement w_t (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="monitor.railDisplacement" valueReference="66" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="bogie.pitch" valueReference="66" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="67" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="monitor.padForce" valueReference="67" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="monitor.ballastDisplacement" valueReference="68" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="monitor.ballastForce" valueReference="68" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="monitor.railDisplacement" valueReference="69" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="70" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="monitor.ballastDisplacement" valueReference="71" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
@@ -353,11 +362,13 @@
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
@@ -375,6 +386,9 @@
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
