@@ -507,7 +507,12 @@ fn length_fields(bytes: &[u8]) -> Vec<(usize, usize)> {
     let count = u32_at(at);
     at += 4;
     for _ in 0..count {
-        at += if bytes[at] == 1 { 9 } else { 5 };
+        // Type tags: 1 Real (f64), 2 Integer (i32), 3 Boolean (one byte).
+        at += match bytes[at] {
+            1 => 9,
+            3 => 2,
+            _ => 5,
+        };
     }
     fields.push((at, 4));
     at += 4 + 16 * u32_at(at);
