@@ -12,6 +12,10 @@ use super::error::ModelError;
 use super::params::TrackParams;
 use super::track::{Shift, Track};
 
+/// Largest window offset accepted (sleepers): 10⁹ bays is some 600 000 km, far beyond any
+/// run, and keeps positions on the line resolved to better than a micrometre.
+pub const MAX_OFFSET: f64 = 1e9;
+
 /// Which sleepers the model holds, and when it moves.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrackWindow {
@@ -54,7 +58,7 @@ impl TrackWindow {
             return first;
         }
         let offset = ((centre - 0.5 * first.rail_length) / first.spacing).round();
-        if !offset.is_finite() || offset.abs() >= 9.0e15 {
+        if !offset.is_finite() || offset.abs() > MAX_OFFSET {
             return first;
         }
         Self::starting_at(params, offset as i64, centre)
@@ -155,7 +159,9 @@ impl TrackWindow {
         }
         let mut bays = 0i64;
         let whole = self.sleepers as i64 + 1;
-        loop {
+        // A jump lands inside the limits and at most one more bay follows; the bound only
+        // guards against a centre so far out that round-off defeats the limits.
+        for _ in 0..8 {
             let c = self.local(centre);
             let shift = if c > self.forward_limit {
                 Shift::Forward
@@ -172,7 +178,12 @@ impl TrackWindow {
             } else {
                 ((self.backward_limit - c) / self.spacing).ceil()
             };
-            if needed >= whole as f64 && needed.is_finite() {
+            if !(needed.is_finite() && (self.offset as f64).abs() + needed <= MAX_OFFSET) {
+                // Beyond the line this model resolves: the window stays (the wheels are then
+                // off it and see the track at rest).
+                return Moved { bays };
+            }
+            if needed >= whole as f64 {
                 track_state.iter_mut().for_each(|v| *v = 0.0);
                 let jump = needed as i64 * step;
                 self.offset += jump;
@@ -183,6 +194,7 @@ impl TrackWindow {
             self.offset += step;
             bays += step;
         }
+        Moved { bays }
     }
 
     /// Whether `follow` would move the window for a bogie centre at `centre` (on the line).
@@ -193,9 +205,10 @@ impl TrackWindow {
 
     /// Sets `o` (restoring a saved state).
     pub fn set_offset(&mut self, offset: f64) -> Result<(), ModelError> {
-        if !(offset.is_finite() && offset.fract() == 0.0 && offset.abs() < 9.0e15) {
+        if !(offset.is_finite() && offset.fract() == 0.0 && offset.abs() <= MAX_OFFSET) {
             return Err(ModelError::Input(format!(
-                "a saved window offset must be a whole number of sleepers, got {offset}"
+                "a saved window offset must be a whole number of sleepers within \
+                 ±{MAX_OFFSET:e}, got {offset}"
             )));
         }
         if offset != 0.0 && !self.travelling {
