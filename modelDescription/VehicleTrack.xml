@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{511920a8-ae19-f859-29c1-36d40cca668c}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{24ce6cd4-a5f0-e84a-cf93-f3519948afd5}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -183,199 +183,208 @@
       <Integer min="1" max="40000" start="100"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="30" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="track.travelling" valueReference="30" description="true: a window of N sleepers travels with the vehicle along an unbounded line (any distance, standstill, reversing); false: the fixed rail of N sleepers, the run ends where a wheel reaches a rail support" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="wheel[1].flat[1].length" valueReference="31" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[1].depth" valueReference="31" description="Depth D of flat 1 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="wheel[1].flat[1].position" valueReference="32" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].length" valueReference="32" description="Length L of flat 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="33" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[1].position" valueReference="33" description="Rolled distance s_0 at which the leading edge of flat 1 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="wheel[1].flat[2].length" valueReference="34" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[2].depth" valueReference="34" description="Depth D of flat 2 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="wheel[1].flat[2].position" valueReference="35" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].length" valueReference="35" description="Length L of flat 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="36" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[1].flat[2].position" valueReference="36" description="Rolled distance s_0 at which the leading edge of flat 2 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="wheel[1].flat[3].length" valueReference="37" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
+    <ScalarVariable name="wheel[1].flat[3].depth" valueReference="37" description="Depth D of flat 3 on the front wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="wheel[1].flat[3].position" valueReference="38" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="wheel[1].flat[3].length" valueReference="38" description="Length L of flat 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="39" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0004"/>
+    <ScalarVariable name="wheel[1].flat[3].position" valueReference="39" description="Rolled distance s_0 at which the leading edge of flat 3 on the front wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="wheel[2].flat[1].length" valueReference="40" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.052"/>
+    <ScalarVariable name="wheel[2].flat[1].depth" valueReference="40" description="Depth D of flat 1 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="wheel[2].flat[1].position" valueReference="41" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.7850621709845735"/>
+    <ScalarVariable name="wheel[2].flat[1].length" valueReference="41" description="Length L of flat 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.052"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="42" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="wheel[2].flat[1].position" valueReference="42" description="Rolled distance s_0 at which the leading edge of flat 1 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7850621709845735"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="wheel[2].flat[2].length" valueReference="43" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05"/>
-    </ScalarVariable>
-    <!-- 45 -->
-    <ScalarVariable name="wheel[2].flat[2].position" valueReference="44" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
-    </ScalarVariable>
-    <!-- 46 -->
-    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="45" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[2].flat[2].depth" valueReference="43" description="Depth D of flat 2 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
-    <!-- 47 -->
-    <ScalarVariable name="wheel[2].flat[3].length" valueReference="46" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+    <!-- 45 -->
+    <ScalarVariable name="wheel[2].flat[2].length" valueReference="44" description="Length L of flat 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
-    <!-- 48 -->
-    <ScalarVariable name="wheel[2].flat[3].position" valueReference="47" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+    <!-- 46 -->
+    <ScalarVariable name="wheel[2].flat[2].position" valueReference="45" description="Rolled distance s_0 at which the leading edge of flat 2 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="wheel[2].flat[3].depth" valueReference="46" description="Depth D of flat 3 on the rear wheel (0 = no flat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="wheel[2].flat[3].length" valueReference="47" description="Length L of flat 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="monitor.sleeper" valueReference="48" description="Index (1..N) of the sleeper reported by the monitor.* outputs" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="10000" start="22"/>
+    <ScalarVariable name="wheel[2].flat[3].position" valueReference="48" description="Rolled distance s_0 at which the leading edge of flat 3 on the rear wheel first reaches the rail (it returns every 2 pi R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="solver.maxStep" valueReference="49" description="Largest integration step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.000078"/>
+    <ScalarVariable name="monitor.sleeper" valueReference="49" description="Sleeper i of the line (at x = i l_s, any integer) reported by the monitor.* outputs; they are 0 while the travelling window does not hold it (on a fixed rail: 1..N)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="22"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="speed" valueReference="50" description="Vehicle speed along the rail (pure rolling); &gt;= 0" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="19.444444444444446"/>
+    <ScalarVariable name="solver.maxStep" valueReference="50" description="Largest integration step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="acceleration" valueReference="51" description="Forward acceleration of the vehicle (negative when braking) for the longitudinal load transfer, pitch moment M_a = -a (M_c h_p + M_t h_t) on the bogie; a derivative of speed is never used in its place" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0"/>
+    <ScalarVariable name="wheel[1].staticLoad" valueReference="51" description="Static wheel load of wheel 1 (M_w g + its bearing force at rest); set a load W through vehicle.carBodyMass = 2 (W/g - M_w) - M_t" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="wheel[1].slipVelocity" valueReference="52" description="Slip velocity v - omega_j R of wheel 1 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="wheel[2].staticLoad" valueReference="52" description="Static wheel load of wheel 2 (M_w g + its bearing force at rest); set a load W through vehicle.carBodyMass = 2 (W/g - M_w) - M_t" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="wheel[2].slipVelocity" valueReference="53" description="Slip velocity v - omega_j R of wheel 2 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="speed" valueReference="53" description="Vehicle speed along the rail (pure rolling); 0 = standstill, negative = running backwards" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="19.444444444444446"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="wheel[1].contactForce" valueReference="54" description="Wheel-rail contact force P_j (&gt;= 0), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="acceleration" valueReference="54" description="Forward acceleration of the vehicle (negative when braking) for the longitudinal load transfer, pitch moment M_a = -a (M_c h_p + M_t h_t) on the bogie; a derivative of speed is never used in its place" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="wheel[1].bearingForce" valueReference="55" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[1].slipVelocity" valueReference="55" description="Slip velocity v - omega_j R of wheel 1 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="wheel[1].displacement" valueReference="56" description="Wheel centre displacement w_wj (downward), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].slipVelocity" valueReference="56" description="Slip velocity v - omega_j R of wheel 2 (0 rolling, = speed locked): its flat turns through the rolled distance s_j, the integral of speed - slipVelocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="wheel[1].railDisplacement" valueReference="57" description="Rail displacement under the wheel w_r(x_j) (downward), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].contactForce" valueReference="57" description="Wheel-rail contact force P_j (&gt;= 0), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="wheel[1].flatDepth" valueReference="58" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].bearingForce" valueReference="58" description="Primary suspension (bearing) force, compression positive, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="wheel[1].position" valueReference="59" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel[1].displacement" valueReference="59" description="Wheel centre displacement w_wj (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="wheel[1].rolledDistance" valueReference="60" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), front wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel[1].railDisplacement" valueReference="60" description="Rail displacement under the wheel w_r(x_j) (downward), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="wheel[2].contactForce" valueReference="61" description="Wheel-rail contact force P_j (&gt;= 0), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[1].flatDepth" valueReference="61" description="Defect depth at the contact point r_j(s), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="wheel[2].bearingForce" valueReference="62" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheel[1].position" valueReference="62" description="Position of the wheel along the rail x_j, front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="wheel[2].displacement" valueReference="63" description="Wheel centre displacement w_wj (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[1].rolledDistance" valueReference="63" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="wheel[2].railDisplacement" valueReference="64" description="Rail displacement under the wheel w_r(x_j) (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].contactForce" valueReference="64" description="Wheel-rail contact force P_j (&gt;= 0), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="wheel[2].flatDepth" valueReference="65" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].bearingForce" valueReference="65" description="Primary suspension (bearing) force, compression positive, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="wheel[2].position" valueReference="66" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel[2].displacement" valueReference="66" description="Wheel centre displacement w_wj (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="wheel[2].rolledDistance" valueReference="67" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), rear wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel[2].railDisplacement" valueReference="67" description="Rail displacement under the wheel w_r(x_j) (downward), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="carBody.displacement" valueReference="68" description="Car body displacement w_c (downward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel[2].flatDepth" valueReference="68" description="Defect depth at the contact point r_j(s), rear wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="bogie.displacement" valueReference="69" description="Bogie displacement w_t (downward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheel[2].position" valueReference="69" description="Position of the wheel along the rail x_j, rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="bogie.pitch" valueReference="70" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheel[2].rolledDistance" valueReference="70" description="Rolled distance s_j of the wheel (the integral of speed - slipVelocity), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="monitor.padForce" valueReference="71" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="carBody.displacement" valueReference="71" description="Car body displacement w_c (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="monitor.ballastForce" valueReference="72" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="bogie.displacement" valueReference="72" description="Bogie displacement w_t (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="monitor.railDisplacement" valueReference="73" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="bogie.pitch" valueReference="73" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="74" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="monitor.padForce" valueReference="74" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="monitor.ballastDisplacement" valueReference="75" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="monitor.ballastForce" valueReference="75" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="solver.method" valueReference="76" description="Integration scheme: rk4 (1) classical Runge-Kutta, its step bounded by the stiffest rail mode; exponential (2) exact propagation of the linear track, any mode count at any step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="monitor.railDisplacement" valueReference="76" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="77" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="monitor.ballastDisplacement" valueReference="78" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="solver.method" valueReference="79" description="Integration scheme: rk4 (1) classical Runge-Kutta, its step bounded by the stiffest rail mode; exponential (2) exact propagation of the linear track, any mode count at any step" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
@@ -395,11 +404,13 @@
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
@@ -419,6 +430,9 @@
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -219,6 +219,7 @@ pub fn documentation_html(description: &FmuDescription) -> String {
                     values().max().map(|v| v.to_string()),
                 )
             }
+            VariableKind::Boolean { .. } => (None, None),
         };
         let _ = writeln!(
             html,

@@ -259,6 +259,20 @@ impl FmuDescription {
                         }
                     }
                 }
+                VariableKind::Boolean { start } => {
+                    if variable.needs_start() != start.is_some() {
+                        problems.push(format!(
+                            "{}: start is {} for causality {}",
+                            variable.name,
+                            if start.is_some() {
+                                "forbidden"
+                            } else {
+                                "required"
+                            },
+                            variable.causality.as_str()
+                        ));
+                    }
+                }
             }
             if !variable.dependencies.is_empty() && !matches!(variable.causality, Causality::Output)
             {
@@ -553,6 +567,13 @@ impl FmuDescription {
                         r#"      <Enumeration declaredType="{}""#,
                         escape_xml(declared_type.name)
                     );
+                    if let (true, Some(start)) = (needs_start, start) {
+                        let _ = write!(xml, r#" start="{start}""#);
+                    }
+                    let _ = writeln!(xml, "/>");
+                }
+                VariableKind::Boolean { start } => {
+                    let _ = write!(xml, "      <Boolean");
                     if let (true, Some(start)) = (needs_start, start) {
                         let _ = write!(xml, r#" start="{start}""#);
                     }

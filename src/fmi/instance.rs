@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2ValueReference};
+use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2True, fmi2ValueReference};
 
 use super::adapter::{FmuAdapter, Simulation};
 use super::description::FmuDescription;
@@ -121,7 +121,7 @@ impl Instance {
                 variable.name,
                 variable.kind.type_name()
             )),
-            // No Boolean or String variables exist, so those calls only see this branch.
+            // No String variables exist, so those calls only see this branch.
             Err(_) => Err(format!("unknown {type_name} value reference {vr}")),
         }
     }
@@ -293,6 +293,7 @@ impl Instance {
             match value {
                 Value::Real(value) => values.set_real_at(index, *value)?,
                 Value::Integer(value) => values.set_integer_at(index, *value)?,
+                Value::Boolean(value) => values.set_boolean_at(index, *value)?,
             }
         }
         let simulation = match &decoded.dynamic_state {
@@ -423,7 +424,42 @@ impl Instance {
         Ok(fmi2Status::Ok)
     }
 
-    /// There are no Boolean or String variables: every value reference is unknown.
+    pub fn get_boolean(
+        &self,
+        vrs: &[fmi2ValueReference],
+        out: &mut [fmi2Boolean],
+    ) -> Result<fmi2Status, String> {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let (index, _) = self.typed_variable(*vr, "Boolean")?;
+            *slot = if self.values.boolean_at(index)? {
+                fmi2True
+            } else {
+                fmi2False
+            };
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    /// FMI 2.0 §2.1.2: any non-zero `fmi2Boolean` is true. All values are checked before any
+    /// is stored, so a refused call changes nothing.
+    pub fn set_boolean(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        values: &[fmi2Boolean],
+    ) -> Result<fmi2Status, String> {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let (index, variable) = self.typed_variable(*vr, "Boolean")?;
+            self.check_settable(*vr, variable)?;
+            checked.push((index, *value != fmi2False));
+        }
+        for (index, value) in checked {
+            self.values.set_boolean_at(index, value)?;
+        }
+        Ok(fmi2Status::Ok)
+    }
+
+    /// There are no String variables: every value reference is unknown.
     pub fn check_no_such_variables(
         &self,
         vrs: &[fmi2ValueReference],
@@ -604,11 +640,44 @@ impl Instance {
         let inputs = Inputs::new(&self.values, &self.input_derivatives);
         match simulation.do_step(&inputs, current, step) {
             Ok(()) => {
+                let stop = simulation.domain_end();
+                let reached = stop.as_ref().map_or(step, |stop| stop.time - current);
+                // FMI.md "Inputs across a step": the inputs as the FMU used them where the
+                // step ended, so that outputs read now do not depend on the step size.
+                for (index, variable) in self.description.variables.iter().enumerate() {
+                    let [first, second] = self.input_derivatives[index];
+                    if variable.causality == Causality::Input && (first != 0.0 || second != 0.0) {
+                        if let Ok(value) = self.values.real_at(index) {
+                            let end = value + reached * (first + 0.5 * reached * second);
+                            if end.is_finite() {
+                                let _ = self.values.set_real_at(index, end);
+                            }
+                        }
+                    }
+                }
+                simulation.write_step_end_inputs(&mut self.values);
                 simulation.write_outputs(&mut self.values);
-                self.time = end;
                 self.input_derivatives
                     .iter_mut()
                     .for_each(|d| *d = [0.0; 2]);
+                if let Some(stop) = stop {
+                    // FMI 2.0 §4.2.2/§4.2.3: a partial step is fmi2Discard; the instance is in
+                    // stepFailed, where the master reads fmi2Terminated (true) and
+                    // fmi2LastSuccessfulTime, the outputs at that time, and terminates.
+                    self.time = stop.time;
+                    self.state = State::StepFailed;
+                    self.logger.log(
+                        fmi2Status::Discard,
+                        super::logging::LogCategory::StatusWarning,
+                        &format!(
+                            "the step from t = {current} by {step} stopped at t = {}: {}; the \
+                             results up to that time are valid and the simulation cannot go on",
+                            stop.time, stop.reason
+                        ),
+                    );
+                    return Ok(fmi2Status::Discard);
+                }
+                self.time = end;
                 Ok(fmi2Status::Ok)
             }
             Err(message) => {
@@ -657,9 +726,14 @@ impl Instance {
         out: &mut fmi2Boolean,
     ) -> Result<fmi2Status, String> {
         match kind {
-            // The FMU never asks the master to stop the simulation.
+            // True after a step stopped at the end of the model's domain (fmi2Discard): the
+            // only way into stepFailed. The master must then stop (FMI 2.0 §4.2.3).
             StatusKind::Terminated => {
-                *out = fmi2False;
+                *out = if self.state == State::StepFailed {
+                    fmi2True
+                } else {
+                    fmi2False
+                };
                 Ok(fmi2Status::Ok)
             }
             other => self.discard("fmi2GetBooleanStatus", other),

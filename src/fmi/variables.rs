@@ -134,6 +134,9 @@ pub enum VariableKind {
         declared_type: &'static EnumerationType,
         start: Option<i32>,
     },
+    Boolean {
+        start: Option<bool>,
+    },
 }
 
 impl VariableKind {
@@ -143,6 +146,7 @@ impl VariableKind {
             VariableKind::Real { .. } => "Real",
             VariableKind::Integer { .. } => "Integer",
             VariableKind::Enumeration { .. } => "Enumeration",
+            VariableKind::Boolean { .. } => "Boolean",
         }
     }
 
@@ -152,6 +156,7 @@ impl VariableKind {
         match self {
             VariableKind::Real { .. } => "Real",
             VariableKind::Integer { .. } | VariableKind::Enumeration { .. } => "Integer",
+            VariableKind::Boolean { .. } => "Boolean",
         }
     }
 }
@@ -239,6 +244,32 @@ impl Variable {
         }
     }
 
+    /// A Boolean variable without start.
+    pub fn boolean(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        Variable {
+            name: name.into(),
+            description: description.into(),
+            causality,
+            variability,
+            initial: None,
+            kind: VariableKind::Boolean { start: None },
+            dependencies: Vec::new(),
+        }
+    }
+
+    /// Start value of a Boolean variable (ignored on the other types).
+    pub fn start_boolean(mut self, value: bool) -> Variable {
+        if let VariableKind::Boolean { start } = &mut self.kind {
+            *start = Some(value);
+        }
+        self
+    }
+
     /// Start value of a Real variable (ignored on an Integer).
     pub fn start(mut self, value: f64) -> Variable {
         if let VariableKind::Real { start, .. } = &mut self.kind {
@@ -253,7 +284,7 @@ impl Variable {
             VariableKind::Integer { start, .. } | VariableKind::Enumeration { start, .. } => {
                 *start = Some(value)
             }
-            VariableKind::Real { .. } => {}
+            VariableKind::Real { .. } | VariableKind::Boolean { .. } => {}
         }
         self
     }
@@ -403,6 +434,7 @@ impl Variable {
             VariableKind::Integer { start, .. } | VariableKind::Enumeration { start, .. } => {
                 start.map(|v| v.to_string())
             }
+            VariableKind::Boolean { start } => start.map(|v| v.to_string()),
         }
     }
 }

@@ -319,7 +319,7 @@ pub fn read_reals(
 }
 
 /// `track.sleeperCount` and `track.modeCount`, bounded so that absurd values are refused by the
-/// set call itself, before anything is allocated.
+/// set call itself, before anything is allocated, and `track.travelling`.
 pub fn track_integer_variables() -> Vec<Variable> {
     let defaults = Parameters::default();
     let max_sleepers = i32::try_from(MAX_SLEEPERS).unwrap_or(i32::MAX);
@@ -341,12 +341,23 @@ pub fn track_integer_variables() -> Vec<Variable> {
         )
         .integer_bounds(Some(1), Some(max_modes))
         .start_integer(i32::try_from(defaults.track.mode_count).unwrap_or(100)),
+        Variable::boolean(
+            "track.travelling",
+            "true: a window of N sleepers travels with the vehicle along an unbounded line \
+             (any distance, standstill, reversing); false: the fixed rail of N sleepers, the \
+             run ends where a wheel reaches a rail support",
+            Causality::Parameter,
+            Variability::Fixed,
+        )
+        .start_boolean(defaults.track.travelling),
     ]
 }
 
+/// `track.sleeperCount`, `track.modeCount` and `track.travelling`.
 pub fn read_track_integers(values: &Values, params: &mut Parameters) -> Result<(), String> {
     params.track.sleeper_count = count(values, "track.sleeperCount")?;
     params.track.mode_count = count(values, "track.modeCount")?;
+    params.track.travelling = values.boolean("track.travelling")?;
     Ok(())
 }
 
@@ -355,23 +366,21 @@ fn count(values: &Values, name: &str) -> Result<usize, String> {
     usize::try_from(value).map_err(|_| format!("{name} must be positive, got {value}"))
 }
 
-/// `monitor.sleeper`: the sleeper whose pad and ballast forces are reported.
+/// `monitor.sleeper`: the sleeper whose pad and ballast forces are reported, any sleeper of
+/// the line (MODEL.md "Running any distance"); on a fixed rail one of 1..N.
 pub fn monitor_variable() -> Variable {
     Variable::integer(
         "monitor.sleeper",
-        "Index (1..N) of the sleeper reported by the monitor.* outputs",
+        "Sleeper i of the line (at x = i l_s, any integer) reported by the monitor.* outputs; \
+         they are 0 while the travelling window does not hold it (on a fixed rail: 1..N)",
         Causality::Parameter,
         Variability::Fixed,
-    )
-    .integer_bounds(
-        Some(1),
-        Some(i32::try_from(MAX_SLEEPERS).unwrap_or(i32::MAX)),
     )
     .start_integer(22)
 }
 
-pub fn read_monitor(values: &Values) -> Result<usize, String> {
-    count(values, "monitor.sleeper")
+pub fn read_monitor(values: &Values) -> Result<i64, String> {
+    values.integer("monitor.sleeper").map(i64::from)
 }
 
 fn flat_name(wheel: usize, slot: usize, field: &str) -> String {
@@ -455,6 +464,7 @@ pub fn read_flats(values: &Values, params: &mut Parameters) -> Result<(), String
 pub enum StartValue {
     Real(f64),
     Integer(i32),
+    Boolean(bool),
 }
 
 /// Every parameter of `params` (and the `speed` input) under its FMU name, for hosts that set
@@ -479,6 +489,10 @@ pub fn start_values(params: &Parameters) -> Vec<(String, StartValue)> {
     values.push((
         "solver.method".to_owned(),
         StartValue::Integer(params.solver.method.value()),
+    ));
+    values.push((
+        "track.travelling".to_owned(),
+        StartValue::Boolean(params.track.travelling),
     ));
     for wheel in 1..=2 {
         let flats = params

@@ -5,7 +5,10 @@ use std::sync::OnceLock;
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
 use super::{Monitor, Output, OutputBlock, Table, ACCELERATION, MONITOR, SLIP_VELOCITY, SPEED};
-use crate::fmi::{FmuAdapter, FmuDescription, Inputs, Simulation, Values};
+use crate::fmi::{
+    Causality, DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability,
+    Variable,
+};
 use crate::model::{BodyOutputs, Monolithic, Parameters, SleeperResponse, WheelOutputs};
 
 pub struct VehicleTrack;
@@ -111,6 +114,7 @@ const BODY_OUTPUTS: &[Output<BodyOutputs>] = &[
 /// Where the inputs and outputs sit in the table (value references).
 #[derive(Clone, Copy)]
 struct Layout {
+    static_load: [usize; 2],
     speed: usize,
     acceleration: usize,
     slip: [usize; 2],
@@ -129,6 +133,20 @@ fn build() -> (FmuDescription, Layout) {
     table.extend(parameters::flat_variables());
     table.push(parameters::monitor_variable());
     table.extend(parameters::real_variables(SOLVER));
+    let static_load = [1, 2].map(|wheel| {
+        table.push(
+            Variable::real(
+                super::wheel_name(wheel, "staticLoad"),
+                format!(
+                    "Static wheel load of wheel {wheel} (M_w g + its bearing force at rest); set \
+                     a load W through vehicle.carBodyMass = 2 (W/g - M_w) - M_t"
+                ),
+                Causality::CalculatedParameter,
+                Variability::Fixed,
+            )
+            .unit("N", Some("kN")),
+        )
+    });
     let speed = table.input(&SPEED, None, defaults.speed);
     let acceleration = table.input(&ACCELERATION, None, defaults.acceleration);
     let slip = table.wheel_inputs(&SLIP_VELOCITY, defaults.slip);
@@ -146,6 +164,7 @@ fn build() -> (FmuDescription, Layout) {
         documentation::vehicle_track(),
     );
     let layout = Layout {
+        static_load,
         speed,
         acceleration,
         slip,
@@ -193,6 +212,7 @@ impl FmuAdapter for VehicleTrack {
             monitor,
             start_time,
             layout,
+            stopped: None,
         }))
     }
 }
@@ -204,6 +224,8 @@ struct VehicleTrackSimulation {
     /// The model's clock starts at 0 at the FMU's start time.
     start_time: f64,
     layout: Layout,
+    /// Where the last step stopped short (the end of a fixed rail).
+    stopped: Option<DomainEnd>,
 }
 
 impl Simulation for VehicleTrackSimulation {
@@ -211,9 +233,20 @@ impl Simulation for VehicleTrackSimulation {
         let l = &self.layout;
         let motion = super::motion_signal(inputs, l.speed, l.acceleration, l.slip)?;
         let end = time + step - self.start_time;
-        self.model
+        let advanced = self
+            .model
             .advance_with(end, motion)
-            .map_err(|e| e.to_string())
+            .map_err(|e| e.to_string())?;
+        self.model.refresh_probe(self.monitor.probe_mut());
+        self.stopped = advanced.stop_reason().map(|reason| DomainEnd {
+            time: self.model.time() + self.start_time,
+            reason,
+        });
+        Ok(())
+    }
+
+    fn domain_end(&self) -> Option<DomainEnd> {
+        self.stopped.clone()
     }
 
     fn clone_box(&self) -> Box<dyn Simulation> {
@@ -227,7 +260,9 @@ impl Simulation for VehicleTrackSimulation {
     fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String> {
         self.model
             .restore_dynamic_state(state)
-            .map_err(|e| e.to_string())
+            .map_err(|e| e.to_string())?;
+        self.model.refresh_probe(self.monitor.probe_mut());
+        Ok(())
     }
 
     fn write_outputs(&self, values: &mut Values) {
@@ -236,6 +271,14 @@ impl Simulation for VehicleTrackSimulation {
             block.write(values, wheel);
         }
         self.layout.body.write(values, &outputs.body);
+        for (&index, load) in self
+            .layout
+            .static_load
+            .iter()
+            .zip(self.model.static_wheel_loads())
+        {
+            let _ = values.set_real_at(index, load);
+        }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
     }

@@ -100,6 +100,14 @@ pub struct TrackParams {
     pub sleeper_count: usize,
     /// `K`.
     pub mode_count: usize,
+    /// `true`: the window of `N` sleepers travels with the vehicle along an unbounded line
+    /// (MODEL.md "Running any distance"); `false`: the paper's fixed finite rail.
+    #[serde(default = "travelling_by_default")]
+    pub travelling: bool,
+}
+
+fn travelling_by_default() -> bool {
+    true
 }
 
 impl TrackParams {
@@ -355,6 +363,11 @@ impl VehicleParams {
         self.front_wheel_distance + self.rear_wheel_distance
     }
 
+    /// Bogie centre at t = 0 (the mean of the two wheel positions, on the line).
+    pub fn bogie_centre_at_start(&self) -> f64 {
+        self.initial_position - 0.5 * self.wheelbase()
+    }
+
     /// Wheel circumference `2πR`: the period of a flat.
     pub fn wheel_circumference(&self) -> f64 {
         2.0 * PI * self.wheel_radius
@@ -439,6 +452,7 @@ impl Default for TrackParams {
             sleeper_spacing: 0.6,
             sleeper_count: 100,
             mode_count: 100,
+            travelling: true,
         }
     }
 }
@@ -510,6 +524,19 @@ impl TrackParams {
                     "must be between 1 and {MAX_MODES} (state size and cost per step grow with \
                      it), got {}",
                     self.mode_count
+                ),
+            ));
+        }
+        if self.mode_count < self.sleeper_count {
+            // Below one mode per sleeper the shortest rail wave is longer than two bays: the
+            // rail cannot bend between the pads, the pad forces alias onto the few modes there
+            // are, and the contact forces come out wrong without any sign of it (N = 350,
+            // K = 100 gives S1's rear peak 395 kN instead of 181.7 kN).
+            return Err(reject(
+                "track.modeCount",
+                format!(
+                    "{} rail modes are fewer than the {} sleepers of track.sleeperCount: with                      fewer rail modes than sleepers the rail's deflection under a wheel and                      between the pads cannot be resolved and the forces are silently wrong;                      use track.modeCount >= track.sleeperCount (K = N is the paper's choice)",
+                    self.mode_count, self.sleeper_count
                 ),
             ));
         }
@@ -641,7 +668,7 @@ impl Parameters {
         self.vehicle.validate()?;
         self.track.validate()?;
         validate_hertz_coefficient(self.contact.hertz_coefficient)?;
-        non_negative("speed", self.speed)?;
+        finite("speed", self.speed)?;
         validate_acceleration(self.acceleration)?;
         for (j, slip) in self.slip.iter().enumerate() {
             finite(&format!("wheel[{}].slipVelocity", j + 1), *slip)?;

@@ -9,7 +9,7 @@
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::guards::{all_finite, check_dynamic_state, check_on_track, check_speed, Watched};
+use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
 use super::initial::moving_start;
 use super::integrator::{InputSignal, OdeSystem, Trajectory};
 use super::motion::Motion;
@@ -17,6 +17,7 @@ use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
 use super::params::Parameters;
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, VEHICLE_STATES, WHEEL};
+use super::window::{Advanced, TrackWindow};
 
 pub use super::guards::{ABSURD_DISPLACEMENT, MAX_STEPS_PER_CALL};
 
@@ -42,6 +43,8 @@ struct CoupledSystem {
     track: Track,
     contacts: WheelRailContacts,
     profiles: [WheelProfile; 2],
+    /// The sleepers the track state holds (MODEL.md "Running any distance").
+    window: TrackWindow,
     initial_position: f64,
     wheelbase: f64,
     /// Speed, acceleration and slip velocities over the current call of `advance`, its start
@@ -69,9 +72,17 @@ impl CoupledSystem {
         ]
     }
 
+    /// Wheel positions on the line.
     fn positions(&self, rolled: f64) -> [f64; 2] {
         let front = self.initial_position + rolled;
         [front, front - self.wheelbase]
+    }
+
+    /// Wheel positions in the window's coordinate (what the track's equations see).
+    #[inline(always)]
+    fn local_positions(&self, rolled: f64) -> [f64; 2] {
+        let [front, rear] = self.positions(rolled);
+        [self.window.local(front), self.window.local(rear)]
     }
 
     /// Static state with the front wheel at `front` after rolling `rolled` (MODEL.md "Initial
@@ -101,7 +112,7 @@ impl CoupledSystem {
 impl OdeSystem for CoupledSystem {
     #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
-        let positions = self.positions(self.rolled_at(time));
+        let positions = self.local_positions(self.rolled_at(time));
         let rolled = self.wheel_rolled_at(time);
         let (vehicle_state, track_state) = state.split_at(VEHICLE_STATES);
         let tread = [
@@ -121,6 +132,14 @@ impl OdeSystem for CoupledSystem {
             .pitch_moment(self.motion.acceleration.at(time - self.step_start));
         self.vehicle
             .derivative(vehicle_state, forces, moment, vehicle_rate);
+    }
+
+    /// The window follows the bogie centre (MODEL.md "Running any distance").
+    fn between_steps(&mut self, time: f64, state: &mut [f64]) {
+        let [front, rear] = self.positions(self.rolled_at(time));
+        let centre = 0.5 * (front + rear);
+        self.window
+            .follow(&mut self.track, &mut state[TRACK..], centre);
     }
 }
 
@@ -156,6 +175,7 @@ impl Monolithic {
                 WheelProfile::new(&params.wheel_flats[0], params.vehicle.wheel_radius),
                 WheelProfile::new(&params.wheel_flats[1], params.vehicle.wheel_radius),
             ],
+            window: TrackWindow::new(&params.track, params.vehicle.bogie_centre_at_start()),
             initial_position: params.vehicle.initial_position,
             wheelbase: params.vehicle.wheelbase(),
             motion: motion_now,
@@ -229,7 +249,7 @@ impl Monolithic {
     }
 
     /// Everything that changes during a run: time, distance travelled, rolled distances, speed,
-    /// acceleration, slip velocities and the state vector (the parameters and caches are not
+    /// acceleration, slip velocities, the window offset and the state vector (the parameters and caches are not
     /// part of it).
     pub fn dynamic_state(&self) -> Vec<f64> {
         let sys = &self.system;
@@ -240,14 +260,27 @@ impl Monolithic {
             sys.wheel_rolled_start[1],
         ];
         values.extend_from_slice(&self.motion_now.values());
+        values.push(sys.window.offset() as f64);
         values.extend_from_slice(self.trajectory.state());
         values
+    }
+
+    /// Static wheel loads (front, rear) without acceleration: `M_w g` plus each bearing force
+    /// at rest (MODEL.md: `W = ((M_c + M_t)/2 + M_w) g` for `l_f = l_r`).
+    pub fn static_wheel_loads(&self) -> [f64; 2] {
+        self.system.vehicle.static_wheel_loads(0.0)
+    }
+
+    /// The track window: which sleepers of the line the track state holds.
+    pub fn window(&self) -> &TrackWindow {
+        &self.system.window
     }
 
     /// Restores what `dynamic_state` returned on a model built from the same parameters, so the
     /// run continues bit-identically (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 8, self.trajectory.state().len())?;
+        let state = check_dynamic_state(values, 9, self.trajectory.state().len())?;
+        self.system.window.set_offset(values[8])?;
         self.trajectory.set_time(values[0]);
         self.system.rolled_start = values[1];
         self.system.wheel_rolled_start = [values[2], values[3]];
@@ -269,43 +302,67 @@ impl Monolithic {
 
     /// Advances to `end` rolling at `speed` (a polynomial in the time since now) with no load
     /// transfer: `advance_with(end, Motion::rolling(speed))`.
-    pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<(), ModelError> {
+    pub fn advance(&mut self, end: f64, speed: InputSignal) -> Result<Advanced, ModelError> {
         self.advance_with(end, Motion::rolling(speed))
     }
 
     /// Advances to `end` under `motion` (speed, acceleration and slip velocities, polynomials
-    /// in the time since now), in RK4 steps of at most `max_step`. On error (bad input, a wheel
-    /// that would leave the track, divergence) the model is left as it was before the call.
-    pub fn advance_with(&mut self, end: f64, motion: Motion) -> Result<(), ModelError> {
+    /// in the time since now), in RK4 steps of at most `max_step`, of any
+    /// sign (standstill and reversing are fine); the travelling window follows the vehicle
+    /// between steps. On a fixed rail (`track.travelling = false`) a wheel that would pass a
+    /// rail support stops the run there: the model advances as far as the rail allows and says
+    /// so (`Advanced::RailEnd`). On error (bad input, divergence) the model is left as it was
+    /// before the call.
+    pub fn advance_with(&mut self, end: f64, motion: Motion) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
         let speed = motion.speed;
         check_speed(&speed, span)?;
         motion.check(span)?;
-        let rail_length = self.system.track.rail_length();
-        let end_positions = self
-            .system
-            .positions(self.system.rolled_start + speed.integral(span));
-        check_on_track(end, end_positions, rail_length)?;
+        let (start, rolled_start) = (self.time(), self.system.rolled_start);
+        let rail_end = {
+            let system = &self.system;
+            system
+                .window
+                .rail_end_within(span, self.trajectory.max_step(), |tau| {
+                    system.positions(rolled_start + speed.integral(tau))
+                })
+        };
+        let target = rail_end.map_or(end, |stop| start + stop.tau);
+        let window = self.system.window.clone();
         self.system.motion = motion;
         let result = self
             .trajectory
-            .advance(&mut self.system, end, &WATCHED_WHEELS);
-        if let Ok(covered) = result {
-            let time = self.trajectory.time();
-            self.system.wheel_rolled_start = self.system.wheel_rolled_at(time);
-            self.system.rolled_start = self.system.rolled_at(time);
-            self.system.step_start = time;
-            self.motion_now = motion.held_at(covered);
+            .advance(&mut self.system, target, &WATCHED_WHEELS);
+        match result {
+            Ok(covered) => {
+                let time = self.trajectory.time();
+                self.system.wheel_rolled_start = self.system.wheel_rolled_at(time);
+                self.system.rolled_start = self.system.rolled_at(time);
+                self.system.step_start = time;
+                self.motion_now = motion.held_at(covered);
+            }
+            // A failed call leaves the window where it was, with the state.
+            Err(_) => self.system.window = window,
         }
         // Between calls the inputs are held at their values now (also after a refused call).
         self.system.motion = self.motion_now;
-        result.map(|_| ())
+        result?;
+        Ok(match rail_end {
+            Some(stop) => Advanced::RailEnd {
+                time: self.time(),
+                wheel: stop.wheel,
+                position: stop.position,
+                rail_length: self.system.window.rail_length(),
+            },
+            None => Advanced::Completed,
+        })
     }
 
     /// Every wheel and body quantity at the current instant.
     pub fn outputs(&self) -> Outputs {
         let sys = &self.system;
         let positions = sys.positions(sys.rolled_start);
+        let local = sys.local_positions(sys.rolled_start);
         let rolled = sys.wheel_rolled_start;
         let (vehicle_state, track_state) = self.trajectory.state().split_at(VEHICLE_STATES);
         let bearing = sys.vehicle.suspension_forces(vehicle_state).bearing;
@@ -313,7 +370,7 @@ impl Monolithic {
         for j in 0..2 {
             let rail = sys
                 .contacts
-                .rail_displacement(&sys.track, track_state, j, positions[j]);
+                .rail_displacement(&sys.track, track_state, j, local[j]);
             let flat_depth = sys.profiles[j].depth(rolled[j]);
             wheels[j] = WheelOutputs {
                 contact_force: hertz_force(
@@ -334,21 +391,34 @@ impl Monolithic {
         }
     }
 
-    /// A probe for sleeper `sleeper` (1-based).
-    pub fn sleeper_probe(&self, sleeper: usize) -> Result<SleeperProbe, ModelError> {
-        self.system.track.sleeper_probe(sleeper).ok_or_else(|| {
-            ModelError::Input(format!(
-                "sleeper {sleeper} does not exist (the track has sleepers 1 to {})",
-                self.system.track.sleeper_count()
-            ))
-        })
+    /// A probe for sleeper `sleeper` of the line (sleeper `i` at `x = i·l_s`; on a fixed rail
+    /// only 1..N exist).
+    pub fn sleeper_probe(&self, sleeper: i64) -> Result<SleeperProbe, ModelError> {
+        self.system.window.check_sleeper(sleeper)?;
+        Ok(self.system.window.probe(&self.system.track, sleeper))
     }
 
-    /// Pad and ballast forces and displacements at the probed sleeper.
+    /// Makes `probe` fit the window as it is now (after the window moved).
+    pub fn refresh_probe(&self, probe: &mut SleeperProbe) {
+        if probe.offset != self.system.window.offset() {
+            *probe = self
+                .system
+                .window
+                .probe(&self.system.track, probe.line_sleeper);
+        }
+    }
+
+    /// Pad and ballast forces and displacements at the probed sleeper (0 while the window does
+    /// not hold it: the track there is at rest).
     pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
-        self.system
-            .track
-            .sleeper_response(&self.trajectory.state()[TRACK..], probe)
+        let state = &self.trajectory.state()[TRACK..];
+        let track = &self.system.track;
+        if probe.offset == self.system.window.offset() {
+            track.sleeper_response(state, probe)
+        } else {
+            let fresh = self.system.window.probe(track, probe.line_sleeper);
+            track.sleeper_response(state, &fresh)
+        }
     }
 }
 

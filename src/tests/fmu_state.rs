@@ -137,7 +137,7 @@ impl Fmu {
     fn small(&self) {
         if self.has("track.sleeperCount") {
             self.set_integer("track.sleeperCount", 30);
-            self.set_integer("track.modeCount", 20);
+            self.set_integer("track.modeCount", 30);
             self.set_integer("monitor.sleeper", 15);
         }
     }
@@ -176,7 +176,7 @@ impl Fmu {
             .filter(|(_, v)| v.causality == Causality::Input && v.is_real())
             .map(|(vr, v)| match v.kind {
                 VariableKind::Real { start, .. } => (vr as u32, start.unwrap_or(0.0)),
-                VariableKind::Integer { .. } | VariableKind::Enumeration { .. } => (vr as u32, 0.0),
+                _ => (vr as u32, 0.0),
             })
             .collect()
     }
@@ -507,7 +507,12 @@ fn length_fields(bytes: &[u8]) -> Vec<(usize, usize)> {
     let count = u32_at(at);
     at += 4;
     for _ in 0..count {
-        at += if bytes[at] == 1 { 9 } else { 5 };
+        // Type tags: 1 Real (f64), 2 Integer (i32), 3 Boolean (one byte).
+        at += match bytes[at] {
+            1 => 9,
+            3 => 2,
+            _ => 5,
+        };
     }
     fields.push((at, 4));
     at += 4 + 16 * u32_at(at);

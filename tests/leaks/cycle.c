@@ -89,12 +89,12 @@ int main(int argc, char **argv) {
     LOAD(fmi2Status, fmi2DeSerializeFMUstate, (fmi2Component, const char *, size_t, fmi2FMUstate *))
     LOAD(fmi2Status, fmi2SetDebugLogging, (fmi2Component, int, size_t, const char *const *))
 
-    /* VehicleTrack value references (modelDescription.xml). */
-    const fmi2ValueReference vr_counts[] = {28, 29, 48}; /* sleeperCount, modeCount, monitor */
+    /* VehicleTrack value references, from modelDescription.xml (run.sh passes them). */
+    const fmi2ValueReference vr_counts[] = {VR_SLEEPER_COUNT, VR_MODE_COUNT, VR_MONITOR};
     const int counts[] = {10, 10, 5};
-    const fmi2ValueReference vr_position = 11, vr_speed = 50;
-    const fmi2ValueReference vr_out[] = {54, 61, 71};
-    const double position = 3.0, runaway = 1000.0, slow = 10.0;
+    const fmi2ValueReference vr_position = VR_POSITION, vr_speed = VR_SPEED;
+    const fmi2ValueReference vr_out[] = {VR_FRONT_FORCE, VR_REAR_FORCE, VR_PAD_FORCE};
+    const double position = 3.0, fast = 100.0, slow = 10.0;
     const char *all[] = {"logAll"};
     fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
     double out[3], total = 0.0;
@@ -131,9 +131,10 @@ int main(int argc, char **argv) {
         EXPECT(fmi2DeSerializeFMUstate(c, bytes, size, &refused), 3);
         free(bytes);
 
-        /* An error: the wheel runs off the rail; then back with the saved state. */
-        EXPECT(fmi2SetReal(c, &vr_speed, 1, &runaway), 0);
-        EXPECT(fmi2DoStep(c, t, 1e-2, 1), 3);
+        /* An error: a step of 1000 s, beyond the RK4 steps one call may take; then back with
+           the saved state. */
+        EXPECT(fmi2SetReal(c, &vr_speed, 1, &fast), 0);
+        EXPECT(fmi2DoStep(c, t, 1e3, 1), 3);
         EXPECT(fmi2DoStep(c, t, 1e-3, 1), 3); /* not allowed in the error state */
         EXPECT(fmi2SetFMUstate(c, copy), 0);
         EXPECT(fmi2SetReal(c, &vr_speed, 1, &slow), 0);
