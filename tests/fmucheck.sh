@@ -20,12 +20,16 @@ if [[ ! -x "$FMUCHECK" ]]; then
     exit 1
 fi
 
-shopt -s nullglob
-fmus=("$fmu_dir"/*.fmu)
-if [[ ${#fmus[@]} -eq 0 ]]; then
-    echo "FAILED: no FMU in $fmu_dir" >&2
-    exit 1
-fi
+# The FMUs this project ships; other archives in the folder (the pythonfmu brake model of
+# examples/brake, which needs a Python host) are not ours to check.
+fmus=()
+for name in VehicleTrack Vehicle Track; do
+    if [[ ! -f "$fmu_dir/$name.fmu" ]]; then
+        echo "FAILED: no $name.fmu in $fmu_dir" >&2
+        exit 1
+    fi
+    fmus+=("$fmu_dir/$name.fmu")
+done
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
