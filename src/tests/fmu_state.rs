@@ -1118,7 +1118,12 @@ fn value_offset(bytes: &[u8], vr: usize) -> usize {
     at += if bytes[at] == 1 { 9 } else { 1 };
     at += 4;
     for _ in 0..vr {
-        at += if bytes[at] == 1 { 9 } else { 5 };
+        // Type tags: 1 Real (f64), 2 Integer (i32), 3 Boolean (one byte).
+        at += match bytes[at] {
+            1 => 9,
+            3 => 2,
+            _ => 5,
+        };
     }
     at + 1
 }
