@@ -266,6 +266,9 @@ class Instance:
             vr, kind, _, _ = self.model.variables[name]
             if kind in ("Integer", "Enumeration"):  # enumerations are set as Integers (FMI 2.0 2.1.7)
                 status = self.lib.fmi2SetInteger(self.c, vr_array([vr]), 1, int_array([value]))
+            elif kind == "Boolean":
+                flag = (fmi2Boolean * 1)(1 if value else 0)
+                status = self.lib.fmi2SetBoolean(self.c, vr_array([vr]), 1, flag)
             else:
                 status = self.lib.fmi2SetReal(self.c, vr_array([vr]), 1, real_array([value]))
             worst = max(worst, status)

@@ -43,7 +43,7 @@ class Slave:
         if "track.sleeperCount" in self.vr:
             self.fmu.setInteger(
                 [self.vr["track.sleeperCount"], self.vr["track.modeCount"], self.vr["monitor.sleeper"]],
-                [30, 20, 15],
+                [30, 30, 15],
             )
         self.fmu.setupExperiment(startTime=0.0, stopTime=1.0)
         self.fmu.enterInitializationMode()

@@ -821,6 +821,8 @@ def test_a_step_needing_too_many_rk4_steps_is_refused_not_run(vt, log):
 def sweep_values(kind, start):
     if kind in ("Integer", "Enumeration"):
         return BAD_INTEGERS
+    if kind == "Boolean":
+        return [True, False]  # a Boolean has no absurd value: both run
     return NON_FINITE + [0.0, -abs(start) if start else -1.0, 1e300, -1e300]
 
 
@@ -845,6 +847,8 @@ def test_every_parameter_with_absurd_values(unzipped, log, model_name):
             elif kind == "Integer" and name == "monitor.sleeper":
                 # Any integer names a sleeper of the line (the window travels): it runs.
                 assert phase == "ran" and status == OK, (what, phase, errors)
+            elif kind == "Boolean":
+                assert phase == "ran" and status == OK, (what, phase, errors)
             elif kind in ("Integer", "Enumeration"):  # every value in BAD_INTEGERS is outside the declared range or no item
                 assert phase == "set" and name in errors[0], (what, phase, errors)
             elif value <= 0 and any(word in name for word in MUST_BE_POSITIVE):
@@ -860,8 +864,9 @@ def test_every_parameter_with_absurd_values(unzipped, log, model_name):
             elif phase == "step":
                 assert status == ERROR and len(errors) == 1 and "diverged" in errors[0], (what, errors)
     assert F.proc_status_kib("VmHWM") - peak_before < 50_000
-    # 7 values per Real and 5 per Integer parameter (VehicleTrack: 45 Reals, 3 Integers).
-    assert count == sum(7 if model.variables[n][1] == "Real" else 5 for n in model.names("parameter"))
+    # 7 values per Real, 2 per Boolean and 5 per Integer or Enumeration parameter.
+    per_kind = {"Real": 7, "Boolean": 2}
+    assert count == sum(per_kind.get(model.variables[n][1], 5) for n in model.names("parameter"))
     assert count >= 50
 
 
@@ -872,7 +877,10 @@ def parameter_starts(model):
     starts = {}
     for sv in root.find("ModelVariables"):
         child = next(iter(sv))
-        starts[sv.get("name")] = float(child.get("start", "0"))
+        start = child.get("start", "0")
+        starts[sv.get("name")] = {"true": 1.0, "false": 0.0}.get(start, None)
+        if starts[sv.get("name")] is None:
+            starts[sv.get("name")] = float(start)
     return starts
 
 
@@ -897,7 +905,8 @@ def run_steps(inst, n, inputs=None):
     [
         ("VehicleTrack", "speed", math.nan),
         ("VehicleTrack", "speed", math.inf),
-        ("VehicleTrack", "speed", -1.0),  # below min = 0
+        ("VehicleTrack", "acceleration", math.nan),
+        ("VehicleTrack", "wheel[1].slipVelocity", -math.inf),
         ("Track", "wheel[1].treadDisplacement", math.inf),
         ("Track", "wheel[2].position", math.nan),
         ("Vehicle", "wheel[1].contactForce", -math.inf),
@@ -918,7 +927,7 @@ def test_bad_input_between_steps_changes_nothing(unzipped, log, model_name, name
     errors = log.errors_of(dirty.name)[before:]
     assert len(errors) == 1 and errors[0][4].startswith("fmi2SetReal") and name in errors[0][4], errors
     # A non-finite derivative of the same input is refused the same way.
-    if model.can_interpolate_inputs and value != -1.0:
+    if model.can_interpolate_inputs:
         status = dirty.lib.fmi2SetRealInputDerivatives(
             dirty.c, vr_array([model.vr(name)]), 1, int_array([1]), real_array([value])
         )

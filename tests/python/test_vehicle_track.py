@@ -12,7 +12,7 @@ import fmpy
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
 
 # MODEL.md: static wheel load W = ((M_c + M_t)/2 + M_w) g and the static check values.
@@ -73,6 +73,8 @@ def set_values(slave, model_description, values):
         var = by_name[name]
         if var.type in ("Integer", "Enumeration"):
             slave.setInteger([var.valueReference], [int(value)])
+        elif var.type == "Boolean":
+            slave.setBoolean([var.valueReference], [bool(value)])
         else:
             slave.setReal([var.valueReference], [float(value)])
 
@@ -562,12 +564,17 @@ def test_negative_max_step_is_an_error_naming_the_variable(unzip_dir, model_desc
     assert any("solver.maxStep" in r[3] for r in LOG.errors_of("bad step")), LOG.of("bad step")
 
 
-def test_running_off_the_track_is_a_step_error_not_nan(unzip_dir, model_description):
-    # Rail length (N + 1) l_s = 60.6 m; from x_0 = 59 m at 70 km/h the front wheel passes the
-    # end after (60.6 - 59) / 19.444 = 0.0823 s.
+def test_running_off_the_fixed_rail_is_a_discard_not_nan(unzip_dir, model_description):
+    # track.travelling = false, the paper's fixed rail: (N + 1) l_s = 60.6 m; from x_0 = 59 m at
+    # 70 km/h the front wheel reaches the end after (60.6 - 59) / 19.444 = 0.0823 s. The step
+    # that gets there integrates up to the end and returns fmi2Discard (FMI.md "When a run
+    # cannot go on"); no output is ever NaN and no wheel is ever past the rail.
     outs = output_refs(model_description)
     x1 = {v.name: v.valueReference for v in model_description.modelVariables}["wheel[1].position"]
-    slave = start_slave(unzip_dir, model_description, "off track", {"vehicle.initialPosition": 59.0})
+    slave = start_slave(
+        unzip_dir, model_description, "off track",
+        {"vehicle.initialPosition": 59.0, "track.travelling": False},
+    )
     try:
         t, h = 0.0, 1e-3
         failed_at = None
@@ -575,24 +582,35 @@ def test_running_off_the_track_is_a_step_error_not_nan(unzip_dir, model_descript
             try:
                 slave.doStep(t, h)
             except FMICallException as e:
-                assert e.status >= 3
+                assert e.status == 2  # fmi2Discard, not fmi2Error
                 failed_at = t
                 break
             t += h
             values = slave.getReal(outs)
             assert np.all(np.isfinite(values)), f"non-finite outputs at t = {t}"
             assert slave.getReal([x1])[0] <= 60.6
-        assert failed_at is not None, "the wheel left the rail without an error"
-        assert 0.08 <= failed_at <= 0.083
-        errors = LOG.errors_of("off track")
-        assert len(errors) == 1, LOG.of("off track")
-        assert "wheel" in errors[0][3].lower()
-        # Whatever the instance still reports after the failed step is not NaN.
-        try:
-            after = slave.getReal(outs)
-        except FMICallException:
-            after = None
-        if after is not None:
-            assert np.all(np.isfinite(after))
+        assert failed_at is not None, "the wheel left the rail without a Discard"
+        assert 0.081 <= failed_at <= 0.083
+        assert LOG.errors_of("off track") == [], LOG.of("off track")
+        assert slave.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx((60.6 - 59.0) / (70 / 3.6), abs=1e-9)
+        after = slave.getReal(outs)
+        assert np.all(np.isfinite(after))
+        assert slave.getReal([x1])[0] == pytest.approx(60.6, abs=1e-9)
+    finally:
+        slave.freeInstance()
+
+
+def test_the_travelling_window_runs_on_where_the_fixed_rail_ends(unzip_dir, model_description):
+    # The same start with the default track.travelling = true: the window follows the vehicle
+    # and the wheel passes 60.6 m without any refusal.
+    x1 = {v.name: v.valueReference for v in model_description.modelVariables}["wheel[1].position"]
+    slave = start_slave(unzip_dir, model_description, "past end", {"vehicle.initialPosition": 59.0})
+    try:
+        t, h = 0.0, 1e-3
+        for _ in range(200):
+            slave.doStep(t, h)
+            t += h
+        assert slave.getReal([x1])[0] == pytest.approx(59.0 + 0.2 * 70 / 3.6, abs=1e-9)
+        assert LOG.errors_of("past end") == []
     finally:
         slave.freeInstance()
