@@ -41,12 +41,11 @@ from split_master import Slave, WHEELS, wheel  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 
 # S5: S1's vehicle (the FMUs' defaults) with the load-transfer heights of the model contract's
-# check case (pivot 0.28 m, bogie centre 0.03 m above the axles) on a track of 400 sleepers and
-# rail modes (240.6 m: the stop takes about 210 m), and the brake model's defaults (demand
-# 1 m/s^2 from t = 0.5 s, cylinder lag 0.5 s, mu = 0.25: the wheels roll throughout). The same
-# scenario as `cargo run --release -p fmu-build -- run S5`.
-S5_VEHICLE = {"vehicle.pivotHeight": 0.28, "vehicle.bogieCentreHeight": 0.03,
-              "track.sleeperCount": 400, "track.modeCount": 400}
+# check case (pivot 0.28 m, bogie centre 0.03 m above the axles) on the default track, which
+# travels with the vehicle over the whole stop of some 200 m, and the brake model's defaults
+# (demand 1 m/s^2 from t = 0.5 s, cylinder lag 0.5 s, mu = 0.25: the wheels roll throughout).
+# The same scenario as `cargo run --release -p fmu-build -- run S5`.
+S5_VEHICLE = {"vehicle.pivotHeight": 0.28, "vehicle.bogieCentreHeight": 0.03}
 S5_BRAKE = {
     "mass": 19400.0 + 500.0 + 2 * 500.0,  # M_c + M_t + 2 M_w of Table 1
     "initialSpeed": 70 / 3.6,

@@ -599,19 +599,13 @@ pub fn run_braking(
 /// Seconds run after standstill in S5.
 pub const S5_AFTER_STANDSTILL: f64 = 2.0;
 
-/// Sleepers (and rail modes) of S5's track: the stop takes about 210 m, so the track is 400
-/// bays (240.6 m) long, with K = N as in Table 1.
-pub const S5_SLEEPERS: usize = 400;
-
 /// S5's vehicle-track parameters: S1's vehicle and rear flat at 70 km/h with the load-transfer
-/// heights of MODEL.md's check case (pivot 0.28 m, bogie centre 0.03 m above the axles), on a
-/// track long enough for the whole stop.
+/// heights of MODEL.md's check case (pivot 0.28 m, bogie centre 0.03 m above the axles), on
+/// Table 1's track (N = K = 100) travelling with the vehicle over the whole stop of some 200 m.
 pub fn s5_parameters() -> Parameters {
     let mut params = Scenario::S1.parameters();
     params.vehicle.pivot_height = 0.28;
     params.vehicle.bogie_centre_height = 0.03;
-    params.track.sleeper_count = S5_SLEEPERS;
-    params.track.mode_count = S5_SLEEPERS;
     params
 }
 

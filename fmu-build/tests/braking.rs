@@ -3,7 +3,9 @@
 
 use std::path::PathBuf;
 
-use fmu_build::braking::{analytic_stop, run_braking, BrakeModel, BrakeParams, VehicleSide};
+use fmu_build::braking::{
+    analytic_stop, run_braking, run_s5, BrakeModel, BrakeParams, VehicleSide,
+};
 use fmu_build::package::workspace_root;
 use railvti::model::Parameters;
 
@@ -44,7 +46,7 @@ fn brake_model_matches_its_analytic_stop() {
     assert!(error < 1e-9, "{} against {x_stop}", brake.distance());
 }
 
-/// A hard stop that fits the 60 m track, through VehicleTrack.fmu and through Vehicle.fmu +
+/// A hard stop (some 40 m, the length of a fixed Table 1 rail) through VehicleTrack.fmu and through Vehicle.fmu +
 /// Track.fmu: the front wheel's travel from the brake application to standstill within 0.5 %
 /// of the analytic value, and the two couplings agree on every flat passage's peak.
 #[test]
@@ -91,5 +93,48 @@ fn hard_stop_through_our_fmus() {
             b.peak * 1e-3
         );
         assert!((a.peak - b.peak).abs() < 5e-3 * a.peak);
+    }
+}
+
+/// Scenario S5 on the default track (N = K = 100), which travels with the vehicle over the whole
+/// stop of some 200 m, through VehicleTrack.fmu at 78 µs: no error on the way or at rest, the
+/// stopping distance within 0.05 % of the brake model's analytic value for rolling wheels, an
+/// impact at every passage of the flat, and after 2 s at rest both contact forces back at the
+/// static load (MODEL.md Table 1, 102514.5 N; no load transfer once the deceleration is 0).
+#[test]
+fn s5_stops_on_the_default_travelling_track() {
+    let (run, params) = run_s5(&fmu_dir(), 78e-6, false).expect("S5 runs to its end");
+    assert!(params.track.travelling);
+    assert_eq!(
+        (params.track.sleeper_count, params.track.mode_count),
+        (100, 100)
+    );
+    let brake = BrakeParams::s5(&params);
+    let (_, x_stop) = analytic_stop(
+        brake.initial_speed,
+        brake.brake_start,
+        brake.demand_deceleration,
+        brake.cylinder_time_constant,
+    );
+    let analytic = x_stop - brake.initial_speed * brake.brake_start;
+    let distance = run.stopping_distance().expect("standstill");
+    println!("S5: stopping distance {distance:.3} m, analytic {analytic:.3} m");
+    assert!(
+        distance > 150.0,
+        "the stop ran far past the fixed rail's 60 m"
+    );
+    assert!((distance - analytic).abs() < 5e-4 * analytic);
+    let static_load = 102514.5;
+    let passages = run.passages(1);
+    assert!(passages.len() >= 70, "{} passages", passages.len());
+    for p in passages.iter().filter(|p| p.speed > 5.0) {
+        assert!(p.peak > 1.1 * static_load, "{p:?}");
+    }
+    let at_rest = run.contact_force.last().expect("samples");
+    for force in at_rest {
+        assert!(
+            (force - static_load).abs() < 1e-3 * static_load,
+            "{at_rest:?}"
+        );
     }
 }

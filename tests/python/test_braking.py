@@ -45,7 +45,7 @@ def brake_fmu(tmp_path_factory):
     return path
 
 
-# A hard stop that fits today's rail: 5 m/s^2 after a 0.2 s cylinder lag, mu = 0.6 (rolling).
+# A hard stop of some 40 m (it would fit even the fixed Table 1 rail): 5 m/s^2 after a 0.2 s cylinder lag, mu = 0.6 (rolling).
 HARD_STOP = dict(bm.S5_BRAKE, demandDeceleration=5.0, cylinderTimeConstant=0.2, brakeStart=0.1,
                  adhesionCoefficient=0.6)
 
