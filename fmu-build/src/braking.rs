@@ -59,6 +59,17 @@ impl BrakeParams {
             max_step: 1e-4,
         }
     }
+
+    /// [`analytic_stop`] of this brake: stopping time and distance from t = 0 on rolling wheels.
+    pub fn analytic_stop(&self) -> (f64, f64) {
+        let (v0, t_b) = (self.initial_speed, self.brake_start);
+        analytic_stop(
+            v0,
+            t_b,
+            self.demand_deceleration,
+            self.cylinder_time_constant,
+        )
+    }
 }
 
 /// Stopping time and distance (both from t = 0) of a constant demand `demand` behind a
@@ -613,12 +624,7 @@ pub fn s5_parameters() -> Parameters {
 pub fn run_s5(fmu_dir: &Path, step: f64, split: bool) -> Result<(BrakingRun, Parameters), String> {
     let params = s5_parameters();
     let brake_params = BrakeParams::s5(&params);
-    let (t_stop, _) = analytic_stop(
-        brake_params.initial_speed,
-        brake_params.brake_start,
-        brake_params.demand_deceleration,
-        brake_params.cylinder_time_constant,
-    );
+    let (t_stop, _) = brake_params.analytic_stop();
     // Room for a slower stop than the analytic one (slides, adhesion dips).
     let stop = 1.5 * t_stop + S5_AFTER_STANDSTILL;
     let side = if split {
@@ -666,12 +672,7 @@ pub fn constant_speed_peak(params: &Parameters, speed: f64, entry: f64) -> Resul
 /// run at that passage's speed.
 pub fn s5_report(run: &BrakingRun, params: &Parameters, label: &str) -> Result<String, String> {
     let brake = BrakeParams::s5(params);
-    let (t_stop, x_stop) = analytic_stop(
-        brake.initial_speed,
-        brake.brake_start,
-        brake.demand_deceleration,
-        brake.cylinder_time_constant,
-    );
+    let (t_stop, x_stop) = brake.analytic_stop();
     let mut text = format!(
         "S5 through {label}: brake demand {} m/s2 from t = {} s, cylinder lag {} s, mu = {}, \
          pivot {} m and bogie centre {} m above the axles\n",

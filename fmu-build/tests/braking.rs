@@ -3,9 +3,7 @@
 
 use std::path::PathBuf;
 
-use fmu_build::braking::{
-    analytic_stop, run_braking, run_s5, BrakeModel, BrakeParams, VehicleSide,
-};
+use fmu_build::braking::{run_braking, run_s5, BrakeModel, BrakeParams, VehicleSide};
 use fmu_build::package::workspace_root;
 use railvti::model::Parameters;
 
@@ -26,12 +24,7 @@ fn fmu_dir() -> PathBuf {
 #[test]
 fn brake_model_matches_its_analytic_stop() {
     let params = BrakeParams::s5(&Parameters::default());
-    let (t_stop, x_stop) = analytic_stop(
-        params.initial_speed,
-        params.brake_start,
-        params.demand_deceleration,
-        params.cylinder_time_constant,
-    );
+    let (t_stop, x_stop) = params.analytic_stop();
     let expected_time = params.brake_start + params.initial_speed + params.cylinder_time_constant;
     assert!((t_stop - expected_time).abs() < 1e-9, "{t_stop}");
     let mut brake = BrakeModel::new(params, [102514.5; 2]);
@@ -57,12 +50,7 @@ fn hard_stop_through_our_fmus() {
     brake_params.cylinder_time_constant = 0.2;
     brake_params.brake_start = 0.1;
     brake_params.adhesion_coefficient = 0.6;
-    let (t_stop, x_stop) = analytic_stop(
-        brake_params.initial_speed,
-        brake_params.brake_start,
-        brake_params.demand_deceleration,
-        brake_params.cylinder_time_constant,
-    );
+    let (t_stop, x_stop) = brake_params.analytic_stop();
     let analytic = x_stop - brake_params.initial_speed * brake_params.brake_start;
     let step = 78e-6;
     let mut peaks = Vec::new();
@@ -110,12 +98,7 @@ fn s5_stops_on_the_default_travelling_track() {
         (100, 100)
     );
     let brake = BrakeParams::s5(&params);
-    let (_, x_stop) = analytic_stop(
-        brake.initial_speed,
-        brake.brake_start,
-        brake.demand_deceleration,
-        brake.cylinder_time_constant,
-    );
+    let (_, x_stop) = brake.analytic_stop();
     let analytic = x_stop - brake.initial_speed * brake.brake_start;
     let distance = run.stopping_distance().expect("standstill");
     println!("S5: stopping distance {distance:.3} m, analytic {analytic:.3} m");
