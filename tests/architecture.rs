@@ -149,11 +149,12 @@ fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
         );
     }
     let allowed = [
-        "src/lib.rs",              // the FMI tests, which call the C functions
-        "src/fmi/exports.rs",      // the exported C functions and export_fmus!
-        "src/fmi/logging.rs",      // the call of the host's C logger
-        "src/model/integrator.rs", // the AVX2 build of the RK4 step
-        "fmu-build/src/lib.rs",    // the importer module
+        "src/lib.rs",               // the FMI tests, which call the C functions
+        "src/fmi/exports.rs",       // the exported C functions and export_fmus!
+        "src/fmi/logging.rs",       // the call of the host's C logger
+        "src/model/integrator.rs",  // the AVX2 build of the RK4 step
+        "src/model/exponential.rs", // the AVX2 build of the exponential step
+        "fmu-build/src/lib.rs",     // the importer module
     ];
     let mut found = Vec::new();
     for directory in ["src", "fmu-build/src"] {

@@ -48,7 +48,7 @@ fn subsystems_restore_bit_identically() {
         TrackSubsystem::new(
             &params.track,
             &params.contact,
-            params.solver.max_step,
+            &params.solver,
             loads,
             positions,
             params.speed,

@@ -136,7 +136,7 @@ class Slave:
             var = self.vars.get(name)
             if var is None:
                 continue
-            if var.type == "Integer":
+            if var.type in ("Integer", "Enumeration"):  # enumerations are set as Integers
                 self.fmu.setInteger([var.valueReference], [int(value)])
             elif var.type == "Real":
                 self.fmu.setReal([var.valueReference], [float(value)])

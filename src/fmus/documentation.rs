@@ -47,8 +47,10 @@ x_1 = x_0 + ∫v dt,  x_2 = x_1 − (l_f + l_r),  s_j = ∫(v − slipVelocity_j
 J_t ψ̈ = −l_f F_1 + l_r F_r + M_a,  M_a = −a (M_c h_p + M_t h_t)
 </pre>
 <p>Initial state: static equilibrium at x_0 (exact), with the rates of the quasi-static moving start
-ẏ(0) = v ∂y_static/∂x_0. Integration: classical RK4 with steps of at most <code>solver.maxStep</code>,
-landing exactly on every communication point.</p>
+ẏ(0) = v ∂y_static/∂x_0. Integration (<code>solver.method</code>): classical RK4 (<code>rk4</code>, the default) or a
+fourth-order exponential Runge–Kutta scheme that propagates each linear track block exactly
+(<code>exponential</code>, any <code>track.modeCount</code> at any step), with steps of at most
+<code>solver.maxStep</code>, landing exactly on every communication point.</p>
 "#;
 
 const BRAKING: &str = r#"

@@ -160,18 +160,13 @@ impl FmuAdapter for Track {
         let model = TrackSubsystem::new(
             &params.track,
             &params.contact,
-            params.solver.max_step,
+            &params.solver,
             static_loads,
             positions,
             speed,
             Some(datum),
         )
         .map_err(|e| e.to_string())?;
-        if params.solver.method != crate::model::params::SolverMethod::Rk4 {
-            return Err(
-                "solver.method: exponential is not available in this version; use rk4".into(),
-            );
-        }
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;

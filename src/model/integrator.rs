@@ -3,6 +3,7 @@
 //! the transactional `Trajectory` every runner steps with.
 
 use super::error::ModelError;
+use super::exponential::{ContactForcing, ExponentialStepper};
 use super::guards::{check_finite, check_span, Watched};
 
 /// A first-order system `ẏ = f(t, y)`. `&mut self` lets a system keep work space and caches.
@@ -172,6 +173,9 @@ pub struct Trajectory {
     state: Vec<f64>,
     time: f64,
     stepper: Rk4,
+    /// The exponential scheme (`solver.method = exponential`), which then replaces `stepper`
+    /// for the systems that are a track with its contact forcing (`advance_track`).
+    exponential: Option<Box<ExponentialStepper>>,
     max_step: f64,
     /// The state at the start of the running call, restored if it fails (kept to reuse its
     /// storage: no allocation per call).
@@ -183,11 +187,19 @@ impl Trajectory {
     pub fn new(state: Vec<f64>, max_step: f64) -> Self {
         Trajectory {
             stepper: Rk4::new(state.len()),
+            exponential: None,
             backup: Vec::with_capacity(state.len()),
             state,
             time: 0.0,
             max_step,
         }
+    }
+
+    /// The same trajectory stepped by `exponential` where `advance_track` is used (`None`:
+    /// RK4).
+    pub fn with_exponential(mut self, exponential: Option<Box<ExponentialStepper>>) -> Self {
+        self.exponential = exponential;
+        self
     }
 
     pub fn state(&self) -> &[f64] {
@@ -225,18 +237,55 @@ impl Trajectory {
         end: f64,
         watched: &[Watched],
     ) -> Result<f64, ModelError> {
+        let max_step = self.max_step;
+        self.transaction(end, |stepper, _, time, state| {
+            integrate(stepper, system, time, state, end, max_step, |t, state| {
+                check_finite(t, state, watched)
+            })
+        })
+    }
+
+    /// As `advance`, for a system that holds a track: with the exponential scheme when the
+    /// trajectory has one.
+    pub fn advance_track<S: OdeSystem + ContactForcing>(
+        &mut self,
+        system: &mut S,
+        end: f64,
+        watched: &[Watched],
+    ) -> Result<f64, ModelError> {
+        let max_step = self.max_step;
+        self.transaction(end, |stepper, exponential, time, state| {
+            let check = |t: f64, state: &[f64]| check_finite(t, state, watched);
+            match exponential {
+                Some(exponential) => {
+                    exponential.integrate(system, time, state, end, max_step, check)
+                }
+                None => integrate(stepper, system, time, state, end, max_step, check),
+            }
+        })
+    }
+
+    /// The transaction around one call: `run` steps the state and the clock; on error both
+    /// are put back.
+    fn transaction(
+        &mut self,
+        end: f64,
+        run: impl FnOnce(
+            &mut Rk4,
+            Option<&mut ExponentialStepper>,
+            &mut f64,
+            &mut [f64],
+        ) -> Result<(), ModelError>,
+    ) -> Result<f64, ModelError> {
         self.span_to(end)?;
         self.backup.clear();
         self.backup.extend_from_slice(&self.state);
         let (start, mut time) = (self.time, self.time);
-        let result = integrate(
+        let result = run(
             &mut self.stepper,
-            system,
+            self.exponential.as_deref_mut(),
             &mut time,
             &mut self.state,
-            end,
-            self.max_step,
-            |t, state| check_finite(t, state, watched),
         );
         match result {
             Ok(()) => {
@@ -298,11 +347,11 @@ impl InputSignal {
 }
 
 #[cfg(target_arch = "x86_64")]
-fn cpu_has_avx2() -> bool {
+pub(crate) fn cpu_has_avx2() -> bool {
     std::is_x86_feature_detected!("avx2")
 }
 
 #[cfg(not(target_arch = "x86_64"))]
-fn cpu_has_avx2() -> bool {
+pub(crate) fn cpu_has_avx2() -> bool {
     false
 }

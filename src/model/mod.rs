@@ -8,6 +8,7 @@
 pub mod contact;
 pub mod defects;
 pub mod error;
+pub mod exponential;
 pub mod guards;
 pub(crate) mod initial;
 pub mod integrator;

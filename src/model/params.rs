@@ -714,12 +714,10 @@ impl SolverParams {
     pub fn validate(&self, track: &TrackParams) -> Result<(), ParameterError> {
         validate_max_step(self.max_step)?;
         match self.method {
-            // Only RK4 integrates the rail modes explicitly, so only RK4 limits their count.
+            // Only RK4 integrates the rail modes explicitly, so only RK4 limits their count;
+            // the exponential scheme propagates them exactly over any step.
             SolverMethod::Rk4 => track.validate_step(self.max_step),
-            SolverMethod::Exponential => Err(reject(
-                "solver.method",
-                "exponential is not available in this version; use rk4".to_owned(),
-            )),
+            SolverMethod::Exponential => Ok(()),
         }
     }
 }

@@ -12,13 +12,14 @@
 use super::contact::{hertz_compression, hertz_force, hertz_stiffness, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
+use super::exponential::ContactForcing;
 use super::guards::{check_dynamic_state, check_input, check_on_track, check_speed, Watched};
 use super::initial::moving_start;
 use super::integrator::{InputSignal, OdeSystem, Trajectory};
 use super::motion::Motion;
 use super::outputs::{BodyOutputs, ContactOutputs, VehicleWheelOutputs};
-use super::params::{ContactParams, Flat, TrackParams, VehicleParams};
-use super::system::{body_outputs, WATCHED_WHEELS};
+use super::params::{ContactParams, Flat, SolverParams, TrackParams, VehicleParams};
+use super::system::{body_outputs, exponential_stepper, WATCHED_WHEELS};
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
 use super::window::{Advanced, TrackWindow};
@@ -368,6 +369,34 @@ impl OdeSystem for TrackEquations {
     }
 }
 
+/// The exponential scheme on the track alone: no explicit states, the contact forces from the
+/// tread inputs.
+impl ContactForcing for TrackEquations {
+    #[inline(always)]
+    fn load_positions(&self, time: f64) -> [f64; 2] {
+        let [front, rear] = self.positions_at(time - self.step_start);
+        [self.window.local(front), self.window.local(rear)]
+    }
+
+    #[inline(always)]
+    fn contact_forces(
+        &mut self,
+        time: f64,
+        _explicit: &[f64],
+        rail: [f64; 2],
+        _explicit_rate: &mut [f64],
+    ) -> [f64; 2] {
+        let tau = time - self.step_start;
+        let hertz = self.contacts.hertz_coefficient;
+        [0, 1].map(|j| {
+            hertz_force(
+                hertz,
+                self.tread[j].at(tau) + self.tread_offset[j] - rail[j],
+            )
+        })
+    }
+}
+
 /// The track (with the contact springs) on its own.
 #[derive(Debug, Clone)]
 pub struct TrackSubsystem {
@@ -387,7 +416,7 @@ impl TrackSubsystem {
     pub fn new(
         track_params: &TrackParams,
         contact: &ContactParams,
-        max_step: f64,
+        solver: &SolverParams,
         static_loads: [f64; 2],
         positions: [f64; 2],
         speed: f64,
@@ -395,8 +424,8 @@ impl TrackSubsystem {
     ) -> Result<Self, ModelError> {
         track_params.validate()?;
         super::params::validate_hertz_coefficient(contact.hertz_coefficient)?;
-        super::params::validate_max_step(max_step)?;
-        track_params.validate_step(max_step)?;
+        solver.validate(track_params)?;
+        let max_step = solver.max_step;
         for (j, load) in static_loads.iter().enumerate() {
             super::params::positive_at_most(
                 &format!("wheel[{}].staticLoad", j + 1),
@@ -431,6 +460,7 @@ impl TrackSubsystem {
                 None => tread_now[j] = absolute,
             }
         }
+        let exponential = exponential_stepper(solver.method, &track, 0, max_step)?;
         Ok(TrackSubsystem {
             equations: TrackEquations {
                 contacts: WheelRailContacts::new(contact.hertz_coefficient, track.mode_count()),
@@ -447,7 +477,7 @@ impl TrackSubsystem {
                 step_start: 0.0,
                 window,
             },
-            trajectory: Trajectory::new(state, max_step),
+            trajectory: Trajectory::new(state, max_step).with_exponential(exponential),
             tread_now,
             positions_now: positions,
         })
@@ -546,7 +576,7 @@ impl TrackSubsystem {
         self.equations.step_start = start;
         let tau = match self
             .trajectory
-            .advance(&mut self.equations, target, &WATCHED_RAIL)
+            .advance_track(&mut self.equations, target, &WATCHED_RAIL)
         {
             Ok(tau) => tau,
             Err(error) => {

@@ -9,12 +9,13 @@
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
+use super::exponential::{ContactForcing, ExponentialStepper};
 use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
 use super::initial::moving_start;
 use super::integrator::{InputSignal, OdeSystem, Trajectory};
 use super::motion::Motion;
 use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
-use super::params::Parameters;
+use super::params::{ParameterError, Parameters, SolverMethod};
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, VEHICLE_STATES, WHEEL};
 use super::window::{Advanced, TrackWindow};
@@ -143,6 +144,60 @@ impl OdeSystem for CoupledSystem {
     }
 }
 
+/// The exponential scheme sees the vehicle as the explicit states and the Hertz contacts as the
+/// forcing of the track.
+impl ContactForcing for CoupledSystem {
+    #[inline(always)]
+    fn load_positions(&self, time: f64) -> [f64; 2] {
+        self.local_positions(self.rolled_at(time))
+    }
+
+    #[inline(always)]
+    fn contact_forces(
+        &mut self,
+        time: f64,
+        explicit: &[f64],
+        rail: [f64; 2],
+        explicit_rate: &mut [f64],
+    ) -> [f64; 2] {
+        let rolled = self.wheel_rolled_at(time);
+        let hertz = self.contacts.hertz_coefficient;
+        let forces = [0, 1].map(|j| {
+            hertz_force(
+                hertz,
+                explicit[WHEEL[j]] - self.profiles[j].depth(rolled[j]) - rail[j],
+            )
+        });
+        let moment = self
+            .vehicle
+            .pitch_moment(self.motion.acceleration.at(time - self.step_start));
+        self.vehicle
+            .derivative(explicit, forces, moment, explicit_rate);
+        forces
+    }
+}
+
+/// The exponential integrator for `track` when `method` asks for it, with `explicit_len`
+/// states (the vehicle's) before the track in the state vector.
+pub(crate) fn exponential_stepper(
+    method: SolverMethod,
+    track: &Track,
+    explicit_len: usize,
+    max_step: f64,
+) -> Result<Option<Box<ExponentialStepper>>, ModelError> {
+    match method {
+        SolverMethod::Rk4 => Ok(None),
+        SolverMethod::Exponential => ExponentialStepper::new(track, explicit_len, max_step)
+            .map(|stepper| Some(Box::new(stepper)))
+            .map_err(|message| {
+                ModelError::Parameter(ParameterError {
+                    parameter: "solver.method".into(),
+                    message,
+                })
+            }),
+    }
+}
+
 /// The monolithic model with its state and clock.
 #[derive(Debug, Clone)]
 pub struct Monolithic {
@@ -168,6 +223,12 @@ impl Monolithic {
         motion_now.check(0.0)?;
         let track = Track::new(&params.track);
         let modes = track.mode_count();
+        let exponential = exponential_stepper(
+            params.solver.method,
+            &track,
+            VEHICLE_STATES,
+            params.solver.max_step,
+        )?;
         let system = CoupledSystem {
             vehicle: Vehicle::new(&params.vehicle),
             contacts: WheelRailContacts::new(params.contact.hertz_coefficient, modes),
@@ -204,7 +265,8 @@ impl Monolithic {
         );
         Ok(Monolithic {
             system,
-            trajectory: Trajectory::new(state, params.solver.max_step),
+            trajectory: Trajectory::new(state, params.solver.max_step)
+                .with_exponential(exponential),
             motion_now,
         })
     }
@@ -307,9 +369,9 @@ impl Monolithic {
     }
 
     /// Advances to `end` under `motion` (speed, acceleration and slip velocities, polynomials
-    /// in the time since now), in RK4 steps of at most `max_step`, of any
-    /// sign (standstill and reversing are fine); the travelling window follows the vehicle
-    /// between steps. On a fixed rail (`track.travelling = false`) a wheel that would pass a
+    /// in the time since now), in steps of at most `max_step` (RK4 or the exponential scheme,
+    /// `solver.method`), of any sign (standstill and reversing are fine); the travelling
+    /// window follows the vehicle between steps. On a fixed rail (`track.travelling = false`) a wheel that would pass a
     /// rail support stops the run there: the model advances as far as the rail allows and says
     /// so (`Advanced::RailEnd`). On error (bad input, divergence) the model is left as it was
     /// before the call.
@@ -332,7 +394,7 @@ impl Monolithic {
         self.system.motion = motion;
         let result = self
             .trajectory
-            .advance(&mut self.system, target, &WATCHED_WHEELS);
+            .advance_track(&mut self.system, target, &WATCHED_WHEELS);
         match result {
             Ok(covered) => {
                 let time = self.trajectory.time();

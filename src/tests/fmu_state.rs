@@ -1283,3 +1283,40 @@ fn serialized_states_keep_and_check_the_enumeration() {
     }
     fmu.free_state(state);
 }
+
+/// With `solver.method = exponential` (70 rail modes on 30 sleepers: beyond RK4's limit at the
+/// default step), FMU states continue bit-identically, set again and after serialization.
+#[test]
+fn exponential_states_continue_bit_identically() {
+    for model in ["VehicleTrack", "Track"] {
+        let (before, after) = (20, 30);
+        let fmu = Fmu::new(model);
+        fmu.small();
+        fmu.set_integer("track.modeCount", 70);
+        fmu.set_integer("solver.method", 2);
+        fmu.initialize(1.0);
+        fmu.run(0, before, true);
+        fmu.set_inputs(before);
+        let state = fmu.get_state();
+        let bytes = fmu.serialize(state);
+        let first = fmu.run(before, after, false);
+        assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2Status::Ok);
+        assert!(
+            fmu.run(before, after, false) == first,
+            "{model}: the run after SetFMUstate differs"
+        );
+        let fresh = Fmu::new(model);
+        let (status, restored) = fresh.deserialize(&bytes);
+        assert_eq!(status, fmi2Status::Ok, "{model}");
+        assert_eq!(
+            unsafe { fmi2SetFMUstate(fresh.c, restored) },
+            fmi2Status::Ok
+        );
+        assert!(
+            fresh.run(before, after, false) == first,
+            "{model}: the run after DeSerialize differs"
+        );
+        fresh.free_state(restored);
+        fmu.free_state(state);
+    }
+}

@@ -114,7 +114,7 @@ pub fn run_split(
     let mut track = TrackSubsystem::new(
         &params.track,
         &params.contact,
-        params.solver.max_step,
+        &params.solver,
         loads,
         positions,
         speed,

@@ -107,6 +107,16 @@ def test_recommended_scheme_reproduces_s4(paths):
     assert_matches_monolithic(run, ref, "S4, recommended, 78 us")
 
 
+def test_recommended_scheme_with_the_exponential_track(paths):
+    # Track.fmu and VehicleTrack.fmu with solver.method = exponential and K = 4N at 78 us (a
+    # mode count RK4 refuses at that step); Vehicle.fmu has no such parameter.
+    start = {**S4, "solver.method": 2, "track.modeCount": 400}
+    ref = monolithic(paths, start, 0.1, PAPER_STEP, "S4-exponential")
+    run = split(paths, start, 0.1, PAPER_STEP)
+    assert ref.contact_force[:, 0].max() == pytest.approx(219.97e3, rel=1e-3)
+    assert_matches_monolithic(run, ref, "S4, exponential track, recommended, 78 us")
+
+
 def test_recommended_scheme_reproduces_s1(paths):
     ref = monolithic(paths, S1, S1_STOP, PAPER_STEP, "S1")
     run = split(paths, S1, S1_STOP, PAPER_STEP)

@@ -558,6 +558,21 @@ def test_solver_method_values_other_than_its_items_are_refused_by_the_set_call(
         slave.freeInstance()
 
 
+def test_exponential_method_gives_the_converged_s4_peaks_at_the_paper_step(fmu_path):
+    # solver.method = exponential (2) with K = 4N = 400 modes at 78 us (RK4 would need 17 us):
+    # MODEL.md's values converged in the mode count, within 0.1 % (the 78 us output grid).
+    start = {**S4_START, "solver.method": 2, "track.modeCount": 400}
+    result = fmpy.simulate_fmu(
+        str(fmu_path),
+        start_values=start,
+        stop_time=S4_STOP,
+        output_interval=PAPER_STEP,
+        output=["wheel[1].contactForce", "wheel[2].contactForce"],
+    )
+    assert_rel(result["wheel[1].contactForce"].max(), 219.97e3, 1e-3, "peak P1")
+    assert_rel(result["wheel[2].contactForce"].max(), 127.28e3, 1e-3, "peak P2")
+
+
 def test_negative_max_step_is_an_error_naming_the_variable(unzip_dir, model_description):
     err = initialize_with(unzip_dir, model_description, "bad step", {"solver.maxStep": -1e-5})
     assert err is not None

@@ -1,0 +1,97 @@
+//! The exponential scheme against RK4 as the rail mode count grows: N = 100 sleepers,
+//! K = 100, 200, 400, 800 rail modes, S1 driven in 78 µs communication steps. The exponential
+//! scheme steps at 78 µs whatever K; RK4 at the largest step its stability allows
+//! (`ω_K·h ≤ 2.5`, an equal division of the 78 µs communication step).
+//!
+//! `cargo bench --bench exponential`. Each case is built untimed (the set-up column times the
+//! construction, which for the exponential scheme computes the block propagators), run once
+//! to warm up, then timed several times; the best run is the least disturbed by other load on
+//! a shared machine, the median shows how noisy it was.
+
+use railvti::model::params::{SolverMethod, MAX_RK4_OMEGA_STEP};
+use railvti::model::{InputSignal, Monolithic, Parameters, Scenario};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+const COMMUNICATION_STEP: f64 = 78e-6;
+const SPAN: f64 = 0.2;
+const TIMED_RUNS: usize = 5;
+
+struct Case {
+    method: SolverMethod,
+    modes: usize,
+    step: f64,
+    params: Parameters,
+}
+
+fn case(method: SolverMethod, modes: usize) -> Case {
+    let mut params = Scenario::S1.parameters();
+    params.track.mode_count = modes;
+    params.solver.method = method;
+    let step = match method {
+        SolverMethod::Exponential => COMMUNICATION_STEP,
+        SolverMethod::Rk4 => {
+            let stable = MAX_RK4_OMEGA_STEP / params.track.rail_mode_frequency(modes);
+            COMMUNICATION_STEP / (COMMUNICATION_STEP / stable).ceil()
+        }
+    };
+    params.solver.max_step = step;
+    Case {
+        method,
+        modes,
+        step,
+        params,
+    }
+}
+
+fn run_once(case: &Case) -> (Duration, Duration) {
+    let built = Instant::now();
+    let mut model = Monolithic::new(&case.params).expect("benchmark parameters are valid");
+    let set_up = built.elapsed();
+    let speed = InputSignal::held(case.params.speed);
+    let steps = (SPAN / COMMUNICATION_STEP).round() as usize;
+    let start = Instant::now();
+    for n in 1..=steps {
+        model
+            .advance(n as f64 * COMMUNICATION_STEP, speed)
+            .expect("the run does not fail");
+        black_box(model.outputs());
+    }
+    let elapsed = start.elapsed();
+    black_box(model.state());
+    (set_up, elapsed)
+}
+
+fn main() {
+    let mut cases = Vec::new();
+    for modes in [100, 200, 400, 800] {
+        cases.push(case(SolverMethod::Exponential, modes));
+        cases.push(case(SolverMethod::Rk4, modes));
+    }
+    println!(
+        "S1 parameters, N = 100, {SPAN} s in {} µs communication steps; best and median of \
+         {TIMED_RUNS} runs after one warm-up (a shared machine: the best is the figure)\n",
+        COMMUNICATION_STEP * 1e6
+    );
+    println!("| K | method | step (µs) | ms per simulated s (best) | (median) | µs per step (best) | set-up (ms) |");
+    println!("|---:|---|---:|---:|---:|---:|---:|");
+    for case in &cases {
+        run_once(case);
+        let mut runs: Vec<(Duration, Duration)> = (0..TIMED_RUNS).map(|_| run_once(case)).collect();
+        runs.sort_by_key(|r| r.1);
+        let best = runs[0].1.as_secs_f64();
+        let median = runs[runs.len() / 2].1.as_secs_f64();
+        let set_up = runs.iter().map(|r| r.0).min().unwrap_or_default();
+        let steps = SPAN / case.step;
+        println!(
+            "| {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} |",
+            case.modes,
+            case.method.name(),
+            case.step * 1e6,
+            best * 1e3 / SPAN,
+            median * 1e3 / SPAN,
+            best * 1e6 / steps,
+            set_up.as_secs_f64() * 1e3
+        );
+    }
+}

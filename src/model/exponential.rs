@@ -1,0 +1,793 @@
+//! Exponential time integration: every linear track block is propagated exactly over a step,
+//! only the contact forces (and the states outside the track, the vehicle's) are integrated
+//! by quadrature, so the step is set by the contact and the flat, not by the stiffest rail mode.
+//!
+//! # The scheme
+//! The track obeys `ż = L z + B g(t)` with `L` block diagonal (`Track::blocks`, MODEL.md
+//! "Structure worth knowing") and `g` the generalized loads of the two contact forces, the only
+//! non-linear term. The step is the five-stage exponential Runge–Kutta scheme of Hochbruck and
+//! Ostermann (SIAM J. Numer. Anal. 43, 2005, eq. 5.19), of order 4 also when `hL` is large
+//! (the Cox–Matthews ETDRK4 scheme drops to order 2–3 there: 6× per halving on S4 with
+//! K = 4N). With `φ_{k,i} = φ_k(c_i hL)`, `c = (0, ½, ½, 1, ½)`:
+//!
+//! ```text
+//! U_i = e^{c_i hL} z + h Σ_j a_ij B g(U_j, t + c_j h),      z⁺ = e^{hL} z + h Σ_i b_i B g_i
+//! a21 = ½φ_{1,2}
+//! a31 = ½φ_{1,3} − φ_{2,3},  a32 = φ_{2,3}
+//! a41 = φ_{1,4} − 2φ_{2,4},  a42 = a43 = φ_{2,4}
+//! a52 = a53 = ½φ_{2,5} − φ_{3,4} + ¼φ_{2,4} − ½φ_{3,5},  a54 = ¼φ_{2,5} − a52,
+//! a51 = ½φ_{1,5} − 2a52 − a54
+//! b1 = φ1 − 3φ2 + 4φ3,  b2 = b3 = 0,  b4 = −φ2 + 4φ3,  b5 = 4φ2 − 8φ3   (φ_k of hL)
+//! ```
+//!
+//! On states with `L = 0` (the vehicle) the coefficients are those of a classical fourth-order
+//! Runge–Kutta tableau, so the vehicle is integrated by it with the same contact forces. A
+//! constant load is propagated exactly, so the static equilibrium is a fixed point to
+//! round-off.
+//!
+//! The contact forces need only the rail displacement under each wheel, so the stages need
+//! only the rail rows of `e^{hL/2} z` and of `e^{hL} z`; the whole block is propagated once per
+//! step.
+//!
+//! # The propagators
+//! For each block and each step size they are computed once (`nalgebra`'s matrix
+//! exponential), from the augmented matrix `[[τL, τB, 0, 0], [0, 0, I, 0], [0, 0, 0, I],
+//! [0, 0, 0, 0]]`, whose exponential holds `e^{τL}`, `φ1(τL)τB`, `φ2(τL)τB`, `φ3(τL)τB` in its
+//! first block row (Saad 1992). Each rate is scaled by its own natural frequency first, so the
+//! matrix passed to the exponential has a norm of order `ω_K·τ`, not `ω_K²·τ`.
+//!
+//! # Data layout
+//! Blocks of the same shape form a group; a group's matrices are stored entry by entry with
+//! the blocks innermost (`[entry][block]`), so every matrix–vector product is a loop over
+//! independent blocks that vectorises without reordering any sum (same bits on every CPU).
+
+use std::sync::Arc;
+
+use nalgebra::DMatrix;
+
+use super::integrator::OdeSystem;
+use super::track::{dot, Track, TrackBlock};
+
+/// The non-linear part of the model around the track: the two contact forces, and the rates of
+/// the states integrated explicitly (the vehicle's, none for the track alone).
+pub trait ContactForcing {
+    /// Positions of the two point loads along the rail at `time`.
+    fn load_positions(&self, time: f64) -> [f64; 2];
+
+    /// Contact forces at `time` for the explicit states `explicit` and the rail displacement
+    /// under each wheel `rail`; writes the explicit states' rates into `explicit_rate`.
+    fn contact_forces(
+        &mut self,
+        time: f64,
+        explicit: &[f64],
+        rail: [f64; 2],
+        explicit_rate: &mut [f64],
+    ) -> [f64; 2];
+}
+
+/// Relative difference below which two step sizes share their propagators (the round-off of
+/// communication points `t + h`: using the cached step shifts the track's clock by less than
+/// 1e-9 of a step).
+const STEP_MATCH: f64 = 1e-9;
+
+/// How many step sizes keep their propagators (a fixed communication step needs two at most:
+/// the full and the last, shortened sub-step).
+const CACHED_STEPS: usize = 4;
+
+/// Relative slack of a remaining interval (as `integrator::integrate`).
+const TIME_SLACK: f64 = 1e-9;
+
+/// Blocks of one shape.
+#[derive(Debug, Clone)]
+struct Group {
+    /// Rail modes per block `r` and states per block `s` (`2(r + 2)` with a sleeper mode,
+    /// `2r` without).
+    rails: usize,
+    states: usize,
+    blocks: usize,
+    /// Length of one row of a `[entry][block]` array: `blocks` rounded up to whole `LANES`
+    /// (the blocks beyond `blocks` hold zeros and are never gathered or scattered).
+    stride: usize,
+    /// `[row][block]`: index of each state row of each block in the track state.
+    state_index: Vec<usize>,
+    /// `[slot][block]`: the 0-based rail mode of each rail slot.
+    rail_mode: Vec<usize>,
+    /// The blocks, for computing propagators of further step sizes.
+    members: Vec<TrackBlock>,
+}
+
+/// A group's propagators for one step size, `[entry][block]`.
+#[derive(Debug, Clone)]
+struct GroupPropagators {
+    /// `e^{hL}` (s × s).
+    full: Vec<f64>,
+    /// Rail rows of `e^{hL/2}` (r × s).
+    half_rail: Vec<f64>,
+    /// Rail rows (r × r) of the stage coefficients `h·a_ij(hL)·B`, in the order of `STAGE`.
+    stage: [Vec<f64>; 8],
+    /// `h·b_i(hL)·B` of stages 1, 4 and 5 (s × r).
+    inputs: [Vec<f64>; 3],
+}
+
+/// The stage coefficients kept (rail rows): a21, a31, a32, a41, a42 (= a43), a51, a52 (= a53),
+/// a54.
+const A21: usize = 0;
+const A31: usize = 1;
+const A32: usize = 2;
+const A41: usize = 3;
+const A42: usize = 4;
+const A51: usize = 5;
+const A52: usize = 6;
+const A54: usize = 7;
+
+#[derive(Debug)]
+struct Propagators {
+    step: f64,
+    groups: Vec<GroupPropagators>,
+}
+
+/// Work space of one group.
+#[derive(Debug, Clone)]
+struct GroupWork {
+    state: Vec<f64>,
+    propagated: Vec<f64>,
+    half_rail: Vec<f64>,
+    stage_rail: Vec<f64>,
+    /// Generalized loads of stages 1–5 and the sum of stages 2 and 3 (r × blocks each).
+    loads: [Vec<f64>; 6],
+    /// Mode shapes `[wheel][t, t + h/2, t + h]` in the group's rail layout.
+    shapes: [[Vec<f64>; 3]; 2],
+}
+
+/// The exponential integrator of one track (and the explicit states beside it).
+#[derive(Debug, Clone)]
+pub struct ExponentialStepper {
+    groups: Arc<Vec<Group>>,
+    work: Vec<GroupWork>,
+    cache: Vec<Arc<Propagators>>,
+    /// Offset of the track in the whole state (the explicit states come first).
+    explicit_len: usize,
+    /// The track, for its mode shapes (the same values as the right-hand side uses).
+    track: Track,
+    /// Positions of the shapes held in `work.shapes`.
+    shape_positions: [[f64; 3]; 2],
+    shape_buffer: Vec<f64>,
+    /// Explicit-state stages: rates 1–5 and the stage state.
+    explicit_rates: [Vec<f64>; 5],
+    explicit_stage: Vec<f64>,
+    /// The widest vector code path this CPU runs.
+    path: CodePath,
+}
+
+/// The builds of the step: the same code compiled for baseline x86-64 or AVX2 (no fused
+/// multiply–add in either: the same bits, only the speed differs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum CodePath {
+    Baseline,
+    #[cfg(target_arch = "x86_64")]
+    Avx2,
+}
+
+impl CodePath {
+    fn fastest() -> CodePath {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::is_x86_feature_detected!("avx2") {
+                return CodePath::Avx2;
+            }
+        }
+        CodePath::Baseline
+    }
+}
+
+impl ExponentialStepper {
+    /// The integrator for `track`, with `explicit_len` explicit states before the track state,
+    /// and its propagators for `step` computed at once. `Err` if they are not finite (track
+    /// parameters beyond any physical meaning).
+    pub fn new(track: &Track, explicit_len: usize, step: f64) -> Result<Self, String> {
+        let mut shapes: Vec<(usize, bool, Vec<TrackBlock>)> = Vec::new();
+        for block in track.blocks() {
+            let key = (block.rail_modes.len(), block.sleeper_mode.is_some());
+            match shapes.iter_mut().find(|(r, s, _)| (*r, *s) == key) {
+                Some((_, _, members)) => members.push(block),
+                None => shapes.push((key.0, key.1, vec![block])),
+            }
+        }
+        let positions = track.positions_count();
+        let groups: Vec<Group> = shapes
+            .into_iter()
+            .map(|(rails, _, members)| {
+                let blocks = members.len();
+                let stride = blocks.div_ceil(LANES) * LANES;
+                let dof = members.first().map_or(0, TrackBlock::dof);
+                let states = 2 * dof;
+                let mut state_index = vec![0; states * stride];
+                let mut rail_mode = vec![0; rails * stride];
+                for (b, block) in members.iter().enumerate() {
+                    for (row, &index) in block.state_index.iter().enumerate() {
+                        state_index[row * stride + b] = index;
+                        state_index[(dof + row) * stride + b] = positions + index;
+                    }
+                    for (slot, &k) in block.rail_modes.iter().enumerate() {
+                        rail_mode[slot * stride + b] = k;
+                    }
+                }
+                Group {
+                    rails,
+                    states,
+                    blocks,
+                    stride,
+                    state_index,
+                    rail_mode,
+                    members,
+                }
+            })
+            .collect();
+        let work = groups
+            .iter()
+            .map(|g| {
+                let rail = || vec![0.0; g.rails * g.stride];
+                GroupWork {
+                    state: vec![0.0; g.states * g.stride],
+                    propagated: vec![0.0; g.states * g.stride],
+                    half_rail: rail(),
+                    stage_rail: rail(),
+                    loads: std::array::from_fn(|_| rail()),
+                    shapes: [[rail(), rail(), rail()], [rail(), rail(), rail()]],
+                }
+            })
+            .collect();
+        let mut stepper = ExponentialStepper {
+            groups: Arc::new(groups),
+            work,
+            cache: Vec::new(),
+            explicit_len,
+            track: track.clone(),
+            shape_positions: [[f64::NAN; 3]; 2],
+            shape_buffer: vec![0.0; track.mode_count()],
+            explicit_rates: std::array::from_fn(|_| vec![0.0; explicit_len]),
+            explicit_stage: vec![0.0; explicit_len],
+            path: CodePath::fastest(),
+        };
+        stepper.propagators(step)?;
+        Ok(stepper)
+    }
+
+    /// The same integrator on the baseline code path only (to check that both paths agree).
+    pub fn baseline(mut self) -> Self {
+        self.path = CodePath::Baseline;
+        self
+    }
+
+    /// The propagators for `step`, from the cache or computed now.
+    fn propagators(&mut self, step: f64) -> Result<Arc<Propagators>, String> {
+        if let Some(position) = self
+            .cache
+            .iter()
+            .position(|p| (p.step - step).abs() <= STEP_MATCH * step)
+        {
+            let found = self.cache.remove(position);
+            self.cache.insert(0, found.clone());
+            return Ok(found);
+        }
+        let groups = self
+            .groups
+            .iter()
+            .map(|group| group_propagators(group, step))
+            .collect::<Result<Vec<_>, _>>()?;
+        let computed = Arc::new(Propagators { step, groups });
+        self.cache.insert(0, computed.clone());
+        self.cache.truncate(CACHED_STEPS);
+        Ok(computed)
+    }
+
+    /// Advances `state` (explicit states, then the track) from `*time` to exactly `end` in
+    /// equal steps of at most `max_step`, calling `check` after every step; stops at the first
+    /// error, and letting the system change its coordinates between steps (the travelling
+    /// window's shift, `OdeSystem::between_steps`). Equal steps keep the number of step sizes
+    /// (and propagators) small.
+    pub fn integrate<S: ContactForcing + OdeSystem>(
+        &mut self,
+        system: &mut S,
+        time: &mut f64,
+        state: &mut [f64],
+        end: f64,
+        max_step: f64,
+        mut check: impl FnMut(f64, &[f64]) -> Result<(), super::ModelError>,
+    ) -> Result<(), super::ModelError> {
+        let start = *time;
+        let span = end - start;
+        if span <= TIME_SLACK * max_step {
+            *time = end;
+            return Ok(());
+        }
+        let count = (span / max_step * (1.0 - TIME_SLACK)).ceil().max(1.0);
+        let step = span / count;
+        let propagators = self
+            .propagators(step)
+            .map_err(|what| super::ModelError::Diverged { time: start, what })?;
+        // `count` is at most MAX_STEPS_PER_CALL (checked by the caller's span check).
+        let steps = count as u64;
+        for index in 0..steps {
+            let t = start + index as f64 * step;
+            self.step(system, &propagators, t, state);
+            *time = if index + 1 == steps {
+                end
+            } else {
+                start + (index + 1) as f64 * step
+            };
+            check(*time, state)?;
+            // The track blocks are the same in every window (a uniform line), so the
+            // propagators stay valid; the state is gathered afresh at every step and the mode
+            // shapes are cached by window coordinate.
+            system.between_steps(*time, state);
+        }
+        Ok(())
+    }
+
+    fn step<S: ContactForcing>(
+        &mut self,
+        system: &mut S,
+        propagators: &Propagators,
+        time: f64,
+        state: &mut [f64],
+    ) {
+        match self.path {
+            // SAFETY: the path is chosen only where `is_x86_feature_detected!` found AVX2.
+            #[cfg(target_arch = "x86_64")]
+            #[allow(unsafe_code)] // SIMD: the AVX2 build of the same step
+            CodePath::Avx2 => unsafe { step_avx2(self, system, propagators, time, state) },
+            CodePath::Baseline => exponential_step(self, system, propagators, time, state),
+        }
+    }
+
+    /// The mode shapes of both wheels at `t`, `t + h/2`, `t + h` in the group layouts; the one
+    /// at `t` is usually the end of the previous step.
+    fn update_shapes<S: ContactForcing>(&mut self, system: &S, time: f64, step: f64) {
+        let times = [time, time + 0.5 * step, time + step];
+        let positions = times.map(|t| system.load_positions(t));
+        // Per wheel, its positions at the three instants.
+        let by_wheel = [0, 1].map(|wheel| positions.map(|at| at[wheel]));
+        for (wheel, wheel_positions) in by_wheel.iter().enumerate() {
+            let x0 = wheel_positions[0];
+            if self.shape_positions[wheel][0].to_bits() != x0.to_bits()
+                && self.shape_positions[wheel][2].to_bits() == x0.to_bits()
+            {
+                for work in &mut self.work {
+                    work.shapes[wheel].swap(0, 2);
+                }
+                self.shape_positions[wheel].swap(0, 2);
+            }
+            for (slot, &x) in wheel_positions.iter().enumerate() {
+                if self.shape_positions[wheel][slot].to_bits() == x.to_bits() {
+                    continue;
+                }
+                if let Some(from) =
+                    (0..slot).find(|&s| self.shape_positions[wheel][s].to_bits() == x.to_bits())
+                {
+                    for work in &mut self.work {
+                        let (low, high) = work.shapes[wheel].split_at_mut(slot);
+                        high[0].copy_from_slice(&low[from]);
+                    }
+                } else {
+                    self.compute_shape(wheel, slot, x);
+                }
+                self.shape_positions[wheel][slot] = x;
+            }
+        }
+    }
+
+    fn compute_shape(&mut self, wheel: usize, slot: usize, x: f64) {
+        self.track.mode_shape(x, &mut self.shape_buffer);
+        for (group, work) in self.groups.iter().zip(&mut self.work) {
+            let shape = &mut work.shapes[wheel][slot];
+            for (row, modes) in shape
+                .chunks_exact_mut(group.stride)
+                .zip(group.rail_mode.chunks_exact(group.stride))
+            {
+                for (value, &k) in row.iter_mut().zip(modes).take(group.blocks) {
+                    *value = self.shape_buffer[k];
+                }
+            }
+        }
+    }
+}
+
+/// The step compiled for AVX2 (no fused multiply–add: the same bits as the baseline).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
+unsafe fn step_avx2<S: ContactForcing>(
+    stepper: &mut ExponentialStepper,
+    system: &mut S,
+    propagators: &Propagators,
+    time: f64,
+    state: &mut [f64],
+) {
+    exponential_step(stepper, system, propagators, time, state);
+}
+
+/// Blocks per vector of the matrix–vector products (two AVX2 registers).
+const LANES: usize = 8;
+
+/// `out[i][b] (+)= Σ_j matrix[i][j][b]·x[j][b]` for `rows × cols` matrices, `stride` blocks (a
+/// multiple of `LANES`). For each group of `LANES` blocks a row is summed in the order
+/// j = 0, 1, …, so every code path gives the same bits.
+#[inline(always)]
+fn multiply(
+    out: &mut [f64],
+    matrix: &[f64],
+    x: &[f64],
+    rows: usize,
+    cols: usize,
+    stride: usize,
+    accumulate: bool,
+) {
+    for lane in (0..stride).step_by(LANES) {
+        for i in 0..rows {
+            let target = &mut out[i * stride + lane..i * stride + lane + LANES];
+            let mut sum = [0.0; LANES];
+            if accumulate {
+                sum.copy_from_slice(target);
+            }
+            for j in 0..cols {
+                let start = (i * cols + j) * stride + lane;
+                let entry = &matrix[start..start + LANES];
+                let value = &x[j * stride + lane..j * stride + lane + LANES];
+                for l in 0..LANES {
+                    sum[l] += entry[l] * value[l];
+                }
+            }
+            target.copy_from_slice(&sum);
+        }
+    }
+}
+
+/// Where the rail-mode displacements of a stage are.
+#[derive(Clone, Copy)]
+enum Rails {
+    /// The first rows of the gathered state (the stage at t).
+    State,
+    /// The stage rows computed for a, b or c.
+    Stage,
+}
+
+/// `Σ_groups shape · q` for one wheel: the rail displacement under it (`dot` stops at the
+/// shorter slice, the rail rows).
+#[inline(always)]
+fn rail_under(work: &[GroupWork], rails: Rails, wheel: usize, slot: usize) -> f64 {
+    work.iter()
+        .map(|w| {
+            let q = match rails {
+                Rails::State => &w.state,
+                Rails::Stage => &w.stage_rail,
+            };
+            dot(&w.shapes[wheel][slot], q)
+        })
+        .sum()
+}
+
+/// `loads = P_1·shape_1 + P_2·shape_2` at one of the three instants.
+#[inline(always)]
+fn set_loads(work: &mut [GroupWork], stage: usize, slot: usize, forces: [f64; 2]) {
+    for w in work {
+        let GroupWork { loads, shapes, .. } = w;
+        for ((g, s1), s2) in loads[stage]
+            .iter_mut()
+            .zip(&shapes[0][slot])
+            .zip(&shapes[1][slot])
+        {
+            *g = forces[0] * s1 + forces[1] * s2;
+        }
+    }
+}
+
+/// `y = y0 + Σ weight·k` over the explicit states (the classical tableau of the scheme).
+#[inline(always)]
+fn explicit_stage(stage: &mut [f64], start: &[f64], rates: &[Vec<f64>], weights: &[f64]) {
+    stage.copy_from_slice(start);
+    for (k, weight) in rates.iter().zip(weights) {
+        if *weight != 0.0 {
+            for (y, rate) in stage.iter_mut().zip(k) {
+                *y += weight * rate;
+            }
+        }
+    }
+}
+
+/// The rail rows of one stage: `rows of e^{c h L} z` plus `Σ coefficient·loads`.
+#[inline(always)]
+fn stage_rails(
+    groups: &[Group],
+    work: &mut [GroupWork],
+    propagators: &Propagators,
+    full_step: bool,
+    terms: &[(usize, usize)],
+) {
+    for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
+        let (r, n) = (group.rails, group.stride);
+        let start = if full_step {
+            &w.propagated[..r * n]
+        } else {
+            &w.half_rail[..]
+        };
+        w.stage_rail.copy_from_slice(start);
+        for &(coefficient, load) in terms {
+            multiply(
+                &mut w.stage_rail,
+                &p.stage[coefficient],
+                &w.loads[load],
+                r,
+                r,
+                n,
+                true,
+            );
+        }
+    }
+}
+
+/// One step of the exponential Runge–Kutta scheme (see the module docs) of the explicit
+/// states and the track.
+#[inline(always)]
+fn exponential_step<S: ContactForcing>(
+    stepper: &mut ExponentialStepper,
+    system: &mut S,
+    propagators: &Propagators,
+    time: f64,
+    state: &mut [f64],
+) {
+    let step = propagators.step;
+    let half = 0.5 * step;
+    stepper.update_shapes(system, time, step);
+    let ExponentialStepper {
+        groups,
+        work,
+        explicit_len,
+        explicit_rates: rates,
+        explicit_stage: stage,
+        ..
+    } = stepper;
+    let groups: &[Group] = groups;
+    let (explicit, track_state) = state.split_at_mut(*explicit_len);
+
+    // Gather the track state into the group layouts.
+    for (group, w) in groups.iter().zip(work.iter_mut()) {
+        for (row, indices) in w
+            .state
+            .chunks_exact_mut(group.stride)
+            .zip(group.state_index.chunks_exact(group.stride))
+        {
+            for (value, &index) in row.iter_mut().zip(indices).take(group.blocks) {
+                *value = track_state[index];
+            }
+        }
+    }
+
+    // Stage 1 at t.
+    let rail = [0, 1].map(|j| rail_under(work, Rails::State, j, 0));
+    let forces = system.contact_forces(time, explicit, rail, &mut rates[0]);
+    set_loads(work, 0, 0, forces);
+
+    // e^{hL} z and the rail rows of e^{hL/2} z.
+    for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
+        let (r, s, n) = (group.rails, group.states, group.stride);
+        multiply(&mut w.propagated, &p.full, &w.state, s, s, n, false);
+        multiply(&mut w.half_rail, &p.half_rail, &w.state, r, s, n, false);
+    }
+
+    // Stage 2 at t + h/2.
+    stage_rails(groups, work, propagators, false, &[(A21, 0)]);
+    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 1));
+    explicit_stage(stage, explicit, &rates[..1], &[half]);
+    let forces = system.contact_forces(time + half, stage, rail, &mut rates[1]);
+    set_loads(work, 1, 1, forces);
+
+    // Stage 3 at t + h/2.
+    stage_rails(groups, work, propagators, false, &[(A31, 0), (A32, 1)]);
+    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 1));
+    explicit_stage(stage, explicit, &rates[..2], &[0.0, half]);
+    let forces = system.contact_forces(time + half, stage, rail, &mut rates[2]);
+    set_loads(work, 2, 1, forces);
+    for w in work.iter_mut() {
+        let [_, g2, g3, _, _, sum] = &mut w.loads;
+        for ((total, a), b) in sum.iter_mut().zip(g2.iter()).zip(g3.iter()) {
+            *total = a + b;
+        }
+    }
+
+    // Stage 4 at t + h (a43 = a42).
+    stage_rails(groups, work, propagators, true, &[(A41, 0), (A42, 5)]);
+    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 2));
+    explicit_stage(stage, explicit, &rates[..3], &[0.0, half, half]);
+    let forces = system.contact_forces(time + step, stage, rail, &mut rates[3]);
+    set_loads(work, 3, 2, forces);
+
+    // Stage 5 at t + h/2 (a53 = a52).
+    stage_rails(
+        groups,
+        work,
+        propagators,
+        false,
+        &[(A51, 0), (A52, 5), (A54, 3)],
+    );
+    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 1));
+    explicit_stage(
+        stage,
+        explicit,
+        &rates[..4],
+        &[0.25 * step, 0.125 * step, 0.125 * step, 0.0],
+    );
+    let forces = system.contact_forces(time + half, stage, rail, &mut rates[4]);
+    set_loads(work, 4, 1, forces);
+
+    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5), scattered back.
+    for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
+        let (r, s, n) = (group.rails, group.states, group.stride);
+        let GroupWork {
+            loads, propagated, ..
+        } = w;
+        multiply(propagated, &p.inputs[0], &loads[0], s, r, n, true);
+        multiply(propagated, &p.inputs[1], &loads[3], s, r, n, true);
+        multiply(propagated, &p.inputs[2], &loads[4], s, r, n, true);
+        for (row, indices) in propagated
+            .chunks_exact(group.stride)
+            .zip(group.state_index.chunks_exact(group.stride))
+        {
+            for (value, &index) in row.iter().zip(indices).take(group.blocks) {
+                track_state[index] = *value;
+            }
+        }
+    }
+    let [k1, _, _, k4, k5] = &*rates;
+    let (sixth, two_thirds) = (step / 6.0, 2.0 * step / 3.0);
+    for (((y, a), d), e) in explicit.iter_mut().zip(k1).zip(k4).zip(k5) {
+        *y += sixth * (a + d) + two_thirds * e;
+    }
+}
+
+/// Row-major `rows × cols` entries of `matrix` into the `[entry][block]` layout at `block`.
+fn store(
+    target: &mut [f64],
+    matrix: &DMatrix<f64>,
+    rows: usize,
+    cols: usize,
+    block: usize,
+    blocks: usize,
+) {
+    for i in 0..rows {
+        for j in 0..cols {
+            target[(i * cols + j) * blocks + block] = matrix[(i, j)];
+        }
+    }
+}
+
+/// The propagators of every block of `group` for `step`.
+fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, String> {
+    let (r, s, n) = (group.rails, group.states, group.stride);
+    let mut out = GroupPropagators {
+        full: vec![0.0; s * s * n],
+        half_rail: vec![0.0; r * s * n],
+        stage: std::array::from_fn(|_| vec![0.0; r * r * n]),
+        inputs: std::array::from_fn(|_| vec![0.0; s * r * n]),
+    };
+    for (b, block) in group.members.iter().enumerate() {
+        let full = BlockFunctions::new(block, step)?;
+        let half = BlockFunctions::new(block, 0.5 * step)?;
+        store(&mut out.full, &full.exponential, s, s, b, n);
+        store(&mut out.half_rail, &half.exponential, r, s, b, n);
+        // P_k = h·φ_k(hL/2)·B, Q_k = h·φ_k(hL)·B.
+        let [p1, p2, p3] = half.phi.map(|m| m * 2.0);
+        let [q1, q2, q3] = &full.phi;
+        let a52 = &p2 * 0.5 - q3 + q2 * 0.25 - &p3 * 0.5;
+        let a54 = &p2 * 0.25 - &a52;
+        let a51 = &p1 * 0.5 - &a52 * 2.0 - &a54;
+        let stages = [
+            &p1 * 0.5,
+            &p1 * 0.5 - &p2,
+            p2.clone(),
+            q1 - q2 * 2.0,
+            q2.clone(),
+            a51,
+            a52,
+            a54,
+        ];
+        for (target, matrix) in out.stage.iter_mut().zip(&stages) {
+            store(target, matrix, r, r, b, n);
+        }
+        store(&mut out.inputs[0], &(q1 - q2 * 3.0 + q3 * 4.0), s, r, b, n);
+        store(&mut out.inputs[1], &(q3 * 4.0 - q2), s, r, b, n);
+        store(&mut out.inputs[2], &(q2 * 4.0 - q3 * 8.0), s, r, b, n);
+    }
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    if !(finite(&out.full)
+        && finite(&out.half_rail)
+        && out.stage.iter().all(|m| finite(m))
+        && out.inputs.iter().all(|m| finite(m)))
+    {
+        return Err(format!(
+            "the track's exact propagators over {step} s are not finite (track parameters \
+             beyond any physical range)"
+        ));
+    }
+    Ok(out)
+}
+
+/// `e^{τL}` and `φ_k(τL)·τB` (k = 1, 2, 3; only the columns of the rail-mode loads) of one
+/// block, in the block's state order (displacements, then rates).
+struct BlockFunctions {
+    exponential: DMatrix<f64>,
+    phi: [DMatrix<f64>; 3],
+}
+
+impl BlockFunctions {
+    fn new(block: &TrackBlock, tau: f64) -> Result<Self, String> {
+        let dof = block.dof();
+        let rails = block.rail_modes.len();
+        let states = 2 * dof;
+        let mass = DMatrix::from_row_slice(dof, dof, &block.mass);
+        let damping = DMatrix::from_row_slice(dof, dof, &block.damping);
+        let stiffness = DMatrix::from_row_slice(dof, dof, &block.stiffness);
+        let inverse_mass = mass
+            .try_inverse()
+            .ok_or_else(|| "a track block has a singular mass matrix".to_owned())?;
+        // Each rate scaled by its degree of freedom's natural frequency: ẋ = ω ṽ.
+        let frequency: Vec<f64> = (0..dof)
+            .map(|i| {
+                let omega = (block.stiffness[i * dof + i] / block.mass[i * dof + i]).sqrt();
+                if omega.is_finite() && omega > 1.0 {
+                    omega
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        let size = states + 3 * rails;
+        let mut augmented = DMatrix::<f64>::zeros(size, size);
+        let minus_ks = -(&inverse_mass * &stiffness);
+        let minus_cs = -(&inverse_mass * &damping);
+        for i in 0..dof {
+            // d x_i/dt = ω_i ṽ_i
+            augmented[(i, dof + i)] = tau * frequency[i];
+            for j in 0..dof {
+                // d ṽ_i/dt = (−M⁻¹K x − M⁻¹C ω ṽ)_i / ω_i
+                augmented[(dof + i, j)] = tau * minus_ks[(i, j)] / frequency[i];
+                augmented[(dof + i, dof + j)] =
+                    tau * minus_cs[(i, j)] * frequency[j] / frequency[i];
+            }
+        }
+        for slot in 0..rails {
+            // τB: the generalized load of rail slot `slot` on its rail-mode equation.
+            let mut load = vec![0.0; dof];
+            load[slot] = block.load_factor;
+            let load = &inverse_mass * nalgebra::DVector::from_vec(load);
+            for i in 0..dof {
+                augmented[(dof + i, states + slot)] = tau * load[i] / frequency[i];
+            }
+            // The chain that makes φ2 and φ3 appear in the next column blocks.
+            augmented[(states + slot, states + rails + slot)] = 1.0;
+            augmented[(states + rails + slot, states + 2 * rails + slot)] = 1.0;
+        }
+        let exponential = augmented.exp();
+        // Undo the scaling: rows of rates times ω, columns of rates divided by ω.
+        let scale_row = |i: usize| if i >= dof { frequency[i - dof] } else { 1.0 };
+        let mut propagator = DMatrix::<f64>::zeros(states, states);
+        for i in 0..states {
+            for j in 0..states {
+                propagator[(i, j)] = exponential[(i, j)] * scale_row(i) / scale_row(j);
+            }
+        }
+        let phi = [0, 1, 2].map(|k| {
+            let mut matrix = DMatrix::<f64>::zeros(states, rails);
+            for i in 0..states {
+                for slot in 0..rails {
+                    matrix[(i, slot)] = exponential[(i, states + k * rails + slot)] * scale_row(i);
+                }
+            }
+            matrix
+        });
+        Ok(BlockFunctions {
+            exponential: propagator,
+            phi,
+        })
+    }
+}
