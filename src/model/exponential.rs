@@ -65,10 +65,21 @@ pub trait ContactForcing {
     ) -> [f64; 2];
 }
 
-/// Relative difference below which two step sizes share their propagators (the round-off of
-/// communication points `t + h`: using the cached step shifts the track's clock by less than
-/// 1e-9 of a step).
-const STEP_MATCH: f64 = 1e-9;
+/// Low mantissa bits dropped from a step size before its propagators are looked up or
+/// computed: the steps `span / count` of communication intervals that differ by round-off
+/// (`t + h − t`) then map to one step size, and the propagators (so the results) depend on
+/// the step size alone, never on which step sizes the instance met before (a restored FMU
+/// state continues bit for bit in any instance). 32 significant bits leave the track's clock
+/// off by less than 2.4e-10 of a step; the last step of a call lands exactly on its end.
+const DROPPED_STEP_BITS: u32 = 20;
+
+/// `step` rounded to the nearest value with `52 − DROPPED_STEP_BITS` mantissa bits (`step` is
+/// positive and finite).
+fn canonical_step(step: f64) -> f64 {
+    let half = 1u64 << (DROPPED_STEP_BITS - 1);
+    let mask = !((1u64 << DROPPED_STEP_BITS) - 1);
+    f64::from_bits((step.to_bits() + half) & mask)
+}
 
 /// How many step sizes keep their propagators (a fixed communication step needs two at most:
 /// the full and the last, shortened sub-step).
@@ -261,10 +272,11 @@ impl ExponentialStepper {
 
     /// The propagators for `step`, from the cache or computed now.
     fn propagators(&mut self, step: f64) -> Result<Arc<Propagators>, String> {
+        let step = canonical_step(step);
         if let Some(position) = self
             .cache
             .iter()
-            .position(|p| (p.step - step).abs() <= STEP_MATCH * step)
+            .position(|p| p.step.to_bits() == step.to_bits())
         {
             let found = self.cache.remove(position);
             self.cache.insert(0, found.clone());
@@ -302,10 +314,12 @@ impl ExponentialStepper {
             return Ok(());
         }
         let count = (span / max_step * (1.0 - TIME_SLACK)).ceil().max(1.0);
-        let step = span / count;
         let propagators = self
-            .propagators(step)
+            .propagators(span / count)
             .map_err(|what| super::ModelError::Diverged { time: start, what })?;
+        // The step the propagators are for (`canonical_step`): the clocks of the steps are
+        // `start + index·step` and the last one is `end`.
+        let step = propagators.step;
         // `count` is at most MAX_STEPS_PER_CALL (checked by the caller's span check).
         let steps = count as u64;
         for index in 0..steps {

@@ -926,7 +926,48 @@ fn directional_derivative_of_the_toy() {
 /// fmi2GetReal (the outputs react to the inputs at once; no step).
 #[test]
 fn directional_derivatives_of_track_match_finite_differences() {
-    let fmu = running("Track", 20);
+    check_track_directional_derivatives(&running("Track", 20));
+}
+
+/// The same with `solver.method = exponential` and more rail modes than RK4 allows at the
+/// default step (70 on 30 sleepers), with the wheels driven along the line so that the window
+/// has moved (the outputs are those of the shifted modal state).
+#[test]
+fn directional_derivatives_of_track_match_finite_differences_with_the_exponential_scheme() {
+    let fmu = Fmu::new("Track");
+    fmu.small();
+    fmu.set_integer("track.modeCount", 70);
+    fmu.set_integer("solver.method", 2);
+    // Sleeper 40 (24 m) is beyond the first window (sleepers 1-30).
+    fmu.set_integer("monitor.sleeper", 40);
+    fmu.initialize(1.0);
+    let h = 1e-3;
+    let speed = fmu.get_real("speed");
+    let starts = [
+        fmu.get_real("wheel[1].position"),
+        fmu.get_real("wheel[2].position"),
+    ];
+    assert_eq!(fmu.get_real("monitor.padForce"), 0.0);
+    // 0.6 s at 70 km/h: 11.7 m, the window moves by some 15 bays.
+    for k in 0..600 {
+        for (j, start) in starts.iter().enumerate() {
+            let position = start + speed * h * k as f64;
+            let name = format!("wheel[{}].position", j + 1);
+            assert_eq!(fmu.set_real(&name, position), fmi2Status::Ok);
+        }
+        let status = unsafe { fmi2DoStep(fmu.c, h * k as f64, h, 1) };
+        assert_eq!(status, fmi2Status::Ok, "step {k}");
+    }
+    assert!(
+        fmu.get_real("monitor.padForce").abs() > 1.0,
+        "sleeper 40 is in the window"
+    );
+    assert!(fmu.get_real("wheel[1].contactForce") > 5e4);
+    check_track_directional_derivatives(&fmu);
+}
+
+/// Track.fmu's exact partial derivatives at its current instant against central differences.
+fn check_track_directional_derivatives(fmu: &Fmu) {
     let unknowns: Vec<u32> = [
         "wheel[1].contactForce",
         "wheel[1].railDisplacement",
@@ -1319,4 +1360,60 @@ fn exponential_states_continue_bit_identically() {
         fresh.free_state(restored);
         fmu.free_state(state);
     }
+}
+
+/// With `solver.method = exponential` and the travelling window moving (VehicleTrack.fmu at
+/// 70 km/h on a 30-sleeper window, 1 ms steps: a bay every 31 ms), a state taken after 0.3 s
+/// continues bit-identically through the next 0.2 s (some 6 shifts) when set again and when
+/// deserialized into another instance; the monitored sleeper 45 (27 m), outside the window
+/// at 0.3 s, comes into it on the way.
+#[test]
+fn exponential_states_with_a_moving_window_continue_bit_identically() {
+    let h = 1e-3;
+    let setup = || {
+        let fmu = Fmu::new("VehicleTrack");
+        fmu.small();
+        fmu.set_integer("track.modeCount", 70);
+        fmu.set_integer("solver.method", 2);
+        fmu.set_integer("monitor.sleeper", 45);
+        fmu.initialize(1.0);
+        fmu
+    };
+    let steps = |fmu: &Fmu, first: usize, count: usize| -> Vec<Vec<u64>> {
+        (first..first + count)
+            .map(|k| {
+                let status = unsafe { fmi2DoStep(fmu.c, h * k as f64, h, 1) };
+                assert_eq!(status, fmi2Status::Ok, "step {k}");
+                fmu.snapshot_bits()
+            })
+            .collect()
+    };
+    let fmu = setup();
+    steps(&fmu, 0, 300);
+    assert_eq!(fmu.get_real("monitor.padForce"), 0.0);
+    let state = fmu.get_state();
+    let bytes = fmu.serialize(state);
+    let first = steps(&fmu, 300, 200);
+    assert!(
+        fmu.get_real("monitor.padForce").abs() > 1.0,
+        "sleeper 45 came into the window"
+    );
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2Status::Ok);
+    assert!(
+        steps(&fmu, 300, 200) == first,
+        "the run after SetFMUstate differs"
+    );
+    let fresh = setup();
+    let (status, restored) = fresh.deserialize(&bytes);
+    assert_eq!(status, fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(fresh.c, restored) },
+        fmi2Status::Ok
+    );
+    assert!(
+        steps(&fresh, 300, 200) == first,
+        "the run after DeSerialize differs"
+    );
+    fresh.free_state(restored);
+    fmu.free_state(state);
 }
