@@ -39,12 +39,13 @@ class Slave:
         )
         self.fmu.instantiate()
 
-    def initialize(self):
+    def initialize(self, modes=30, method=1):
         if "track.sleeperCount" in self.vr:
             self.fmu.setInteger(
                 [self.vr["track.sleeperCount"], self.vr["track.modeCount"], self.vr["monitor.sleeper"]],
-                [30, 30, 15],
+                [30, modes, 15],
             )
+            self.fmu.setInteger([self.vr["solver.method"]], [method])
         self.fmu.setupExperiment(startTime=0.0, stopTime=1.0)
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
@@ -123,9 +124,12 @@ def test_bytes_of_another_model_are_refused(unzipped):
     track.fmu.freeInstance()
 
 
-def test_track_directional_derivatives_match_finite_differences(unzipped):
+# rk4 with K = N, and the exponential scheme (solver.method = 2) with K = 3N, beyond RK4's
+# stability at the default step.
+@pytest.mark.parametrize("modes, method", [(30, 1), (90, 2)])
+def test_track_directional_derivatives_match_finite_differences(unzipped, modes, method):
     track = Slave("Track", unzipped["Track"], "track")
-    track.initialize()
+    track.initialize(modes, method)
     track.run(0, 10)
     force = track.vr["wheel[1].contactForce"]
     for known, eps in [("wheel[1].treadDisplacement", 1e-9), ("wheel[1].position", 1e-6)]:
@@ -138,5 +142,6 @@ def test_track_directional_derivatives_match_finite_differences(unzipped):
         (minus,) = track.fmu.getReal([force])
         track.fmu.setReal([vr], [value])
         difference = (plus - minus) / (2 * eps)
+        assert exact != 0.0, known
         assert exact == pytest.approx(difference, rel=1e-5, abs=1e-6), known
     track.free()

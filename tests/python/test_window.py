@@ -45,7 +45,7 @@ class Slave:
     def set(self, values):
         for name, value in values.items():
             kind = self.vars[name].type
-            if kind == "Integer":
+            if kind in ("Integer", "Enumeration"):
                 self.fmu.setInteger([self.vr(name)], [int(value)])
             elif kind == "Boolean":
                 self.fmu.setBoolean([self.vr(name)], [bool(value)])
@@ -297,11 +297,15 @@ def run_steps(s, time, count, h=1e-3):
     return time, rows
 
 
+@pytest.mark.parametrize("method", ["rk4", "exponential"])
 @pytest.mark.parametrize("name", ["VehicleTrack", "Track"])
-def test_window_offset_is_saved_restored_serialized_and_reset(name):
+def test_window_offset_is_saved_restored_serialized_and_reset(name, method):
     # A 6.6 m window: at 70 km/h it moves a bay every 31 ms; after 0.5 s it has moved some
-    # 15 bays, and monitor.sleeper 30 (18 m) comes into it at about 0.6 s.
+    # 15 bays, and monitor.sleeper 30 (18 m) comes into it at about 0.6 s. The exponential
+    # scheme runs with three rail modes per bay (beyond RK4's limit at the default step).
     small = dict(SMALL)
+    if method == "exponential":
+        small.update({"solver.method": 2, "track.modeCount": 30})
     if name == "Track":
         del small["vehicle.initialPosition"]
         small.update({"wheel[1].position": 3.0, "wheel[2].position": 1.75})
