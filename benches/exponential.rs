@@ -3,7 +3,8 @@
 //! scheme steps at 78 µs whatever K; RK4 at the largest step its stability allows
 //! (`ω_K·h ≤ 2.5`, an equal division of the 78 µs communication step).
 //!
-//! `cargo bench --bench exponential`. Each case is built untimed (the set-up column times the
+//! `cargo bench --bench exponential` (`-- 400 exponential` runs only the cases whose mode count
+//! or method is named; e.g. for a profiler). Each case is built untimed (the set-up column times the
 //! construction, which for the exponential scheme computes the block propagators), run once
 //! to warm up, then timed several times; the best run is the least disturbed by other load on
 //! a shared machine, the median shows how noisy it was.
@@ -63,10 +64,24 @@ fn run_once(case: &Case) -> (Duration, Duration) {
 }
 
 fn main() {
+    let filters: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    let named = |modes: usize, method: SolverMethod| {
+        let mode_named = filters.iter().any(|f| f.parse() == Ok(modes));
+        let method_named = filters.iter().any(|f| f == method.name());
+        let any_mode = !filters.iter().any(|f| f.parse::<usize>().is_ok());
+        let any_method = !filters.iter().any(|f| f.parse::<usize>().is_err());
+        (mode_named || any_mode) && (method_named || any_method)
+    };
     let mut cases = Vec::new();
     for modes in [100, 200, 400, 800] {
-        cases.push(case(SolverMethod::Exponential, modes));
-        cases.push(case(SolverMethod::Rk4, modes));
+        for method in [SolverMethod::Exponential, SolverMethod::Rk4] {
+            if named(modes, method) {
+                cases.push(case(method, modes));
+            }
+        }
     }
     println!(
         "S1 parameters, N = 100, {SPAN} s in {} µs communication steps; best and median of \

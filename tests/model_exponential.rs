@@ -548,3 +548,36 @@ fn rk4_reproduces_s4_bit_for_bit() {
 /// FNV-1a 64 of the bits of S4's contact forces (front, rear at every 78 µs), as computed by
 /// the RK4 code before the exponential scheme was added.
 const RK4_S4_HASH: u64 = 0x9742_2a42_3ffd_4814;
+
+/// FNV-1a 64 of the bits of a contact-force history.
+fn history_hash(history: &[[f64; 2]]) -> u64 {
+    history
+        .iter()
+        .flat_map(|p| p.iter())
+        .fold(0xcbf2_9ce4_8422_2325u64, |h, v| {
+            v.to_bits().to_le_bytes().iter().fold(h, |h, b| {
+                (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3)
+            })
+        })
+}
+
+/// The exponential scheme's bits are pinned too (K = N and K = 4N on S4 at 78 µs), so that a
+/// faster implementation of the same sums is shown to be the same computation.
+#[test]
+fn exponential_bits_are_pinned() {
+    let hashes = [100, 400].map(|modes| {
+        let params = exponential(Scenario::S4.parameters(), modes, PAPER_STEP);
+        let hash = history_hash(&contact_history(
+            &params,
+            Scenario::S4.duration(),
+            PAPER_STEP,
+        ));
+        eprintln!("S4 exponential K = {modes}: history hash {hash:#018x}");
+        hash
+    });
+    assert_eq!(hashes, [EXPONENTIAL_S4_K100_HASH, EXPONENTIAL_S4_K400_HASH]);
+}
+
+/// FNV-1a 64 of S4's contact forces with the exponential scheme (K = N, K = 4N at 78 µs).
+const EXPONENTIAL_S4_K100_HASH: u64 = 0x5fc4_c4e2_1385_8104;
+const EXPONENTIAL_S4_K400_HASH: u64 = 0xc47a_389b_26c0_b81d;

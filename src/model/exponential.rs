@@ -37,9 +37,13 @@
 //! matrix passed to the exponential has a norm of order `ω_K·τ`, not `ω_K²·τ`.
 //!
 //! # Data layout
-//! Blocks of the same shape form a group; a group's matrices are stored entry by entry with
-//! the blocks innermost (`[entry][block]`), so every matrix–vector product is a loop over
-//! independent blocks that vectorises without reordering any sum (same bits on every CPU).
+//! Blocks of the same shape form a group; a group's vectors are stored row by row with the
+//! blocks innermost (`[row][block]`), its matrices per group of `LANES` blocks with the blocks
+//! innermost (`[lane group][entry][lane]`), so every matrix–vector product is a loop over
+//! independent blocks that vectorises without reordering any sum (same bits on every CPU) and
+//! reads each matrix once, in order. A row of a group is mostly a run of consecutive state
+//! values (the rail modes that alias onto sleeper modes 1, 2, … are k = m, 2(N+1) − m, …):
+//! such rows are gathered and scattered as slices.
 
 use std::sync::Arc;
 
@@ -103,11 +107,82 @@ struct Group {
     state_index: Vec<usize>,
     /// `[slot][block]`: the 0-based rail mode of each rail slot.
     rail_mode: Vec<usize>,
+    /// How each row of `state_index` and of `rail_mode` runs through the track state.
+    state_runs: Vec<Run>,
+    rail_runs: Vec<Run>,
     /// The blocks, for computing propagators of further step sizes.
     members: Vec<TrackBlock>,
 }
 
-/// A group's propagators for one step size, `[entry][block]`.
+/// How one row of a group's indices runs through a vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Run {
+    /// `start, start + 1, …`
+    Ascending(usize),
+    /// `start, start − 1, …`
+    Descending(usize),
+    /// Anything else (the `[row][block]` indices are used).
+    Scattered,
+}
+
+impl Run {
+    fn of(indices: &[usize]) -> Run {
+        let Some(&start) = indices.first() else {
+            return Run::Scattered;
+        };
+        if indices.iter().enumerate().all(|(b, &i)| i == start + b) {
+            Run::Ascending(start)
+        } else if indices
+            .iter()
+            .enumerate()
+            .all(|(b, &i)| start.checked_sub(b) == Some(i))
+        {
+            Run::Descending(start)
+        } else {
+            Run::Scattered
+        }
+    }
+
+    /// `row[b] = source[indices[b]]`.
+    #[inline(always)]
+    fn gather(self, row: &mut [f64], indices: &[usize], source: &[f64]) {
+        match self {
+            Run::Ascending(start) => row.copy_from_slice(&source[start..start + row.len()]),
+            Run::Descending(start) => {
+                let from = &source[start + 1 - row.len()..=start];
+                for (value, s) in row.iter_mut().zip(from.iter().rev()) {
+                    *value = *s;
+                }
+            }
+            Run::Scattered => {
+                for (value, &index) in row.iter_mut().zip(indices) {
+                    *value = source[index];
+                }
+            }
+        }
+    }
+
+    /// `target[indices[b]] = row[b]`.
+    #[inline(always)]
+    fn scatter(self, row: &[f64], indices: &[usize], target: &mut [f64]) {
+        match self {
+            Run::Ascending(start) => target[start..start + row.len()].copy_from_slice(row),
+            Run::Descending(start) => {
+                let to = &mut target[start + 1 - row.len()..=start];
+                for (t, value) in to.iter_mut().rev().zip(row) {
+                    *t = *value;
+                }
+            }
+            Run::Scattered => {
+                for (value, &index) in row.iter().zip(indices) {
+                    target[index] = *value;
+                }
+            }
+        }
+    }
+}
+
+/// A group's propagators for one step size (layout of `multiply`).
 #[derive(Debug, Clone)]
 struct GroupPropagators {
     /// `e^{hL}` (s × s).
@@ -223,11 +298,19 @@ impl ExponentialStepper {
                         rail_mode[slot * stride + b] = k;
                     }
                 }
+                let runs = |indices: &[usize]| {
+                    indices
+                        .chunks_exact(stride)
+                        .map(|row| Run::of(&row[..blocks]))
+                        .collect()
+                };
                 Group {
                     rails,
                     states,
                     blocks,
                     stride,
+                    state_runs: runs(&state_index),
+                    rail_runs: runs(&rail_mode),
                     state_index,
                     rail_mode,
                     members,
@@ -395,13 +478,12 @@ impl ExponentialStepper {
         self.track.mode_shape(x, &mut self.shape_buffer);
         for (group, work) in self.groups.iter().zip(&mut self.work) {
             let shape = &mut work.shapes[wheel][slot];
-            for (row, modes) in shape
+            for ((row, modes), run) in shape
                 .chunks_exact_mut(group.stride)
                 .zip(group.rail_mode.chunks_exact(group.stride))
+                .zip(&group.rail_runs)
             {
-                for (value, &k) in row.iter_mut().zip(modes).take(group.blocks) {
-                    *value = self.shape_buffer[k];
-                }
+                run.gather(&mut row[..group.blocks], modes, &self.shape_buffer);
             }
         }
     }
@@ -425,8 +507,10 @@ unsafe fn step_avx2<S: ContactForcing>(
 const LANES: usize = 8;
 
 /// `out[i][b] (+)= Σ_j matrix[i][j][b]·x[j][b]` for `rows × cols` matrices, `stride` blocks (a
-/// multiple of `LANES`). For each group of `LANES` blocks a row is summed in the order
-/// j = 0, 1, …, so every code path gives the same bits.
+/// multiple of `LANES`). `out` and `x` are `[row][block]`; `matrix` is stored per group of
+/// `LANES` blocks, `[lane group][i][j][lane]` (`store`), so that the products stream through it
+/// once, in order. For each group of `LANES` blocks a row is summed in the order j = 0, 1, …,
+/// so every code path gives the same bits.
 #[inline(always)]
 fn multiply(
     out: &mut [f64],
@@ -437,16 +521,16 @@ fn multiply(
     stride: usize,
     accumulate: bool,
 ) {
-    for lane in (0..stride).step_by(LANES) {
-        for i in 0..rows {
+    let size = rows * cols * LANES;
+    for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
+        let lane = lane_group * LANES;
+        for (i, row_matrix) in block_matrix.chunks_exact(cols * LANES).enumerate() {
             let target = &mut out[i * stride + lane..i * stride + lane + LANES];
             let mut sum = [0.0; LANES];
             if accumulate {
                 sum.copy_from_slice(target);
             }
-            for j in 0..cols {
-                let start = (i * cols + j) * stride + lane;
-                let entry = &matrix[start..start + LANES];
+            for (j, entry) in row_matrix.chunks_exact(LANES).enumerate() {
                 let value = &x[j * stride + lane..j * stride + lane + LANES];
                 for l in 0..LANES {
                     sum[l] += entry[l] * value[l];
@@ -566,14 +650,13 @@ fn exponential_step<S: ContactForcing>(
 
     // Gather the track state into the group layouts.
     for (group, w) in groups.iter().zip(work.iter_mut()) {
-        for (row, indices) in w
+        for ((row, indices), run) in w
             .state
             .chunks_exact_mut(group.stride)
             .zip(group.state_index.chunks_exact(group.stride))
+            .zip(&group.state_runs)
         {
-            for (value, &index) in row.iter_mut().zip(indices).take(group.blocks) {
-                *value = track_state[index];
-            }
+            run.gather(&mut row[..group.blocks], indices, track_state);
         }
     }
 
@@ -643,13 +726,12 @@ fn exponential_step<S: ContactForcing>(
         multiply(propagated, &p.inputs[0], &loads[0], s, r, n, true);
         multiply(propagated, &p.inputs[1], &loads[3], s, r, n, true);
         multiply(propagated, &p.inputs[2], &loads[4], s, r, n, true);
-        for (row, indices) in propagated
+        for ((row, indices), run) in propagated
             .chunks_exact(group.stride)
             .zip(group.state_index.chunks_exact(group.stride))
+            .zip(&group.state_runs)
         {
-            for (value, &index) in row.iter().zip(indices).take(group.blocks) {
-                track_state[index] = *value;
-            }
+            run.scatter(&row[..group.blocks], indices, track_state);
         }
     }
     let [k1, _, _, k4, k5] = &*rates;
@@ -659,7 +741,8 @@ fn exponential_step<S: ContactForcing>(
     }
 }
 
-/// Row-major `rows × cols` entries of `matrix` into the `[entry][block]` layout at `block`.
+/// Row-major `rows × cols` entries of `matrix` into the layout of `multiply`
+/// (`[lane group][i][j][lane]`) at `block`.
 fn store(
     target: &mut [f64],
     matrix: &DMatrix<f64>,
@@ -668,9 +751,11 @@ fn store(
     block: usize,
     blocks: usize,
 ) {
+    debug_assert_eq!(target.len(), rows * cols * blocks);
+    let base = (block / LANES) * rows * cols * LANES + block % LANES;
     for i in 0..rows {
         for j in 0..cols {
-            target[(i * cols + j) * blocks + block] = matrix[(i, j)];
+            target[base + (i * cols + j) * LANES] = matrix[(i, j)];
         }
     }
 }
