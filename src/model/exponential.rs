@@ -521,6 +521,67 @@ fn multiply(
     stride: usize,
     accumulate: bool,
 ) {
+    // The usual block shapes with the column count known at compile time (the products then
+    // keep their operands in registers); any other shape by the general loop.
+    match cols {
+        1 => multiply_fixed::<1>(out, matrix, x, rows, stride, accumulate),
+        2 => multiply_fixed::<2>(out, matrix, x, rows, stride, accumulate),
+        3 => multiply_fixed::<3>(out, matrix, x, rows, stride, accumulate),
+        4 => multiply_fixed::<4>(out, matrix, x, rows, stride, accumulate),
+        6 => multiply_fixed::<6>(out, matrix, x, rows, stride, accumulate),
+        8 => multiply_fixed::<8>(out, matrix, x, rows, stride, accumulate),
+        10 => multiply_fixed::<10>(out, matrix, x, rows, stride, accumulate),
+        12 => multiply_fixed::<12>(out, matrix, x, rows, stride, accumulate),
+        16 => multiply_fixed::<16>(out, matrix, x, rows, stride, accumulate),
+        20 => multiply_fixed::<20>(out, matrix, x, rows, stride, accumulate),
+        _ => multiply_any(out, matrix, x, rows, cols, stride, accumulate),
+    }
+}
+
+/// `multiply` for `COLS` columns: the same sums in the same order.
+#[inline(always)]
+fn multiply_fixed<const COLS: usize>(
+    out: &mut [f64],
+    matrix: &[f64],
+    x: &[f64],
+    rows: usize,
+    stride: usize,
+    accumulate: bool,
+) {
+    let size = rows * COLS * LANES;
+    for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
+        let lane = lane_group * LANES;
+        let mut columns = [[0.0; LANES]; COLS];
+        for (j, column) in columns.iter_mut().enumerate() {
+            column.copy_from_slice(&x[j * stride + lane..j * stride + lane + LANES]);
+        }
+        for (i, row_matrix) in block_matrix.chunks_exact(COLS * LANES).enumerate() {
+            let target = &mut out[i * stride + lane..i * stride + lane + LANES];
+            let mut sum = [0.0; LANES];
+            if accumulate {
+                sum.copy_from_slice(target);
+            }
+            for (entry, column) in row_matrix.chunks_exact(LANES).zip(&columns) {
+                for l in 0..LANES {
+                    sum[l] += entry[l] * column[l];
+                }
+            }
+            target.copy_from_slice(&sum);
+        }
+    }
+}
+
+/// `multiply` for any column count.
+#[inline(always)]
+fn multiply_any(
+    out: &mut [f64],
+    matrix: &[f64],
+    x: &[f64],
+    rows: usize,
+    cols: usize,
+    stride: usize,
+    accumulate: bool,
+) {
     let size = rows * cols * LANES;
     for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
         let lane = lane_group * LANES;
