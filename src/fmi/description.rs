@@ -95,6 +95,19 @@ fn combination_problem(variable: &Variable) -> Option<String> {
     })
 }
 
+/// A start value present where FMI 2.0 Table 2.2.7 forbids one, or missing where it requires
+/// one, for the variable's causality and initial.
+fn start_problem(variable: &Variable, has_start: bool) -> Option<String> {
+    (variable.needs_start() != has_start).then(|| {
+        let verdict = if has_start { "forbidden" } else { "required" };
+        format!(
+            "{}: start is {verdict} for causality {}",
+            variable.name,
+            variable.causality.as_str()
+        )
+    })
+}
+
 /// `min ≤ max` and `start` within them, for a Real or an Integer variable.
 fn bound_problems<T: PartialOrd>(
     name: &str,
@@ -174,18 +187,9 @@ impl FmuDescription {
                     min,
                     max,
                 } => {
-                    if variable.needs_start() != start.is_some() {
-                        problems.push(format!(
-                            "{}: start is {} for causality {} / initial {:?}",
-                            variable.name,
-                            if start.is_some() {
-                                "forbidden"
-                            } else {
-                                "required"
-                            },
-                            variable.causality.as_str(),
-                            variable.effective_initial().map(|i| i.as_str())
-                        ));
+                    if let Some(problem) = start_problem(variable, start.is_some()) {
+                        let initial = variable.effective_initial().map(|i| i.as_str());
+                        problems.push(format!("{problem} / initial {initial:?}"));
                     }
                     for value in [start, min, max].into_iter().flatten() {
                         if !value.is_finite() {
@@ -223,36 +227,14 @@ impl FmuDescription {
                     }
                 }
                 VariableKind::Integer { start, min, max } => {
-                    if variable.needs_start() != start.is_some() {
-                        problems.push(format!(
-                            "{}: start is {} for causality {}",
-                            variable.name,
-                            if start.is_some() {
-                                "forbidden"
-                            } else {
-                                "required"
-                            },
-                            variable.causality.as_str()
-                        ));
-                    }
+                    problems.extend(start_problem(variable, start.is_some()));
                     problems.extend(bound_problems(&variable.name, *start, *min, *max));
                 }
                 VariableKind::Enumeration {
                     declared_type,
                     start,
                 } => {
-                    if variable.needs_start() != start.is_some() {
-                        problems.push(format!(
-                            "{}: start is {} for causality {}",
-                            variable.name,
-                            if start.is_some() {
-                                "forbidden"
-                            } else {
-                                "required"
-                            },
-                            variable.causality.as_str()
-                        ));
-                    }
+                    problems.extend(start_problem(variable, start.is_some()));
                     if let Some(start) = start {
                         if let Err(problem) = declared_type.check(&variable.name, *start) {
                             problems.push(problem);
@@ -260,18 +242,7 @@ impl FmuDescription {
                     }
                 }
                 VariableKind::Boolean { start } => {
-                    if variable.needs_start() != start.is_some() {
-                        problems.push(format!(
-                            "{}: start is {} for causality {}",
-                            variable.name,
-                            if start.is_some() {
-                                "forbidden"
-                            } else {
-                                "required"
-                            },
-                            variable.causality.as_str()
-                        ));
-                    }
+                    problems.extend(start_problem(variable, start.is_some()));
                 }
             }
             if !variable.dependencies.is_empty() && !matches!(variable.causality, Causality::Output)

@@ -176,12 +176,14 @@ pub struct Variable {
 }
 
 impl Variable {
-    /// A Real variable without start, unit or bounds; refine it with the builder methods.
-    pub fn real(
+    /// A variable of `kind` with no initial and no dependencies; the constructors below fill
+    /// in the kind of each type.
+    fn of_kind(
         name: impl Into<String>,
         description: impl Into<String>,
         causality: Causality,
         variability: Variability,
+        kind: VariableKind,
     ) -> Variable {
         Variable {
             name: name.into(),
@@ -189,15 +191,31 @@ impl Variable {
             causality,
             variability,
             initial: None,
-            kind: VariableKind::Real {
+            kind,
+            dependencies: Vec::new(),
+        }
+    }
+
+    /// A Real variable without start, unit or bounds; refine it with the builder methods.
+    pub fn real(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        Variable::of_kind(
+            name,
+            description,
+            causality,
+            variability,
+            VariableKind::Real {
                 start: None,
                 unit: None,
                 display_unit: None,
                 min: None,
                 max: None,
             },
-            dependencies: Vec::new(),
-        }
+        )
     }
 
     /// An Integer variable without start or bounds.
@@ -207,19 +225,17 @@ impl Variable {
         causality: Causality,
         variability: Variability,
     ) -> Variable {
-        Variable {
-            name: name.into(),
-            description: description.into(),
+        Variable::of_kind(
+            name,
+            description,
             causality,
             variability,
-            initial: None,
-            kind: VariableKind::Integer {
+            VariableKind::Integer {
                 start: None,
                 min: None,
                 max: None,
             },
-            dependencies: Vec::new(),
-        }
+        )
     }
 
     /// An enumeration variable of `declared_type` without start.
@@ -230,18 +246,16 @@ impl Variable {
         variability: Variability,
         declared_type: &'static EnumerationType,
     ) -> Variable {
-        Variable {
-            name: name.into(),
-            description: description.into(),
+        Variable::of_kind(
+            name,
+            description,
             causality,
             variability,
-            initial: None,
-            kind: VariableKind::Enumeration {
+            VariableKind::Enumeration {
                 declared_type,
                 start: None,
             },
-            dependencies: Vec::new(),
-        }
+        )
     }
 
     /// A Boolean variable without start.
@@ -251,15 +265,13 @@ impl Variable {
         causality: Causality,
         variability: Variability,
     ) -> Variable {
-        Variable {
-            name: name.into(),
-            description: description.into(),
+        Variable::of_kind(
+            name,
+            description,
             causality,
             variability,
-            initial: None,
-            kind: VariableKind::Boolean { start: None },
-            dependencies: Vec::new(),
-        }
+            VariableKind::Boolean { start: None },
+        )
     }
 
     /// Start value of a Boolean variable (ignored on the other types).
