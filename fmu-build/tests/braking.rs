@@ -1,23 +1,11 @@
 //! fmu-build's brake model and braking master (`fmu_build::braking`) with our FMUs. Needs
 //! `target/fmu/{Vehicle,Track,VehicleTrack}.fmu` (`cargo run --release -p fmu-build -- package`).
 
-use std::path::PathBuf;
-
 use fmu_build::braking::{run_braking, run_s5, BrakeModel, BrakeParams, VehicleSide};
-use fmu_build::package::workspace_root;
 use railvti::model::Parameters;
 
-fn fmu_dir() -> PathBuf {
-    let dir = workspace_root().join("target/fmu");
-    for name in ["Vehicle.fmu", "Track.fmu", "VehicleTrack.fmu"] {
-        assert!(
-            dir.join(name).is_file(),
-            "{} is missing: run `cargo run --release -p fmu-build -- package` first",
-            dir.join(name).display()
-        );
-    }
-    dir
-}
+mod common;
+use common::fmu_dir;
 
 /// The brake model alone under constant contact forces: the analytic stop of a constant
 /// demand behind the first-order lag (stopping time t_b + v0/a + τ).

@@ -3,29 +3,18 @@
 //! (`cargo run --release -p fmu-build -- package`).
 
 use std::collections::BTreeSet;
-use std::path::PathBuf;
 
 use fmi_rs::model_description::fmi2::Causality;
 use fmu_build::master::{
     compare, run_monolithic, run_split, run_split_counted, CsFmu, RunSettings, Scheme,
     SpeedProfile, SplitPair,
 };
-use fmu_build::package::workspace_root;
 use fmu_build::simulate::Recording;
 use railvti::fmus::parameters::start_values;
 use railvti::model::{Parameters, Scenario};
 
-fn fmu_dir() -> PathBuf {
-    let dir = workspace_root().join("target/fmu");
-    for name in ["Vehicle.fmu", "Track.fmu", "VehicleTrack.fmu"] {
-        assert!(
-            dir.join(name).is_file(),
-            "{} is missing: run `cargo run --release -p fmu-build -- package` first",
-            dir.join(name).display()
-        );
-    }
-    dir
-}
+mod common;
+use common::fmu_dir;
 
 fn column(recording: &Recording, name: &str) -> Vec<f64> {
     recording
