@@ -579,5 +579,8 @@ fn exponential_bits_are_pinned() {
 }
 
 /// FNV-1a 64 of S4's contact forces with the exponential scheme (K = N, K = 4N at 78 µs).
-const EXPONENTIAL_S4_K100_HASH: u64 = 0x5fc4_c4e2_1385_8104;
-const EXPONENTIAL_S4_K400_HASH: u64 = 0xc47a_389b_26c0_b81d;
+/// Changed twice on purpose, every accuracy test passing: the rail displacement of a stage is
+/// summed over blocks padded to four instead of eight (another order of the same sum), and
+/// the last step of a call takes its end time exactly for its stage at `t + h`.
+const EXPONENTIAL_S4_K100_HASH: u64 = 0xfc25_fe85_dfc9_0726;
+const EXPONENTIAL_S4_K400_HASH: u64 = 0xd1e9_0cfb_d3bb_bfd5;

@@ -64,6 +64,19 @@ impl ModeShapeCache {
         slot
     }
 
+    /// Keeps `shape`, computed elsewhere by `Track::mode_shape` at `x`, as the newest entry.
+    pub(crate) fn store(&mut self, x: f64, shape: &[f64]) {
+        if self.find(x).is_some() {
+            return;
+        }
+        let slot = 1 - self.newest;
+        let kept = &mut self.shapes[slot];
+        let len = kept.len().min(shape.len());
+        kept[..len].copy_from_slice(&shape[..len]);
+        self.positions[slot] = x;
+        self.newest = slot;
+    }
+
     /// The shape at `x` if it is cached.
     pub(crate) fn find(&self, x: f64) -> Option<&[f64]> {
         (0..2)
@@ -125,6 +138,14 @@ impl WheelRailContacts {
         ];
         track.derivative(track_state, &loads, track_rate);
         forces
+    }
+
+    /// Keeps the mode shape `shape` of wheel `wheel` at `x` (computed by `Track::mode_shape`
+    /// elsewhere, the exponential integrator's), so that `rail_displacement` there finds it.
+    pub(crate) fn keep_shape(&mut self, wheel: usize, x: f64, shape: &[f64]) {
+        if let Some(cache) = self.shapes.get_mut(wheel) {
+            cache.store(x, shape);
+        }
     }
 
     /// `w_r(x)` under wheel `wheel` at `x`, from the cached mode shape when there is one.

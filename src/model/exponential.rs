@@ -67,6 +67,11 @@ pub trait ContactForcing {
         rail: [f64; 2],
         explicit_rate: &mut [f64],
     ) -> [f64; 2];
+
+    /// The rail mode shapes `shape` (`Track::mode_shape`) of wheel `wheel` at `x`, the
+    /// wheel's position at the end of a call: a system that reads the rail displacement there
+    /// afterwards (its outputs) may keep them instead of computing them again.
+    fn keep_mode_shape(&mut self, _wheel: usize, _x: f64, _shape: &[f64]) {}
 }
 
 /// Low mantissa bits dropped from a step size before its propagators are looked up or
@@ -88,6 +93,9 @@ fn canonical_step(step: f64) -> f64 {
 /// How many step sizes keep their propagators (a fixed communication step needs two at most:
 /// the full and the last, shortened sub-step).
 const CACHED_STEPS: usize = 4;
+
+/// Mode shapes held per step: two wheels at three instants.
+const SHAPE_SLOTS: usize = 6;
 
 /// Relative slack of a remaining interval (as `integrator::integrate`).
 const TIME_SLACK: f64 = 1e-9;
@@ -237,7 +245,9 @@ pub struct ExponentialStepper {
     track: Track,
     /// Positions of the shapes held in `work.shapes`.
     shape_positions: [[f64; 3]; 2],
-    shape_buffer: Vec<f64>,
+    /// The same shapes in mode order, `[wheel][slot]` flattened (the system may keep the last
+    /// ones, `ContactForcing::keep_mode_shape`).
+    modal_shapes: Vec<Vec<f64>>,
     /// Explicit-state stages: rates 1–5 and the stage state.
     explicit_rates: [Vec<f64>; 5],
     explicit_stage: Vec<f64>,
@@ -338,7 +348,7 @@ impl ExponentialStepper {
             explicit_len,
             track: track.clone(),
             shape_positions: [[f64::NAN; 3]; 2],
-            shape_buffer: vec![0.0; track.mode_count()],
+            modal_shapes: vec![vec![0.0; track.mode_count()]; SHAPE_SLOTS],
             explicit_rates: std::array::from_fn(|_| vec![0.0; explicit_len]),
             explicit_stage: vec![0.0; explicit_len],
             path: CodePath::fastest(),
@@ -406,18 +416,29 @@ impl ExponentialStepper {
         // `count` is at most MAX_STEPS_PER_CALL (checked by the caller's span check).
         let steps = count as u64;
         for index in 0..steps {
-            let t = start + index as f64 * step;
-            self.step(system, &propagators, t, state);
-            *time = if index + 1 == steps {
+            let t = *time;
+            let next = if index + 1 == steps {
                 end
             } else {
                 start + (index + 1) as f64 * step
             };
+            self.step(system, &propagators, t, next, state);
+            *time = next;
             check(*time, state)?;
             // The track blocks are the same in every window (a uniform line), so the
             // propagators stay valid; the state is gathered afresh at every step and the mode
             // shapes are cached by window coordinate.
             system.between_steps(*time, state);
+        }
+        // The shapes at the end, where the system's outputs read the rail (unless the window
+        // moved after the last step).
+        let positions = system.load_positions(*time);
+        for (wheel, x) in positions.into_iter().enumerate() {
+            if let Some(slot) =
+                (0..3).find(|&s| self.shape_positions[wheel][s].to_bits() == x.to_bits())
+            {
+                system.keep_mode_shape(wheel, x, &self.modal_shapes[3 * wheel + slot]);
+            }
         }
         Ok(())
     }
@@ -427,55 +448,105 @@ impl ExponentialStepper {
         system: &mut S,
         propagators: &Propagators,
         time: f64,
+        next: f64,
         state: &mut [f64],
     ) {
         match self.path {
             // SAFETY: the path is chosen only where `is_x86_feature_detected!` found AVX2.
             #[cfg(target_arch = "x86_64")]
             #[allow(unsafe_code)] // SIMD: the AVX2 build of the same step
-            CodePath::Avx2 => unsafe { step_avx2(self, system, propagators, time, state) },
-            CodePath::Baseline => exponential_step(self, system, propagators, time, state),
+            CodePath::Avx2 => unsafe { step_avx2(self, system, propagators, time, next, state) },
+            CodePath::Baseline => exponential_step(self, system, propagators, time, next, state),
         }
     }
 
-    /// The mode shapes of both wheels at `t`, `t + h/2`, `t + h` in the group layouts; the one
-    /// at `t` is usually the end of the previous step.
-    fn update_shapes<S: ContactForcing>(&mut self, system: &S, time: f64, step: f64) {
-        let times = [time, time + 0.5 * step, time + step];
+    /// The mode shapes of both wheels at `t`, `t + h/2`, `t + h` (`next`) in the group layouts;
+    /// the one at `t` is usually the end of the previous step. Inlined into the step, so that
+    /// it is compiled for the step's code path (the same bits on each).
+    #[inline(always)]
+    fn update_shapes<S: ContactForcing>(&mut self, system: &S, times: [f64; 3]) {
         let positions = times.map(|t| system.load_positions(t));
-        // Per wheel, its positions at the three instants.
-        let by_wheel = [0, 1].map(|wheel| positions.map(|at| at[wheel]));
-        for (wheel, wheel_positions) in by_wheel.iter().enumerate() {
-            let x0 = wheel_positions[0];
-            if self.shape_positions[wheel][0].to_bits() != x0.to_bits()
-                && self.shape_positions[wheel][2].to_bits() == x0.to_bits()
-            {
+        // What each (wheel, slot) needs: nothing, a copy of an earlier slot, or computing.
+        let mut copies: [Option<usize>; SHAPE_SLOTS] = [None; SHAPE_SLOTS];
+        let mut computed = [0usize; SHAPE_SLOTS];
+        let mut count = 0;
+        for wheel in 0..2 {
+            let held = &mut self.shape_positions[wheel];
+            let x0 = positions[0][wheel];
+            if held[0].to_bits() != x0.to_bits() && held[2].to_bits() == x0.to_bits() {
                 for work in &mut self.work {
                     work.shapes[wheel].swap(0, 2);
                 }
-                self.shape_positions[wheel].swap(0, 2);
+                held.swap(0, 2);
+                self.modal_shapes.swap(3 * wheel, 3 * wheel + 2);
             }
-            for (slot, &x) in wheel_positions.iter().enumerate() {
-                if self.shape_positions[wheel][slot].to_bits() == x.to_bits() {
+            for slot in 0..3 {
+                let x = positions[slot][wheel];
+                if held[slot].to_bits() == x.to_bits() {
                     continue;
                 }
-                if let Some(from) =
-                    (0..slot).find(|&s| self.shape_positions[wheel][s].to_bits() == x.to_bits())
-                {
-                    for work in &mut self.work {
-                        let (low, high) = work.shapes[wheel].split_at_mut(slot);
-                        high[0].copy_from_slice(&low[from]);
+                match (0..slot).find(|&s| held[s].to_bits() == x.to_bits()) {
+                    Some(from) => copies[3 * wheel + slot] = Some(from),
+                    None => {
+                        computed[count] = 3 * wheel + slot;
+                        count += 1;
                     }
-                } else {
-                    self.compute_shape(wheel, slot, x);
                 }
-                self.shape_positions[wheel][slot] = x;
+                held[slot] = x;
             }
+        }
+        // The shapes to compute, four (both wheels at t + h/2 and t + h: the usual step), two
+        // or one at a time.
+        let mut pending = &computed[..count];
+        while !pending.is_empty() {
+            let taken = match pending.len() {
+                1 => 1,
+                2 | 3 => 2,
+                _ => 4,
+            };
+            let (now, rest) = pending.split_at(taken);
+            let x = |index: usize| positions[index % 3][index / 3];
+            match *now {
+                [a] => {
+                    if let Ok([sa]) = self.modal_shapes.get_disjoint_mut([a]) {
+                        self.track.mode_shapes([x(a)], [sa]);
+                    }
+                }
+                [a, b] => {
+                    if let Ok([sa, sb]) = self.modal_shapes.get_disjoint_mut([a, b]) {
+                        self.track.mode_shapes([x(a), x(b)], [sa, sb]);
+                    }
+                }
+                [a, b, c, d] => {
+                    if let Ok([sa, sb, sc, sd]) = self.modal_shapes.get_disjoint_mut([a, b, c, d]) {
+                        self.track
+                            .mode_shapes([x(a), x(b), x(c), x(d)], [sa, sb, sc, sd]);
+                    }
+                }
+                _ => {}
+            }
+            for &index in now {
+                self.gather_shape(index / 3, index % 3);
+            }
+            pending = rest;
+        }
+        // Copies last, in slot order (a slot copies an earlier one, computed or held).
+        for (index, copy) in copies.iter().enumerate() {
+            let Some(from) = *copy else { continue };
+            let (wheel, slot) = (index / 3, index % 3);
+            for work in &mut self.work {
+                let (low, high) = work.shapes[wheel].split_at_mut(slot);
+                high[0].copy_from_slice(&low[from]);
+            }
+            let (low, high) = self.modal_shapes.split_at_mut(index);
+            high[0].copy_from_slice(&low[3 * wheel + from]);
         }
     }
 
-    fn compute_shape(&mut self, wheel: usize, slot: usize, x: f64) {
-        self.track.mode_shape(x, &mut self.shape_buffer);
+    /// The shape of `wheel` at `slot` from its mode order into the group layouts.
+    #[inline(always)]
+    fn gather_shape(&mut self, wheel: usize, slot: usize) {
+        let modal = &self.modal_shapes[3 * wheel + slot];
         for (group, work) in self.groups.iter().zip(&mut self.work) {
             let shape = &mut work.shapes[wheel][slot];
             for ((row, modes), run) in shape
@@ -483,7 +554,7 @@ impl ExponentialStepper {
                 .zip(group.rail_mode.chunks_exact(group.stride))
                 .zip(&group.rail_runs)
             {
-                run.gather(&mut row[..group.blocks], modes, &self.shape_buffer);
+                run.gather(&mut row[..group.blocks], modes, modal);
             }
         }
     }
@@ -498,13 +569,15 @@ unsafe fn step_avx2<S: ContactForcing>(
     system: &mut S,
     propagators: &Propagators,
     time: f64,
+    next: f64,
     state: &mut [f64],
 ) {
-    exponential_step(stepper, system, propagators, time, state);
+    exponential_step(stepper, system, propagators, time, next, state);
 }
 
-/// Blocks per vector of the matrix–vector products (two AVX2 registers).
-const LANES: usize = 8;
+/// Blocks per vector of the matrix–vector products: one AVX2 register, so that the columns of
+/// a 12-state block (K = 4N) stay in its sixteen registers (eight spilled them: 7 % slower).
+const LANES: usize = 4;
 
 /// `out[i][b] (+)= Σ_j matrix[i][j][b]·x[j][b]` for `rows × cols` matrices, `stride` blocks (a
 /// multiple of `LANES`). `out` and `x` are `[row][block]`; `matrix` is stored per group of
@@ -519,22 +592,43 @@ fn multiply(
     rows: usize,
     cols: usize,
     stride: usize,
-    accumulate: bool,
+    init: Init,
 ) {
     // The usual block shapes with the column count known at compile time (the products then
     // keep their operands in registers); any other shape by the general loop.
     match cols {
-        1 => multiply_fixed::<1>(out, matrix, x, rows, stride, accumulate),
-        2 => multiply_fixed::<2>(out, matrix, x, rows, stride, accumulate),
-        3 => multiply_fixed::<3>(out, matrix, x, rows, stride, accumulate),
-        4 => multiply_fixed::<4>(out, matrix, x, rows, stride, accumulate),
-        6 => multiply_fixed::<6>(out, matrix, x, rows, stride, accumulate),
-        8 => multiply_fixed::<8>(out, matrix, x, rows, stride, accumulate),
-        10 => multiply_fixed::<10>(out, matrix, x, rows, stride, accumulate),
-        12 => multiply_fixed::<12>(out, matrix, x, rows, stride, accumulate),
-        16 => multiply_fixed::<16>(out, matrix, x, rows, stride, accumulate),
-        20 => multiply_fixed::<20>(out, matrix, x, rows, stride, accumulate),
-        _ => multiply_any(out, matrix, x, rows, cols, stride, accumulate),
+        1 => multiply_fixed::<1>(out, matrix, x, rows, stride, init),
+        2 => multiply_fixed::<2>(out, matrix, x, rows, stride, init),
+        3 => multiply_fixed::<3>(out, matrix, x, rows, stride, init),
+        4 => multiply_fixed::<4>(out, matrix, x, rows, stride, init),
+        6 => multiply_fixed::<6>(out, matrix, x, rows, stride, init),
+        8 => multiply_fixed::<8>(out, matrix, x, rows, stride, init),
+        10 => multiply_fixed::<10>(out, matrix, x, rows, stride, init),
+        12 => multiply_fixed::<12>(out, matrix, x, rows, stride, init),
+        16 => multiply_fixed::<16>(out, matrix, x, rows, stride, init),
+        20 => multiply_fixed::<20>(out, matrix, x, rows, stride, init),
+        _ => multiply_any(out, matrix, x, rows, cols, stride, init),
+    }
+}
+
+/// What the sums of `multiply` start from.
+#[derive(Clone, Copy)]
+enum Init<'a> {
+    Zero,
+    /// `out` itself (`out += matrix·x`).
+    Accumulate,
+    /// Another vector of the layout of `out` (`out = base + matrix·x`).
+    From(&'a [f64]),
+}
+
+impl Init<'_> {
+    #[inline(always)]
+    fn start(self, sum: &mut [f64; LANES], target: &[f64], at: usize) {
+        match self {
+            Init::Zero => {}
+            Init::Accumulate => sum.copy_from_slice(target),
+            Init::From(base) => sum.copy_from_slice(&base[at..at + LANES]),
+        }
     }
 }
 
@@ -546,7 +640,7 @@ fn multiply_fixed<const COLS: usize>(
     x: &[f64],
     rows: usize,
     stride: usize,
-    accumulate: bool,
+    init: Init,
 ) {
     let size = rows * COLS * LANES;
     for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
@@ -558,9 +652,7 @@ fn multiply_fixed<const COLS: usize>(
         for (i, row_matrix) in block_matrix.chunks_exact(COLS * LANES).enumerate() {
             let target = &mut out[i * stride + lane..i * stride + lane + LANES];
             let mut sum = [0.0; LANES];
-            if accumulate {
-                sum.copy_from_slice(target);
-            }
+            init.start(&mut sum, target, i * stride + lane);
             for (entry, column) in row_matrix.chunks_exact(LANES).zip(&columns) {
                 for l in 0..LANES {
                     sum[l] += entry[l] * column[l];
@@ -580,7 +672,7 @@ fn multiply_any(
     rows: usize,
     cols: usize,
     stride: usize,
-    accumulate: bool,
+    init: Init,
 ) {
     let size = rows * cols * LANES;
     for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
@@ -588,9 +680,7 @@ fn multiply_any(
         for (i, row_matrix) in block_matrix.chunks_exact(cols * LANES).enumerate() {
             let target = &mut out[i * stride + lane..i * stride + lane + LANES];
             let mut sum = [0.0; LANES];
-            if accumulate {
-                sum.copy_from_slice(target);
-            }
+            init.start(&mut sum, target, i * stride + lane);
             for (j, entry) in row_matrix.chunks_exact(LANES).enumerate() {
                 let value = &x[j * stride + lane..j * stride + lane + LANES];
                 for l in 0..LANES {
@@ -611,19 +701,22 @@ enum Rails {
     Stage,
 }
 
-/// `Σ_groups shape · q` for one wheel: the rail displacement under it (`dot` stops at the
-/// shorter slice, the rail rows).
+/// `Σ_groups shape · q` for each wheel: the rail displacement under it (`dot` stops at the
+/// shorter slice, the rail rows). Plain loops, so that all of it is inlined into the step's
+/// code path.
 #[inline(always)]
-fn rail_under(work: &[GroupWork], rails: Rails, wheel: usize, slot: usize) -> f64 {
-    work.iter()
-        .map(|w| {
-            let q = match rails {
-                Rails::State => &w.state,
-                Rails::Stage => &w.stage_rail,
-            };
-            dot(&w.shapes[wheel][slot], q)
-        })
-        .sum()
+fn rail_under(work: &[GroupWork], rails: Rails, slot: usize) -> [f64; 2] {
+    let mut total = [-0.0; 2];
+    for w in work {
+        let q = match rails {
+            Rails::State => &w.state,
+            Rails::Stage => &w.stage_rail,
+        };
+        for (wheel, sum) in total.iter_mut().enumerate() {
+            *sum += dot(&w.shapes[wheel][slot], q);
+        }
+    }
+    total
 }
 
 /// `loads = P_1·shape_1 + P_2·shape_2` at one of the three instants.
@@ -670,8 +763,13 @@ fn stage_rails(
         } else {
             &w.half_rail[..]
         };
-        w.stage_rail.copy_from_slice(start);
-        for &(coefficient, load) in terms {
+        // The same sums as copying `start` and accumulating (the first term starts from it).
+        for (term, &(coefficient, load)) in terms.iter().enumerate() {
+            let init = if term == 0 {
+                Init::From(start)
+            } else {
+                Init::Accumulate
+            };
             multiply(
                 &mut w.stage_rail,
                 &p.stage[coefficient],
@@ -679,7 +777,7 @@ fn stage_rails(
                 r,
                 r,
                 n,
-                true,
+                init,
             );
         }
     }
@@ -693,11 +791,13 @@ fn exponential_step<S: ContactForcing>(
     system: &mut S,
     propagators: &Propagators,
     time: f64,
+    next: f64,
     state: &mut [f64],
 ) {
+    // `next` is `time + h` up to round-off (exactly the end of the call on its last step).
     let step = propagators.step;
     let half = 0.5 * step;
-    stepper.update_shapes(system, time, step);
+    stepper.update_shapes(system, [time, time + half, next]);
     let ExponentialStepper {
         groups,
         work,
@@ -722,27 +822,35 @@ fn exponential_step<S: ContactForcing>(
     }
 
     // Stage 1 at t.
-    let rail = [0, 1].map(|j| rail_under(work, Rails::State, j, 0));
+    let rail = rail_under(work, Rails::State, 0);
     let forces = system.contact_forces(time, explicit, rail, &mut rates[0]);
     set_loads(work, 0, 0, forces);
 
     // e^{hL} z and the rail rows of e^{hL/2} z.
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
-        multiply(&mut w.propagated, &p.full, &w.state, s, s, n, false);
-        multiply(&mut w.half_rail, &p.half_rail, &w.state, r, s, n, false);
+        multiply(&mut w.propagated, &p.full, &w.state, s, s, n, Init::Zero);
+        multiply(
+            &mut w.half_rail,
+            &p.half_rail,
+            &w.state,
+            r,
+            s,
+            n,
+            Init::Zero,
+        );
     }
 
     // Stage 2 at t + h/2.
     stage_rails(groups, work, propagators, false, &[(A21, 0)]);
-    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 1));
+    let rail = rail_under(work, Rails::Stage, 1);
     explicit_stage(stage, explicit, &rates[..1], &[half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[1]);
     set_loads(work, 1, 1, forces);
 
     // Stage 3 at t + h/2.
     stage_rails(groups, work, propagators, false, &[(A31, 0), (A32, 1)]);
-    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 1));
+    let rail = rail_under(work, Rails::Stage, 1);
     explicit_stage(stage, explicit, &rates[..2], &[0.0, half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[2]);
     set_loads(work, 2, 1, forces);
@@ -755,9 +863,9 @@ fn exponential_step<S: ContactForcing>(
 
     // Stage 4 at t + h (a43 = a42).
     stage_rails(groups, work, propagators, true, &[(A41, 0), (A42, 5)]);
-    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 2));
+    let rail = rail_under(work, Rails::Stage, 2);
     explicit_stage(stage, explicit, &rates[..3], &[0.0, half, half]);
-    let forces = system.contact_forces(time + step, stage, rail, &mut rates[3]);
+    let forces = system.contact_forces(next, stage, rail, &mut rates[3]);
     set_loads(work, 3, 2, forces);
 
     // Stage 5 at t + h/2 (a53 = a52).
@@ -768,7 +876,7 @@ fn exponential_step<S: ContactForcing>(
         false,
         &[(A51, 0), (A52, 5), (A54, 3)],
     );
-    let rail = [0, 1].map(|j| rail_under(work, Rails::Stage, j, 1));
+    let rail = rail_under(work, Rails::Stage, 1);
     explicit_stage(
         stage,
         explicit,
@@ -784,9 +892,33 @@ fn exponential_step<S: ContactForcing>(
         let GroupWork {
             loads, propagated, ..
         } = w;
-        multiply(propagated, &p.inputs[0], &loads[0], s, r, n, true);
-        multiply(propagated, &p.inputs[1], &loads[3], s, r, n, true);
-        multiply(propagated, &p.inputs[2], &loads[4], s, r, n, true);
+        multiply(
+            propagated,
+            &p.inputs[0],
+            &loads[0],
+            s,
+            r,
+            n,
+            Init::Accumulate,
+        );
+        multiply(
+            propagated,
+            &p.inputs[1],
+            &loads[3],
+            s,
+            r,
+            n,
+            Init::Accumulate,
+        );
+        multiply(
+            propagated,
+            &p.inputs[2],
+            &loads[4],
+            s,
+            r,
+            n,
+            Init::Accumulate,
+        );
         for ((row, indices), run) in propagated
             .chunks_exact(group.stride)
             .zip(group.state_index.chunks_exact(group.stride))

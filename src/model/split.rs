@@ -372,6 +372,10 @@ impl OdeSystem for TrackEquations {
 /// The exponential scheme on the track alone: no explicit states, the contact forces from the
 /// tread inputs.
 impl ContactForcing for TrackEquations {
+    fn keep_mode_shape(&mut self, wheel: usize, x: f64, shape: &[f64]) {
+        self.contacts.keep_shape(wheel, x, shape);
+    }
+
     #[inline(always)]
     fn load_positions(&self, time: f64) -> [f64; 2] {
         let [front, rear] = self.positions_at(time - self.step_start);

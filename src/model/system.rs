@@ -147,6 +147,10 @@ impl OdeSystem for CoupledSystem {
 /// The exponential scheme sees the vehicle as the explicit states and the Hertz contacts as the
 /// forcing of the track.
 impl ContactForcing for CoupledSystem {
+    fn keep_mode_shape(&mut self, wheel: usize, x: f64, shape: &[f64]) {
+        self.contacts.keep_shape(wheel, x, shape);
+    }
+
     #[inline(always)]
     fn load_positions(&self, time: f64) -> [f64; 2] {
         self.local_positions(self.rolled_at(time))

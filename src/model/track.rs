@@ -248,36 +248,54 @@ impl Track {
     /// with exact values; the rounding error grows only linearly along a chain.
     #[inline(always)]
     pub fn mode_shape(&self, x: f64, shape: &mut [f64]) {
+        self.mode_shapes([x], [shape]);
+    }
+
+    /// `mode_shape` at `M` positions at once: the same arithmetic for each (the same bits), the
+    /// `M` sets of chains interleaved so that they keep the floating-point units busy.
+    #[inline(always)]
+    pub fn mode_shapes<const M: usize>(&self, xs: [f64; M], shapes: [&mut [f64]; M]) {
         const LANES: usize = 4;
-        let theta = PI * x / self.rail_length;
-        let (sin_1, cos_1) = theta.sin_cos();
-        let (sin_2, cos_2) = (2.0 * sin_1 * cos_1, cos_1 * cos_1 - sin_1 * sin_1);
-        let mut sin = [
-            sin_1,
-            sin_2,
-            sin_2 * cos_1 + cos_2 * sin_1,
-            2.0 * sin_2 * cos_2,
-        ];
-        let mut cos = [
-            cos_1,
-            cos_2,
-            cos_2 * cos_1 - sin_2 * sin_1,
-            cos_2 * cos_2 - sin_2 * sin_2,
-        ];
-        let (step_sin, step_cos) = (sin[3], cos[3]);
-        let shape = &mut shape[..self.modes];
-        let mut chunks = shape.chunks_exact_mut(LANES);
-        for chunk in &mut chunks {
-            for lane in 0..LANES {
-                chunk[lane] = sin[lane];
-                (sin[lane], cos[lane]) = (
-                    sin[lane] * step_cos + cos[lane] * step_sin,
-                    cos[lane] * step_cos - sin[lane] * step_sin,
-                );
+        let mut sin = [[0.0; LANES]; M];
+        let mut cos = [[0.0; LANES]; M];
+        for (m, &x) in xs.iter().enumerate() {
+            let theta = PI * x / self.rail_length;
+            let (sin_1, cos_1) = theta.sin_cos();
+            let (sin_2, cos_2) = (2.0 * sin_1 * cos_1, cos_1 * cos_1 - sin_1 * sin_1);
+            sin[m] = [
+                sin_1,
+                sin_2,
+                sin_2 * cos_1 + cos_2 * sin_1,
+                2.0 * sin_2 * cos_2,
+            ];
+            cos[m] = [
+                cos_1,
+                cos_2,
+                cos_2 * cos_1 - sin_2 * sin_1,
+                cos_2 * cos_2 - sin_2 * sin_2,
+            ];
+        }
+        let steps: [(f64, f64); M] = std::array::from_fn(|m| (sin[m][3], cos[m][3]));
+        let modes = self.modes;
+        let chunks = modes / LANES;
+        let shapes = shapes.map(|shape| &mut shape[..modes]);
+        for chunk in 0..chunks {
+            for m in 0..M {
+                let (step_sin, step_cos) = steps[m];
+                let target = &mut shapes[m][chunk * LANES..chunk * LANES + LANES];
+                for lane in 0..LANES {
+                    target[lane] = sin[m][lane];
+                    (sin[m][lane], cos[m][lane]) = (
+                        sin[m][lane] * step_cos + cos[m][lane] * step_sin,
+                        cos[m][lane] * step_cos - sin[m][lane] * step_sin,
+                    );
+                }
             }
         }
-        for (value, s) in chunks.into_remainder().iter_mut().zip(sin) {
-            *value = s;
+        for m in 0..M {
+            for (value, s) in shapes[m][chunks * LANES..].iter_mut().zip(sin[m]) {
+                *value = s;
+            }
         }
     }
 
