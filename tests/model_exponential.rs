@@ -579,8 +579,9 @@ fn exponential_bits_are_pinned() {
 }
 
 /// FNV-1a 64 of S4's contact forces with the exponential scheme (K = N, K = 4N at 78 µs).
-/// Changed twice on purpose, every accuracy test passing: the rail displacement of a stage is
-/// summed over blocks padded to four instead of eight (another order of the same sum), and
-/// the last step of a call takes its end time exactly for its stage at `t + h`.
-const EXPONENTIAL_S4_K100_HASH: u64 = 0xfc25_fe85_dfc9_0726;
-const EXPONENTIAL_S4_K400_HASH: u64 = 0xd1e9_0cfb_d3bb_bfd5;
+/// Changed on purpose, every accuracy test passing: the block products became fused
+/// multiply–adds, the rail displacement of a stage is summed over blocks padded to four
+/// instead of eight (another order of the same sum), and the last step of a call takes its end
+/// time exactly for its stage at `t + h`.
+const EXPONENTIAL_S4_K100_HASH: u64 = 0x9637_8618_cad2_e194;
+const EXPONENTIAL_S4_K400_HASH: u64 = 0x51fe_31d6_4d84_2f21;

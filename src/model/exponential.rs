@@ -40,8 +40,10 @@
 //! Blocks of the same shape form a group; a group's vectors are stored row by row with the
 //! blocks innermost (`[row][block]`), its matrices per group of `LANES` blocks with the blocks
 //! innermost (`[lane group][entry][lane]`), so every matrix–vector product is a loop over
-//! independent blocks that vectorises without reordering any sum (same bits on every CPU) and
-//! reads each matrix once, in order. A row of a group is mostly a run of consecutive state
+//! independent blocks that vectorises without reordering any sum and reads each matrix once, in
+//! order; its terms are fused multiply–adds, so every CPU gives the same bits (`CodePath`).
+//! Products of the same input (the three loads of the last update, the terms of a stage) are
+//! summed in one pass. A row of a group is mostly a run of consecutive state
 //! values (the rail modes that alias onto sleeper modes 1, 2, … are k = m, 2(N+1) − m, …):
 //! such rows are gathered and scattered as slices.
 
@@ -255,21 +257,23 @@ pub struct ExponentialStepper {
     path: CodePath,
 }
 
-/// The builds of the step: the same code compiled for baseline x86-64 or AVX2 (no fused
-/// multiply–add in either: the same bits, only the speed differs).
+/// The builds of the step: the same code compiled for baseline x86-64 or for AVX2 with FMA.
+/// The block products are fused multiply–adds (`f64::mul_add`, one rounding, exactly defined
+/// by IEEE 754): AVX2 does them in hardware, the baseline build in software, so both give the
+/// same bits and only the speed differs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum CodePath {
     Baseline,
     #[cfg(target_arch = "x86_64")]
-    Avx2,
+    Avx2Fma,
 }
 
 impl CodePath {
     fn fastest() -> CodePath {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::is_x86_feature_detected!("avx2") {
-                return CodePath::Avx2;
+            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+                return CodePath::Avx2Fma;
             }
         }
         CodePath::Baseline
@@ -452,10 +456,10 @@ impl ExponentialStepper {
         state: &mut [f64],
     ) {
         match self.path {
-            // SAFETY: the path is chosen only where `is_x86_feature_detected!` found AVX2.
+            // SAFETY: the path is chosen only where `is_x86_feature_detected!` found AVX2 and FMA.
             #[cfg(target_arch = "x86_64")]
             #[allow(unsafe_code)] // SIMD: the AVX2 build of the same step
-            CodePath::Avx2 => unsafe { step_avx2(self, system, propagators, time, next, state) },
+            CodePath::Avx2Fma => unsafe { step_avx2(self, system, propagators, time, next, state) },
             CodePath::Baseline => exponential_step(self, system, propagators, time, next, state),
         }
     }
@@ -560,10 +564,10 @@ impl ExponentialStepper {
     }
 }
 
-/// The step compiled for AVX2 (no fused multiply–add: the same bits as the baseline).
+/// The step compiled for AVX2 and FMA (the same bits as the baseline, `CodePath`).
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
+#[target_feature(enable = "avx2,fma")]
+#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2 and FMA
 unsafe fn step_avx2<S: ContactForcing>(
     stepper: &mut ExponentialStepper,
     system: &mut S,
@@ -583,7 +587,7 @@ const LANES: usize = 4;
 /// multiple of `LANES`). `out` and `x` are `[row][block]`; `matrix` is stored per group of
 /// `LANES` blocks, `[lane group][i][j][lane]` (`store`), so that the products stream through it
 /// once, in order. For each group of `LANES` blocks a row is summed in the order j = 0, 1, …,
-/// so every code path gives the same bits.
+/// by fused multiply–adds, so every code path gives the same bits.
 #[inline(always)]
 fn multiply(
     out: &mut [f64],
@@ -655,7 +659,72 @@ fn multiply_fixed<const COLS: usize>(
             init.start(&mut sum, target, i * stride + lane);
             for (entry, column) in row_matrix.chunks_exact(LANES).zip(&columns) {
                 for l in 0..LANES {
-                    sum[l] += entry[l] * column[l];
+                    sum[l] = entry[l].mul_add(column[l], sum[l]);
+                }
+            }
+            target.copy_from_slice(&sum);
+        }
+    }
+}
+
+/// `out (+)= Σ_t matrices[t]·xs[t]`, the `T` products of `multiply` in one pass over the
+/// blocks: each row summed over the terms in order, then over their columns, so the same bits
+/// as `multiply` term after term (each partial row is what that would store and reload).
+#[inline(always)]
+fn multiply_terms<const T: usize>(
+    out: &mut [f64],
+    matrices: [&[f64]; T],
+    xs: [&[f64]; T],
+    rows: usize,
+    cols: usize,
+    stride: usize,
+    init: Init,
+) {
+    match cols {
+        1 => multiply_terms_fixed::<T, 1>(out, matrices, xs, rows, stride, init),
+        2 => multiply_terms_fixed::<T, 2>(out, matrices, xs, rows, stride, init),
+        3 => multiply_terms_fixed::<T, 3>(out, matrices, xs, rows, stride, init),
+        4 => multiply_terms_fixed::<T, 4>(out, matrices, xs, rows, stride, init),
+        _ => {
+            for (term, (matrix, x)) in matrices.iter().zip(&xs).enumerate() {
+                let init = if term == 0 { init } else { Init::Accumulate };
+                multiply(out, matrix, x, rows, cols, stride, init);
+            }
+        }
+    }
+}
+
+/// `multiply_terms` for `COLS` columns per term.
+#[inline(always)]
+fn multiply_terms_fixed<const T: usize, const COLS: usize>(
+    out: &mut [f64],
+    matrices: [&[f64]; T],
+    xs: [&[f64]; T],
+    rows: usize,
+    stride: usize,
+    init: Init,
+) {
+    let size = rows * COLS * LANES;
+    for lane_group in 0..stride / LANES {
+        let lane = lane_group * LANES;
+        let mut columns = [[[0.0; LANES]; COLS]; T];
+        for (term, x) in columns.iter_mut().zip(&xs) {
+            for (j, column) in term.iter_mut().enumerate() {
+                column.copy_from_slice(&x[j * stride + lane..j * stride + lane + LANES]);
+            }
+        }
+        for i in 0..rows {
+            let at = i * stride + lane;
+            let target = &mut out[at..at + LANES];
+            let mut sum = [0.0; LANES];
+            init.start(&mut sum, target, at);
+            for (matrix, term) in matrices.iter().zip(&columns) {
+                let row = lane_group * size + i * COLS * LANES;
+                let row_matrix = &matrix[row..row + COLS * LANES];
+                for (entry, column) in row_matrix.chunks_exact(LANES).zip(term) {
+                    for l in 0..LANES {
+                        sum[l] = entry[l].mul_add(column[l], sum[l]);
+                    }
                 }
             }
             target.copy_from_slice(&sum);
@@ -684,7 +753,7 @@ fn multiply_any(
             for (j, entry) in row_matrix.chunks_exact(LANES).enumerate() {
                 let value = &x[j * stride + lane..j * stride + lane + LANES];
                 for l in 0..LANES {
-                    sum[l] += entry[l] * value[l];
+                    sum[l] = entry[l].mul_add(value[l], sum[l]);
                 }
             }
             target.copy_from_slice(&sum);
@@ -763,22 +832,31 @@ fn stage_rails(
         } else {
             &w.half_rail[..]
         };
-        // The same sums as copying `start` and accumulating (the first term starts from it).
-        for (term, &(coefficient, load)) in terms.iter().enumerate() {
-            let init = if term == 0 {
-                Init::From(start)
-            } else {
-                Init::Accumulate
-            };
-            multiply(
-                &mut w.stage_rail,
-                &p.stage[coefficient],
-                &w.loads[load],
+        // The same sums as copying `start` and accumulating term after term.
+        let (stage, loads) = (&p.stage, &w.loads);
+        let out = &mut w.stage_rail;
+        let init = Init::From(start);
+        match *terms {
+            [(a, g)] => multiply_terms(out, [&stage[a]], [&loads[g]], r, r, n, init),
+            [(a, g), (b, h)] => multiply_terms(
+                out,
+                [&stage[a], &stage[b]],
+                [&loads[g], &loads[h]],
                 r,
                 r,
                 n,
                 init,
-            );
+            ),
+            [(a, g), (b, h), (c, k)] => multiply_terms(
+                out,
+                [&stage[a], &stage[b], &stage[c]],
+                [&loads[g], &loads[h], &loads[k]],
+                r,
+                r,
+                n,
+                init,
+            ),
+            _ => {}
         }
     }
 }
@@ -892,28 +970,11 @@ fn exponential_step<S: ContactForcing>(
         let GroupWork {
             loads, propagated, ..
         } = w;
-        multiply(
+        let [b1, b4, b5] = &p.inputs;
+        multiply_terms(
             propagated,
-            &p.inputs[0],
-            &loads[0],
-            s,
-            r,
-            n,
-            Init::Accumulate,
-        );
-        multiply(
-            propagated,
-            &p.inputs[1],
-            &loads[3],
-            s,
-            r,
-            n,
-            Init::Accumulate,
-        );
-        multiply(
-            propagated,
-            &p.inputs[2],
-            &loads[4],
+            [b1, b4, b5],
+            [&loads[0], &loads[3], &loads[4]],
             s,
             r,
             n,
