@@ -137,7 +137,8 @@ fn all_sources(directory: &Path) -> Vec<PathBuf> {
 }
 
 /// `#![deny(unsafe_code)]` at both crate roots (the compiler enforces it), and the places
-/// that allow it again are exactly the C boundary and the SIMD step.
+/// that allow it again are exactly the C boundary and the SIMD steps (with the exponential
+/// step's products, unchecked within lengths checked once per product).
 #[test]
 fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -153,7 +154,7 @@ fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
         "src/fmi/exports.rs",       // the exported C functions and export_fmus!
         "src/fmi/logging.rs",       // the call of the host's C logger
         "src/model/integrator.rs",  // the AVX2 build of the RK4 step
-        "src/model/exponential.rs", // the AVX2 build of the exponential step
+        "src/model/exponential.rs", // the AVX2 build of the exponential step, its unchecked products
         "fmu-build/src/lib.rs",     // the importer module
     ];
     let mut found = Vec::new();

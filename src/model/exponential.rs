@@ -598,21 +598,7 @@ fn multiply(
     stride: usize,
     init: Init,
 ) {
-    // The usual block shapes with the column count known at compile time (the products then
-    // keep their operands in registers); any other shape by the general loop.
-    match cols {
-        1 => multiply_fixed::<1>(out, matrix, x, rows, stride, init),
-        2 => multiply_fixed::<2>(out, matrix, x, rows, stride, init),
-        3 => multiply_fixed::<3>(out, matrix, x, rows, stride, init),
-        4 => multiply_fixed::<4>(out, matrix, x, rows, stride, init),
-        6 => multiply_fixed::<6>(out, matrix, x, rows, stride, init),
-        8 => multiply_fixed::<8>(out, matrix, x, rows, stride, init),
-        10 => multiply_fixed::<10>(out, matrix, x, rows, stride, init),
-        12 => multiply_fixed::<12>(out, matrix, x, rows, stride, init),
-        16 => multiply_fixed::<16>(out, matrix, x, rows, stride, init),
-        20 => multiply_fixed::<20>(out, matrix, x, rows, stride, init),
-        _ => multiply_any(out, matrix, x, rows, cols, stride, init),
-    }
+    multiply_terms(out, [matrix], [x], rows, cols, stride, init);
 }
 
 /// What the sums of `multiply` start from.
@@ -625,51 +611,14 @@ enum Init<'a> {
     From(&'a [f64]),
 }
 
-impl Init<'_> {
-    #[inline(always)]
-    fn start(self, sum: &mut [f64; LANES], target: &[f64], at: usize) {
-        match self {
-            Init::Zero => {}
-            Init::Accumulate => sum.copy_from_slice(target),
-            Init::From(base) => sum.copy_from_slice(&base[at..at + LANES]),
-        }
-    }
-}
-
-/// `multiply` for `COLS` columns: the same sums in the same order.
-#[inline(always)]
-fn multiply_fixed<const COLS: usize>(
-    out: &mut [f64],
-    matrix: &[f64],
-    x: &[f64],
-    rows: usize,
-    stride: usize,
-    init: Init,
-) {
-    let size = rows * COLS * LANES;
-    for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
-        let lane = lane_group * LANES;
-        let mut columns = [[0.0; LANES]; COLS];
-        for (j, column) in columns.iter_mut().enumerate() {
-            column.copy_from_slice(&x[j * stride + lane..j * stride + lane + LANES]);
-        }
-        for (i, row_matrix) in block_matrix.chunks_exact(COLS * LANES).enumerate() {
-            let target = &mut out[i * stride + lane..i * stride + lane + LANES];
-            let mut sum = [0.0; LANES];
-            init.start(&mut sum, target, i * stride + lane);
-            for (entry, column) in row_matrix.chunks_exact(LANES).zip(&columns) {
-                for l in 0..LANES {
-                    sum[l] = entry[l].mul_add(column[l], sum[l]);
-                }
-            }
-            target.copy_from_slice(&sum);
-        }
-    }
-}
-
 /// `out (+)= Σ_t matrices[t]·xs[t]`, the `T` products of `multiply` in one pass over the
 /// blocks: each row summed over the terms in order, then over their columns, so the same bits
 /// as `multiply` term after term (each partial row is what that would store and reload).
+///
+/// The usual block shapes run with the column count known at compile time (the columns of a
+/// group of blocks then stay in registers) and without a bounds check per row (`operands_fit`
+/// checks every length once; a check per row cost a fifth of the step at K = N). Any other
+/// shape, or operands that do not fit (never, by construction), take the checked general loop.
 #[inline(always)]
 fn multiply_terms<const T: usize>(
     out: &mut [f64],
@@ -680,23 +629,68 @@ fn multiply_terms<const T: usize>(
     stride: usize,
     init: Init,
 ) {
-    match cols {
-        1 => multiply_terms_fixed::<T, 1>(out, matrices, xs, rows, stride, init),
-        2 => multiply_terms_fixed::<T, 2>(out, matrices, xs, rows, stride, init),
-        3 => multiply_terms_fixed::<T, 3>(out, matrices, xs, rows, stride, init),
-        4 => multiply_terms_fixed::<T, 4>(out, matrices, xs, rows, stride, init),
-        _ => {
-            for (term, (matrix, x)) in matrices.iter().zip(&xs).enumerate() {
-                let init = if term == 0 { init } else { Init::Accumulate };
-                multiply(out, matrix, x, rows, cols, stride, init);
-            }
+    if !operands_fit(out, &matrices, &xs, rows, cols, stride, init) {
+        return multiply_general(out, matrices, xs, rows, cols, stride, init);
+    }
+    // SAFETY: `operands_fit` holds, the precondition of `multiply_fixed`.
+    #[allow(unsafe_code)] // unchecked indexing, the lengths checked above
+    unsafe {
+        match cols {
+            1 => multiply_fixed::<T, 1>(out, matrices, xs, rows, stride, init),
+            2 => multiply_fixed::<T, 2>(out, matrices, xs, rows, stride, init),
+            3 => multiply_fixed::<T, 3>(out, matrices, xs, rows, stride, init),
+            4 => multiply_fixed::<T, 4>(out, matrices, xs, rows, stride, init),
+            // The full propagator's columns (one term): every state of a block.
+            6 if T == 1 => multiply_fixed::<T, 6>(out, matrices, xs, rows, stride, init),
+            8 if T == 1 => multiply_fixed::<T, 8>(out, matrices, xs, rows, stride, init),
+            10 if T == 1 => multiply_fixed::<T, 10>(out, matrices, xs, rows, stride, init),
+            12 if T == 1 => multiply_fixed::<T, 12>(out, matrices, xs, rows, stride, init),
+            16 if T == 1 => multiply_fixed::<T, 16>(out, matrices, xs, rows, stride, init),
+            20 if T == 1 => multiply_fixed::<T, 20>(out, matrices, xs, rows, stride, init),
+            _ => multiply_general(out, matrices, xs, rows, cols, stride, init),
         }
     }
 }
 
-/// `multiply_terms` for `COLS` columns per term.
+/// Whether the operands of `multiply_terms` hold what its loops read and write: `out` (and a
+/// `From` base) `rows × stride` values, each input `cols × stride`, each matrix
+/// `rows × cols × stride`, `stride` a multiple of `LANES`.
 #[inline(always)]
-fn multiply_terms_fixed<const T: usize, const COLS: usize>(
+fn operands_fit<const T: usize>(
+    out: &[f64],
+    matrices: &[&[f64]; T],
+    xs: &[&[f64]; T],
+    rows: usize,
+    cols: usize,
+    stride: usize,
+    init: Init,
+) -> bool {
+    let (Some(vector), Some(input), Some(matrix)) = (
+        rows.checked_mul(stride),
+        cols.checked_mul(stride),
+        rows.checked_mul(cols)
+            .and_then(|entries| entries.checked_mul(stride)),
+    ) else {
+        return false;
+    };
+    let base_fits = match init {
+        Init::From(base) => base.len() >= vector,
+        Init::Zero | Init::Accumulate => true,
+    };
+    stride.is_multiple_of(LANES)
+        && out.len() >= vector
+        && base_fits
+        && xs.iter().all(|x| x.len() >= input)
+        && matrices.iter().all(|m| m.len() >= matrix)
+}
+
+/// `multiply_terms` for `COLS` columns per term.
+///
+/// # Safety
+/// `operands_fit(out, &matrices, &xs, rows, COLS, stride, init)` holds.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked indexing within the lengths `operands_fit` checked
+unsafe fn multiply_fixed<const T: usize, const COLS: usize>(
     out: &mut [f64],
     matrices: [&[f64]; T],
     xs: [&[f64]; T],
@@ -705,58 +699,76 @@ fn multiply_terms_fixed<const T: usize, const COLS: usize>(
     init: Init,
 ) {
     let size = rows * COLS * LANES;
+    let target_start = out.as_mut_ptr();
+    // A group of `LANES` values at `at` (`at + LANES` ≤ the length `operands_fit` checked).
+    let lanes = |start: *const f64, at: usize| -> [f64; LANES] {
+        // SAFETY: within the operand (the caller's precondition), `[f64; LANES]` has the
+        // alignment of `f64`.
+        unsafe { start.add(at).cast::<[f64; LANES]>().read() }
+    };
     for lane_group in 0..stride / LANES {
         let lane = lane_group * LANES;
         let mut columns = [[[0.0; LANES]; COLS]; T];
         for (term, x) in columns.iter_mut().zip(&xs) {
             for (j, column) in term.iter_mut().enumerate() {
-                column.copy_from_slice(&x[j * stride + lane..j * stride + lane + LANES]);
+                *column = lanes(x.as_ptr(), j * stride + lane);
             }
         }
         for i in 0..rows {
             let at = i * stride + lane;
-            let target = &mut out[at..at + LANES];
-            let mut sum = [0.0; LANES];
-            init.start(&mut sum, target, at);
+            let mut sum = match init {
+                Init::Zero => [0.0; LANES],
+                Init::Accumulate => lanes(target_start, at),
+                Init::From(base) => lanes(base.as_ptr(), at),
+            };
             for (matrix, term) in matrices.iter().zip(&columns) {
                 let row = lane_group * size + i * COLS * LANES;
-                let row_matrix = &matrix[row..row + COLS * LANES];
-                for (entry, column) in row_matrix.chunks_exact(LANES).zip(term) {
+                for (j, column) in term.iter().enumerate() {
+                    let entry = lanes(matrix.as_ptr(), row + j * LANES);
                     for l in 0..LANES {
                         sum[l] = entry[l].mul_add(column[l], sum[l]);
                     }
                 }
             }
-            target.copy_from_slice(&sum);
+            // SAFETY: `at + LANES ≤ rows × stride ≤ out.len()` (the caller's precondition).
+            unsafe { target_start.add(at).cast::<[f64; LANES]>().write(sum) };
         }
     }
 }
 
-/// `multiply` for any column count.
+/// `multiply_terms` for any shape, term after term, with checked indexing.
 #[inline(always)]
-fn multiply_any(
+fn multiply_general<const T: usize>(
     out: &mut [f64],
-    matrix: &[f64],
-    x: &[f64],
+    matrices: [&[f64]; T],
+    xs: [&[f64]; T],
     rows: usize,
     cols: usize,
     stride: usize,
     init: Init,
 ) {
     let size = rows * cols * LANES;
-    for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
-        let lane = lane_group * LANES;
-        for (i, row_matrix) in block_matrix.chunks_exact(cols * LANES).enumerate() {
-            let target = &mut out[i * stride + lane..i * stride + lane + LANES];
-            let mut sum = [0.0; LANES];
-            init.start(&mut sum, target, i * stride + lane);
-            for (j, entry) in row_matrix.chunks_exact(LANES).enumerate() {
-                let value = &x[j * stride + lane..j * stride + lane + LANES];
-                for l in 0..LANES {
-                    sum[l] = entry[l].mul_add(value[l], sum[l]);
+    for (term, (matrix, x)) in matrices.iter().zip(&xs).enumerate() {
+        let init = if term == 0 { init } else { Init::Accumulate };
+        for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
+            let lane = lane_group * LANES;
+            for (i, row_matrix) in block_matrix.chunks_exact(cols * LANES).enumerate() {
+                let at = i * stride + lane;
+                let target = &mut out[at..at + LANES];
+                let mut sum = [0.0; LANES];
+                match init {
+                    Init::Zero => {}
+                    Init::Accumulate => sum.copy_from_slice(target),
+                    Init::From(base) => sum.copy_from_slice(&base[at..at + LANES]),
                 }
+                for (j, entry) in row_matrix.chunks_exact(LANES).enumerate() {
+                    let value = &x[j * stride + lane..j * stride + lane + LANES];
+                    for l in 0..LANES {
+                        sum[l] = entry[l].mul_add(value[l], sum[l]);
+                    }
+                }
+                target.copy_from_slice(&sum);
             }
-            target.copy_from_slice(&sum);
         }
     }
 }
@@ -1142,5 +1154,98 @@ impl BlockFunctions {
             exponential: propagator,
             phi,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reproducible values of every magnitude and sign (a linear congruential sequence).
+    fn values(count: usize, seed: u64) -> Vec<f64> {
+        let mut state = seed;
+        (0..count)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+                    * 10f64.powi((state % 7) as i32 - 3)
+            })
+            .collect()
+    }
+
+    /// The unchecked loops of `multiply_terms` give the bits of the checked general loop for
+    /// every column count they are compiled for, every start and one to three terms; operands
+    /// that do not fit take the general loop.
+    #[test]
+    fn unchecked_products_give_the_bits_of_the_checked_loop() {
+        let stride = 3 * LANES;
+        for (rows, cols) in [
+            (1, 1),
+            (2, 2),
+            (3, 3),
+            (4, 4),
+            (6, 6),
+            (4, 12),
+            (12, 4),
+            (20, 20),
+            (5, 7),
+        ] {
+            let matrices: Vec<Vec<f64>> = (0..3)
+                .map(|t| values(rows * cols * stride, 10 + t))
+                .collect();
+            let xs: Vec<Vec<f64>> = (0..3).map(|t| values(cols * stride, 20 + t)).collect();
+            let base = values(rows * stride, 30);
+            let start = values(rows * stride, 40);
+            for init in [Init::Zero, Init::Accumulate, Init::From(&base)] {
+                let mut fast = [start.clone(), start.clone(), start.clone()];
+                let mut checked = fast.clone();
+                multiply(&mut fast[0], &matrices[0], &xs[0], rows, cols, stride, init);
+                multiply_general(
+                    &mut checked[0],
+                    [&matrices[0]],
+                    [&xs[0]],
+                    rows,
+                    cols,
+                    stride,
+                    init,
+                );
+                let (m, x) = ([&matrices[0][..], &matrices[1]], [&xs[0][..], &xs[1]]);
+                multiply_terms(&mut fast[1], m, x, rows, cols, stride, init);
+                multiply_general(&mut checked[1], m, x, rows, cols, stride, init);
+                let (m, x) = (
+                    [&matrices[0][..], &matrices[1], &matrices[2]],
+                    [&xs[0][..], &xs[1], &xs[2]],
+                );
+                multiply_terms(&mut fast[2], m, x, rows, cols, stride, init);
+                multiply_general(&mut checked[2], m, x, rows, cols, stride, init);
+                for (terms, (f, c)) in fast.iter().zip(&checked).enumerate() {
+                    let same = f.iter().zip(c).all(|(a, b)| a.to_bits() == b.to_bits());
+                    assert!(same, "{rows} × {cols}, {} terms", terms + 1);
+                    assert!(f.iter().zip(&start).any(|(a, b)| a != b), "{rows} × {cols}");
+                }
+            }
+            // One input too short: `multiply_terms` does not take the unchecked loops for it.
+            let short = &xs[0][..cols * stride - 1];
+            assert!(!operands_fit(
+                &start,
+                &[&matrices[0][..]],
+                &[short],
+                rows,
+                cols,
+                stride,
+                Init::Zero
+            ));
+            assert!(operands_fit(
+                &start,
+                &[&matrices[0][..]],
+                &[&xs[0][..]],
+                rows,
+                cols,
+                stride,
+                Init::Zero
+            ));
+        }
     }
 }

@@ -275,25 +275,33 @@ impl Track {
                 cos_2 * cos_2 - sin_2 * sin_2,
             ];
         }
-        let steps: [(f64, f64); M] = std::array::from_fn(|m| (sin[m][3], cos[m][3]));
         let modes = self.modes;
-        let chunks = modes / LANES;
-        let shapes = shapes.map(|shape| &mut shape[..modes]);
-        for chunk in 0..chunks {
-            for m in 0..M {
-                let (step_sin, step_cos) = steps[m];
-                let target = &mut shapes[m][chunk * LANES..chunk * LANES + LANES];
-                for lane in 0..LANES {
-                    target[lane] = sin[m][lane];
-                    (sin[m][lane], cos[m][lane]) = (
-                        sin[m][lane] * step_cos + cos[m][lane] * step_sin,
-                        cos[m][lane] * step_cos - sin[m][lane] * step_sin,
-                    );
+        let mut shapes = shapes.map(|shape| shape[..modes].as_chunks_mut::<LANES>());
+        // Two sets of chains at a time, each set in locals and every chunk without a bounds
+        // check: 1.4 k fewer instructions per exponential step at K = 4N than four sets
+        // indexed in an array (the same arithmetic, so the same bits).
+        let mut m = 0;
+        while m < M {
+            if m + 1 < M {
+                let (first, second) = shapes.split_at_mut(m + 1);
+                let chains = [(sin[m], cos[m]), (sin[m + 1], cos[m + 1])];
+                let [(s0, c0), (s1, c1)] =
+                    rotate_chain_pair(chains, &mut *first[m].0, &mut *second[0].0);
+                (sin[m], cos[m], sin[m + 1], cos[m + 1]) = (s0, c0, s1, c1);
+                m += 2;
+            } else {
+                let (mut s, mut c) = (sin[m], cos[m]);
+                let (step_sin, step_cos) = (s[3], c[3]);
+                for target in shapes[m].0.iter_mut() {
+                    *target = s;
+                    (s, c) = rotate_chains(s, c, step_sin, step_cos);
                 }
+                (sin[m], cos[m]) = (s, c);
+                m += 1;
             }
         }
-        for m in 0..M {
-            for (value, s) in shapes[m][chunks * LANES..].iter_mut().zip(sin[m]) {
+        for (m, (_, tail)) in shapes.iter_mut().enumerate() {
+            for (value, s) in tail.iter_mut().zip(sin[m]) {
                 *value = s;
             }
         }
@@ -776,6 +784,44 @@ impl Track {
         sleeper_blocks.extend(blocks);
         sleeper_blocks
     }
+}
+
+/// Four rotation chains (`Track::mode_shapes`) one step on: `sin((k+4)θ) = sin(kθ)cos 4θ +
+/// cos(kθ)sin 4θ`, `cos((k+4)θ) = cos(kθ)cos 4θ − sin(kθ)sin 4θ`.
+#[inline(always)]
+fn rotate_chains(
+    sin: [f64; 4],
+    cos: [f64; 4],
+    step_sin: f64,
+    step_cos: f64,
+) -> ([f64; 4], [f64; 4]) {
+    let mut next_sin = [0.0; 4];
+    let mut next_cos = [0.0; 4];
+    for lane in 0..4 {
+        next_sin[lane] = sin[lane] * step_cos + cos[lane] * step_sin;
+        next_cos[lane] = cos[lane] * step_cos - sin[lane] * step_sin;
+    }
+    (next_sin, next_cos)
+}
+
+/// Two sets of rotation chains written into `first` and `second` side by side (independent,
+/// so they pipeline); returns the chains after the last chunk.
+#[inline(always)]
+fn rotate_chain_pair(
+    chains: [([f64; 4], [f64; 4]); 2],
+    first: &mut [[f64; 4]],
+    second: &mut [[f64; 4]],
+) -> [([f64; 4], [f64; 4]); 2] {
+    let [(mut s0, mut c0), (mut s1, mut c1)] = chains;
+    let (step_sin_0, step_cos_0) = (s0[3], c0[3]);
+    let (step_sin_1, step_cos_1) = (s1[3], c1[3]);
+    for (t0, t1) in first.iter_mut().zip(second.iter_mut()) {
+        *t0 = s0;
+        *t1 = s1;
+        (s0, c0) = rotate_chains(s0, c0, step_sin_0, step_cos_0);
+        (s1, c1) = rotate_chains(s1, c1, step_sin_1, step_cos_1);
+    }
+    [(s0, c0), (s1, c1)]
 }
 
 /// `Σ a_i b_i` with independent partial sums, so it vectorises.
