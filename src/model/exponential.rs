@@ -640,13 +640,13 @@ fn multiply_terms<const T: usize>(
             2 => multiply_fixed::<T, 2>(out, matrices, xs, rows, stride, init),
             3 => multiply_fixed::<T, 3>(out, matrices, xs, rows, stride, init),
             4 => multiply_fixed::<T, 4>(out, matrices, xs, rows, stride, init),
-            // The full propagator's columns (one term): every state of a block.
-            6 if T == 1 => multiply_fixed::<T, 6>(out, matrices, xs, rows, stride, init),
-            8 if T == 1 => multiply_fixed::<T, 8>(out, matrices, xs, rows, stride, init),
-            10 if T == 1 => multiply_fixed::<T, 10>(out, matrices, xs, rows, stride, init),
-            12 if T == 1 => multiply_fixed::<T, 12>(out, matrices, xs, rows, stride, init),
-            16 if T == 1 => multiply_fixed::<T, 16>(out, matrices, xs, rows, stride, init),
-            20 if T == 1 => multiply_fixed::<T, 20>(out, matrices, xs, rows, stride, init),
+            // Every state of a block (the full propagator) or more than four rail modes.
+            6 => multiply_by_terms::<T, 6>(out, matrices, xs, rows, stride, init),
+            8 => multiply_by_terms::<T, 8>(out, matrices, xs, rows, stride, init),
+            10 => multiply_by_terms::<T, 10>(out, matrices, xs, rows, stride, init),
+            12 => multiply_by_terms::<T, 12>(out, matrices, xs, rows, stride, init),
+            16 => multiply_by_terms::<T, 16>(out, matrices, xs, rows, stride, init),
+            20 => multiply_by_terms::<T, 20>(out, matrices, xs, rows, stride, init),
             _ => multiply_general(out, matrices, xs, rows, cols, stride, init),
         }
     }
@@ -733,6 +733,28 @@ unsafe fn multiply_fixed<const T: usize, const COLS: usize>(
             // SAFETY: `at + LANES ≤ rows × stride ≤ out.len()` (the caller's precondition).
             unsafe { target_start.add(at).cast::<[f64; LANES]>().write(sum) };
         }
+    }
+}
+
+/// `multiply_terms` for `COLS` > 4 columns: term after term (the columns of several terms
+/// would not stay in registers), so the same bits.
+///
+/// # Safety
+/// As `multiply_fixed`.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked indexing within the lengths `operands_fit` checked
+unsafe fn multiply_by_terms<const T: usize, const COLS: usize>(
+    out: &mut [f64],
+    matrices: [&[f64]; T],
+    xs: [&[f64]; T],
+    rows: usize,
+    stride: usize,
+    init: Init,
+) {
+    for (term, (matrix, x)) in matrices.into_iter().zip(xs).enumerate() {
+        let init = if term == 0 { init } else { Init::Accumulate };
+        // SAFETY: each term's operands are among those the caller's precondition covers.
+        unsafe { multiply_fixed::<1, COLS>(out, [matrix], [x], rows, stride, init) };
     }
 }
 
