@@ -52,7 +52,7 @@ use std::sync::Arc;
 use nalgebra::DMatrix;
 
 use super::integrator::OdeSystem;
-use super::track::{dot, Track, TrackBlock};
+use super::track::{dot, ChainRotation, Chains, PortableRotation, Track, TrackBlock};
 
 /// The non-linear part of the model around the track: the two contact forces, and the rates of
 /// the states integrated explicitly (the vehicle's, none for the track alone).
@@ -510,24 +510,18 @@ impl ExponentialStepper {
             };
             let (now, rest) = pending.split_at(taken);
             let x = |index: usize| positions[index % 3][index / 3];
-            match *now {
-                [a] => {
-                    if let Ok([sa]) = self.modal_shapes.get_disjoint_mut([a]) {
-                        self.track.mode_shapes([x(a)], [sa]);
-                    }
+            match Avx2Rotation::on(self.path) {
+                #[cfg(target_arch = "x86_64")]
+                Some(rotation) => {
+                    compute_shapes(&self.track, &rotation, &mut self.modal_shapes, now, x)
                 }
-                [a, b] => {
-                    if let Ok([sa, sb]) = self.modal_shapes.get_disjoint_mut([a, b]) {
-                        self.track.mode_shapes([x(a), x(b)], [sa, sb]);
-                    }
-                }
-                [a, b, c, d] => {
-                    if let Ok([sa, sb, sc, sd]) = self.modal_shapes.get_disjoint_mut([a, b, c, d]) {
-                        self.track
-                            .mode_shapes([x(a), x(b), x(c), x(d)], [sa, sb, sc, sd]);
-                    }
-                }
-                _ => {}
+                _ => compute_shapes(
+                    &self.track,
+                    &PortableRotation,
+                    &mut self.modal_shapes,
+                    now,
+                    x,
+                ),
             }
             for &index in now {
                 self.gather_shape(index / 3, index % 3);
@@ -562,6 +556,124 @@ impl ExponentialStepper {
             }
         }
     }
+}
+
+/// The mode shapes at the positions `x(index)` of the (wheel, slot) indices `now` (one, two or
+/// four of them) into `modal_shapes[index]`.
+#[inline(always)]
+fn compute_shapes<R: ChainRotation>(
+    track: &Track,
+    rotation: &R,
+    modal_shapes: &mut [Vec<f64>],
+    now: &[usize],
+    x: impl Fn(usize) -> f64,
+) {
+    match *now {
+        [a] => {
+            if let Ok([sa]) = modal_shapes.get_disjoint_mut([a]) {
+                track.mode_shapes_by(rotation, [x(a)], [sa]);
+            }
+        }
+        [a, b] => {
+            if let Ok([sa, sb]) = modal_shapes.get_disjoint_mut([a, b]) {
+                track.mode_shapes_by(rotation, [x(a), x(b)], [sa, sb]);
+            }
+        }
+        [a, b, c, d] => {
+            if let Ok([sa, sb, sc, sd]) = modal_shapes.get_disjoint_mut([a, b, c, d]) {
+                track.mode_shapes_by(rotation, [x(a), x(b), x(c), x(d)], [sa, sb, sc, sd]);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// The rotation chains of the mode shapes in AVX2 registers: the portable loop's
+/// multiplications, additions and subtractions lane for lane (no fused multiply–add), so the
+/// same bits. LLVM's vectoriser pairs and shuffles lanes in the portable loop: 4.1
+/// instructions per value there, 2.2 here (K = 4N), 7 % of the exponential step's
+/// instructions. Exists only where the CPU has AVX2.
+#[derive(Debug, Clone, Copy)]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+struct Avx2Rotation {
+    _detected: (),
+}
+
+impl Avx2Rotation {
+    /// The rotation on the AVX2 code path, `None` on any other.
+    #[inline(always)]
+    fn on(path: CodePath) -> Option<Avx2Rotation> {
+        match path {
+            #[cfg(target_arch = "x86_64")]
+            CodePath::Avx2Fma if std::is_x86_feature_detected!("avx2") => {
+                Some(Avx2Rotation { _detected: () })
+            }
+            _ => None,
+        }
+    }
+}
+
+impl ChainRotation for Avx2Rotation {
+    #[inline(always)]
+    fn rotate_pair(
+        &self,
+        chains: [Chains; 2],
+        first: &mut [[f64; 4]],
+        second: &mut [[f64; 4]],
+    ) -> [Chains; 2] {
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: an `Avx2Rotation` exists only where AVX2 was detected (`on`).
+            #[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
+            unsafe {
+                rotate_chain_pair_avx2(chains, first, second)
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        PortableRotation.rotate_pair(chains, first, second)
+    }
+}
+
+/// `track::rotate_chain_pair` in AVX2 registers: `sin' = sin·C + cos·S`, `cos' = cos·C −
+/// sin·S` lane for lane, rounded after every operation as there.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
+unsafe fn rotate_chain_pair_avx2(
+    chains: [Chains; 2],
+    first: &mut [[f64; 4]],
+    second: &mut [[f64; 4]],
+) -> [Chains; 2] {
+    use std::arch::x86_64::{
+        __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_storeu_pd,
+        _mm256_sub_pd,
+    };
+    // SAFETY (loads and stores): every pointer is that of a `[f64; 4]`, four values.
+    let load = |values: &[f64; 4]| -> __m256d { unsafe { _mm256_loadu_pd(values.as_ptr()) } };
+    let unload = |vector: __m256d| -> [f64; 4] {
+        let mut values = [0.0; 4];
+        unsafe { _mm256_storeu_pd(values.as_mut_ptr(), vector) };
+        values
+    };
+    let [(sin_0, cos_0), (sin_1, cos_1)] = chains;
+    let (step_sin_0, step_cos_0) = (_mm256_set1_pd(sin_0[3]), _mm256_set1_pd(cos_0[3]));
+    let (step_sin_1, step_cos_1) = (_mm256_set1_pd(sin_1[3]), _mm256_set1_pd(cos_1[3]));
+    let (mut s0, mut c0, mut s1, mut c1) = (load(&sin_0), load(&cos_0), load(&sin_1), load(&cos_1));
+    for (t0, t1) in first.iter_mut().zip(second.iter_mut()) {
+        unsafe {
+            _mm256_storeu_pd(t0.as_mut_ptr(), s0);
+            _mm256_storeu_pd(t1.as_mut_ptr(), s1);
+        }
+        (s0, c0) = (
+            _mm256_add_pd(_mm256_mul_pd(s0, step_cos_0), _mm256_mul_pd(c0, step_sin_0)),
+            _mm256_sub_pd(_mm256_mul_pd(c0, step_cos_0), _mm256_mul_pd(s0, step_sin_0)),
+        );
+        (s1, c1) = (
+            _mm256_add_pd(_mm256_mul_pd(s1, step_cos_1), _mm256_mul_pd(c1, step_sin_1)),
+            _mm256_sub_pd(_mm256_mul_pd(c1, step_cos_1), _mm256_mul_pd(s1, step_sin_1)),
+        );
+    }
+    [(unload(s0), unload(c0)), (unload(s1), unload(c1))]
 }
 
 /// The step compiled for AVX2 and FMA (the same bits as the baseline, `CodePath`).
@@ -1268,6 +1380,39 @@ mod tests {
                 stride,
                 Init::Zero
             ));
+        }
+    }
+
+    /// The AVX2 rotation chains give the mode shapes of the portable loop bit for bit, at many
+    /// positions and for mode counts with and without a remainder of four.
+    #[test]
+    fn avx2_rotation_gives_the_bits_of_the_portable_chains() {
+        let Some(rotation) = Avx2Rotation::on(CodePath::fastest()) else {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        };
+        let params = crate::model::Scenario::S1.parameters();
+        for modes in [1, 3, 4, 7, 100, 398, 400, 801] {
+            let mut track_params = params.track.clone();
+            track_params.mode_count = modes;
+            let track = Track::new(&track_params);
+            let length = track.rail_length();
+            let xs = [0.013 * length, 0.37 * length, 0.5 * length, 0.9871 * length];
+            let (mut portable, mut vector) = (vec![vec![0.0; modes]; 4], vec![vec![0.0; modes]; 4]);
+            let [a, b, c, d] = &mut portable[..] else {
+                unreachable!()
+            };
+            track.mode_shapes(xs, [a, b, c, d]);
+            let [a, b, c, d] = &mut vector[..] else {
+                unreachable!()
+            };
+            track.mode_shapes_by(&rotation, xs, [a, b, c, d]);
+            for (p, v) in portable.iter().zip(&vector) {
+                let same = p.iter().zip(v).all(|(p, v)| p.to_bits() == v.to_bits());
+                assert!(same, "K = {modes}");
+                // Not a trivially equal pair: the shape has values of both signs.
+                assert!(modes < 100 || (p.iter().any(|&v| v > 0.1) && p.iter().any(|&v| v < -0.1)));
+            }
         }
     }
 }

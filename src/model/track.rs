@@ -255,6 +255,18 @@ impl Track {
     /// `M` sets of chains interleaved so that they keep the floating-point units busy.
     #[inline(always)]
     pub fn mode_shapes<const M: usize>(&self, xs: [f64; M], shapes: [&mut [f64]; M]) {
+        self.mode_shapes_by(&PortableRotation, xs, shapes);
+    }
+
+    /// `mode_shapes` with the chains of two positions run by `rotation` (a vector build of the
+    /// same arithmetic gives the same bits).
+    #[inline(always)]
+    pub(crate) fn mode_shapes_by<const M: usize, R: ChainRotation>(
+        &self,
+        rotation: &R,
+        xs: [f64; M],
+        shapes: [&mut [f64]; M],
+    ) {
         const LANES: usize = 4;
         let mut sin = [[0.0; LANES]; M];
         let mut cos = [[0.0; LANES]; M];
@@ -286,7 +298,7 @@ impl Track {
                 let (first, second) = shapes.split_at_mut(m + 1);
                 let chains = [(sin[m], cos[m]), (sin[m + 1], cos[m + 1])];
                 let [(s0, c0), (s1, c1)] =
-                    rotate_chain_pair(chains, &mut *first[m].0, &mut *second[0].0);
+                    rotation.rotate_pair(chains, &mut *first[m].0, &mut *second[0].0);
                 (sin[m], cos[m], sin[m + 1], cos[m + 1]) = (s0, c0, s1, c1);
                 m += 2;
             } else {
@@ -802,6 +814,38 @@ fn rotate_chains(
         next_cos[lane] = cos[lane] * step_cos - sin[lane] * step_sin;
     }
     (next_sin, next_cos)
+}
+
+/// Sets of four rotation chains `(sin, cos)` (`Track::mode_shapes`).
+pub(crate) type Chains = ([f64; 4], [f64; 4]);
+
+/// How `Track::mode_shapes` runs two sets of rotation chains through their chunks: each
+/// chunk takes the sines of its set, then the set steps on by `rotate_chains` (the step's
+/// sine and cosine are lane 3 of the set it starts from). Every implementation does the same
+/// multiplications and additions in the same order, so gives the same bits.
+pub(crate) trait ChainRotation {
+    /// Returns the chains after the last chunk.
+    fn rotate_pair(
+        &self,
+        chains: [Chains; 2],
+        first: &mut [[f64; 4]],
+        second: &mut [[f64; 4]],
+    ) -> [Chains; 2];
+}
+
+/// `ChainRotation` in portable code.
+pub(crate) struct PortableRotation;
+
+impl ChainRotation for PortableRotation {
+    #[inline(always)]
+    fn rotate_pair(
+        &self,
+        chains: [Chains; 2],
+        first: &mut [[f64; 4]],
+        second: &mut [[f64; 4]],
+    ) -> [Chains; 2] {
+        rotate_chain_pair(chains, first, second)
+    }
 }
 
 /// Two sets of rotation chains written into `first` and `second` side by side (independent,
