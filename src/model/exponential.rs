@@ -920,18 +920,78 @@ enum Rails {
 /// shorter slice, the rail rows). Plain loops, so that all of it is inlined into the step's
 /// code path.
 #[inline(always)]
-fn rail_under(work: &[GroupWork], rails: Rails, slot: usize) -> [f64; 2] {
+fn rail_under(work: &[GroupWork], rails: Rails, slot: usize, path: CodePath) -> [f64; 2] {
     let mut total = [-0.0; 2];
     for w in work {
         let q = match rails {
             Rails::State => &w.state,
             Rails::Stage => &w.stage_rail,
         };
-        for (wheel, sum) in total.iter_mut().enumerate() {
-            *sum += dot(&w.shapes[wheel][slot], q);
+        let shapes = [&w.shapes[0][slot][..], &w.shapes[1][slot][..]];
+        let under = match path {
+            // SAFETY: the path is chosen only where AVX2 and FMA were detected.
+            #[cfg(target_arch = "x86_64")]
+            #[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
+            CodePath::Avx2Fma => unsafe { dot_pair_avx2(shapes, q) },
+            CodePath::Baseline => shapes.map(|shape| dot(shape, q)),
+        };
+        for (sum, under) in total.iter_mut().zip(under) {
+            *sum += under;
         }
     }
     total
+}
+
+/// `[dot(a[0], b), dot(a[1], b)]` in one pass over `b` in AVX2 registers: `dot`'s eight
+/// partial sums, each a multiplication then an addition as there, and its final sums, so the
+/// same bits. In portable code LLVM pairs the two shapes' lanes and shuffles them (more
+/// instructions than two `dot`s); the two `dot`s read `b` twice.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
+unsafe fn dot_pair_avx2(a: [&[f64]; 2], b: &[f64]) -> [f64; 2] {
+    use std::arch::x86_64::{
+        __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd,
+    };
+    const LANES: usize = 8;
+    let len = a[0].len().min(b.len());
+    if a[1].len().min(b.len()) != len {
+        // Shapes of different lengths (not a case the step has): `dot` each.
+        return a.map(|shape| dot(shape, b));
+    }
+    let (a0, a1, b) = (&a[0][..len], &a[1][..len], &b[..len]);
+    let (a0_chunks, a0_tail) = a0.as_chunks::<LANES>();
+    let (a1_chunks, a1_tail) = a1.as_chunks::<LANES>();
+    let (b_chunks, b_tail) = b.as_chunks::<LANES>();
+    // SAFETY (loads and stores): every pointer is that of a `[f64; 8]`, at lane 0 or 4.
+    let halves = |values: &[f64; LANES]| -> [__m256d; 2] {
+        let at = values.as_ptr();
+        unsafe { [_mm256_loadu_pd(at), _mm256_loadu_pd(at.add(4))] }
+    };
+    let unload = |vectors: [__m256d; 2]| -> [f64; LANES] {
+        let mut values = [0.0; LANES];
+        let at = values.as_mut_ptr();
+        unsafe {
+            _mm256_storeu_pd(at, vectors[0]);
+            _mm256_storeu_pd(at.add(4), vectors[1]);
+        }
+        values
+    };
+    let mut partial_0 = [_mm256_setzero_pd(); 2];
+    let mut partial_1 = [_mm256_setzero_pd(); 2];
+    for ((x0, x1), y) in a0_chunks.iter().zip(a1_chunks).zip(b_chunks) {
+        let (x0, x1, y) = (halves(x0), halves(x1), halves(y));
+        for half in 0..2 {
+            partial_0[half] = _mm256_add_pd(partial_0[half], _mm256_mul_pd(x0[half], y[half]));
+            partial_1[half] = _mm256_add_pd(partial_1[half], _mm256_mul_pd(x1[half], y[half]));
+        }
+    }
+    // `dot`'s final sums.
+    let tail = |x: &[f64]| -> f64 { x.iter().zip(b_tail).map(|(x, y)| x * y).sum() };
+    [
+        unload(partial_0).iter().sum::<f64>() + tail(a0_tail),
+        unload(partial_1).iter().sum::<f64>() + tail(a1_tail),
+    ]
 }
 
 /// `loads = P_1·shape_1 + P_2·shape_2` at one of the three instants.
@@ -1022,6 +1082,7 @@ fn exponential_step<S: ContactForcing>(
     let step = propagators.step;
     let half = 0.5 * step;
     stepper.update_shapes(system, [time, time + half, next]);
+    let path = stepper.path;
     let ExponentialStepper {
         groups,
         work,
@@ -1046,7 +1107,7 @@ fn exponential_step<S: ContactForcing>(
     }
 
     // Stage 1 at t.
-    let rail = rail_under(work, Rails::State, 0);
+    let rail = rail_under(work, Rails::State, 0, path);
     let forces = system.contact_forces(time, explicit, rail, &mut rates[0]);
     set_loads(work, 0, 0, forces);
 
@@ -1067,14 +1128,14 @@ fn exponential_step<S: ContactForcing>(
 
     // Stage 2 at t + h/2.
     stage_rails(groups, work, propagators, false, &[(A21, 0)]);
-    let rail = rail_under(work, Rails::Stage, 1);
+    let rail = rail_under(work, Rails::Stage, 1, path);
     explicit_stage(stage, explicit, &rates[..1], &[half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[1]);
     set_loads(work, 1, 1, forces);
 
     // Stage 3 at t + h/2.
     stage_rails(groups, work, propagators, false, &[(A31, 0), (A32, 1)]);
-    let rail = rail_under(work, Rails::Stage, 1);
+    let rail = rail_under(work, Rails::Stage, 1, path);
     explicit_stage(stage, explicit, &rates[..2], &[0.0, half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[2]);
     set_loads(work, 2, 1, forces);
@@ -1087,7 +1148,7 @@ fn exponential_step<S: ContactForcing>(
 
     // Stage 4 at t + h (a43 = a42).
     stage_rails(groups, work, propagators, true, &[(A41, 0), (A42, 5)]);
-    let rail = rail_under(work, Rails::Stage, 2);
+    let rail = rail_under(work, Rails::Stage, 2, path);
     explicit_stage(stage, explicit, &rates[..3], &[0.0, half, half]);
     let forces = system.contact_forces(next, stage, rail, &mut rates[3]);
     set_loads(work, 3, 2, forces);
@@ -1100,7 +1161,7 @@ fn exponential_step<S: ContactForcing>(
         false,
         &[(A51, 0), (A52, 5), (A54, 3)],
     );
-    let rail = rail_under(work, Rails::Stage, 1);
+    let rail = rail_under(work, Rails::Stage, 1, path);
     explicit_stage(
         stage,
         explicit,
@@ -1412,6 +1473,41 @@ mod tests {
                 assert!(same, "K = {modes}");
                 // Not a trivially equal pair: the shape has values of both signs.
                 assert!(modes < 100 || (p.iter().any(|&v| v > 0.1) && p.iter().any(|&v| v < -0.1)));
+            }
+        }
+    }
+
+    /// The AVX2 rail sums give the bits of two `dot`s, for lengths around whole chunks of
+    /// eight and a state longer than the shapes (the stage at t: all rows of the block).
+    #[test]
+    fn avx2_rail_sums_give_the_bits_of_two_dots() {
+        if CodePath::fastest() == CodePath::Baseline {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        // Values of one magnitude (as shapes and states are): a different rounding shows.
+        let values = |count, seed| -> Vec<f64> {
+            values(count, seed)
+                .iter()
+                .map(|v| (1e3 * v).sin())
+                .collect()
+        };
+        for len in 0..=41 {
+            let (first, second, state) = (values(len, 1), values(len, 2), values(3 * len + 1, 3));
+            let expected = [dot(&first, &state), dot(&second, &state)];
+            #[cfg(target_arch = "x86_64")]
+            #[allow(unsafe_code)] // SIMD: AVX2 was detected above
+            {
+                // SAFETY: AVX2 was detected (`CodePath::fastest`).
+                let pair = unsafe { dot_pair_avx2([&first, &second], &state) };
+                assert_eq!(pair.map(f64::to_bits), expected.map(f64::to_bits), "{len}");
+                if len > 8 {
+                    // Unequal shapes take two `dot`s.
+                    let short = &second[..len - 3];
+                    let pair = unsafe { dot_pair_avx2([&first, short], &state) };
+                    let expected = [expected[0], dot(short, &state)];
+                    assert_eq!(pair.map(f64::to_bits), expected.map(f64::to_bits), "{len}");
+                }
             }
         }
     }
