@@ -600,15 +600,14 @@ struct Avx2Rotation {
 }
 
 impl Avx2Rotation {
-    /// The rotation on the AVX2 code path, `None` on any other.
+    /// The rotation on the AVX2 code path, `None` on any other (the path is chosen only where
+    /// AVX2 and FMA were detected, `CodePath::fastest`).
     #[inline(always)]
     fn on(path: CodePath) -> Option<Avx2Rotation> {
         match path {
             #[cfg(target_arch = "x86_64")]
-            CodePath::Avx2Fma if std::is_x86_feature_detected!("avx2") => {
-                Some(Avx2Rotation { _detected: () })
-            }
-            _ => None,
+            CodePath::Avx2Fma => Some(Avx2Rotation { _detected: () }),
+            CodePath::Baseline => None,
         }
     }
 }
@@ -623,7 +622,7 @@ impl ChainRotation for Avx2Rotation {
     ) -> [Chains; 2] {
         #[cfg(target_arch = "x86_64")]
         {
-            // SAFETY: an `Avx2Rotation` exists only where AVX2 was detected (`on`).
+            // SAFETY: an `Avx2Rotation` exists only on the AVX2 code path (`on`).
             #[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
             unsafe {
                 rotate_chain_pair_avx2(chains, first, second)
@@ -917,8 +916,7 @@ enum Rails {
 }
 
 /// `Σ_groups shape · q` for each wheel: the rail displacement under it (`dot` stops at the
-/// shorter slice, the rail rows). Plain loops, so that all of it is inlined into the step's
-/// code path.
+/// shorter slice, the rail rows); on the AVX2 path both wheels in one pass (`dot_pair_avx2`).
 #[inline(always)]
 fn rail_under(work: &[GroupWork], rails: Rails, slot: usize, path: CodePath) -> [f64; 2] {
     let mut total = [-0.0; 2];
