@@ -79,37 +79,85 @@ impl Motion {
     /// Refuses non-finite or implausible accelerations and slip velocities (at the start and
     /// the end of a step of length `span`); the speed is checked by the model that moves.
     pub fn check(&self, span: f64) -> Result<(), ModelError> {
-        let bounded = |name: &str, signal: &InputSignal, max: f64, unit: &str| {
+        // The name is built only for a refusal: this runs at every communication step.
+        let bounded = |name: &dyn Fn() -> String, signal: &InputSignal, max: f64, unit: &str| {
             let end = signal.at(span);
             if !signal.is_finite() || !end.is_finite() {
                 return Err(ModelError::Input(format!(
-                    "{name} must be finite, got {} {unit} (rate {}, {})",
-                    signal.value, signal.first, signal.second
+                    "{} must be finite, got {} {unit} (rate {}, {})",
+                    name(),
+                    signal.value,
+                    signal.first,
+                    signal.second
                 )));
             }
             if signal.value.abs() > max || end.abs() > max {
                 return Err(ModelError::Input(format!(
-                    "{name} must lie within ±{max} {unit}, got {} {unit} at the start and {end} \
+                    "{} must lie within ±{max} {unit}, got {} {unit} at the start and {end} \
                      {unit} at the end of the step",
+                    name(),
                     signal.value
                 )));
             }
             Ok(())
         };
         bounded(
-            "acceleration",
+            &|| "acceleration".to_string(),
             &self.acceleration,
             limits::ACCELERATION,
             "m/s2",
         )?;
         for (j, slip) in self.slip.iter().enumerate() {
             bounded(
-                &format!("wheel[{}].slipVelocity", j + 1),
+                &|| format!("wheel[{}].slipVelocity", j + 1),
                 slip,
                 MAX_SLIP_VELOCITY,
                 "m/s",
             )?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn refusal(motion: Motion, span: f64) -> String {
+        match motion.check(span) {
+            Err(ModelError::Input(message)) => message,
+            other => panic!("expected an input refusal, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn plausible_inputs_pass_and_each_refusal_names_its_input() {
+        let mut motion = Motion::held([20.0, -1.5, 0.3, 0.0]);
+        assert!(motion.check(1e-3).is_ok());
+
+        // In range at the start, out of range at the end of the step (a ramp).
+        motion.slip[1] = InputSignal::linear(150.0, 1e5);
+        let message = refusal(motion, 1e-3);
+        assert!(
+            message.starts_with("wheel[2].slipVelocity must lie within ±200 m/s"),
+            "{message}"
+        );
+        assert!(message.contains("250 m/s at the end"), "{message}");
+
+        motion.slip[1] = InputSignal::held(0.0);
+        motion.slip[0] = InputSignal::held(f64::NAN);
+        let message = refusal(motion, 1e-3);
+        assert!(
+            message.starts_with("wheel[1].slipVelocity must be finite"),
+            "{message}"
+        );
+
+        motion.slip[0] = InputSignal::held(0.0);
+        motion.acceleration = InputSignal::held(-31.0);
+        let message = refusal(motion, 1e-3);
+        assert!(
+            message.starts_with("acceleration must lie within ±30 m/s2"),
+            "{message}"
+        );
     }
 }
