@@ -52,13 +52,20 @@ pub fn check_speed(speed: &InputSignal, span: f64) -> Result<(), ModelError> {
     Ok(())
 }
 
-/// An input signal that is finite over the step; `name` and `unit` go into the message.
-pub fn check_input(name: &str, signal: &InputSignal, unit: &str) -> Result<(), ModelError> {
+/// An input signal of wheel `wheel` (1 or 2) that is finite over the step; its variable
+/// `wheel[j].{input}` and `unit` go into the message (formatted only then: this runs at every
+/// communication step).
+pub fn check_wheel_input(
+    wheel: usize,
+    input: &str,
+    signal: &InputSignal,
+    unit: &str,
+) -> Result<(), ModelError> {
     if signal.is_finite() {
         return Ok(());
     }
     Err(ModelError::Input(format!(
-        "{name} must be finite, got {} {unit}",
+        "wheel[{wheel}].{input} must be finite, got {} {unit}",
         signal.value
     )))
 }
@@ -138,6 +145,27 @@ pub fn check_dynamic_state(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_non_finite_wheel_input_is_named() {
+        assert!(check_wheel_input(1, "position", &InputSignal::linear(3.0, 20.0), "m").is_ok());
+        let refused = check_wheel_input(2, "contactForce", &InputSignal::held(f64::NAN), "N");
+        match refused {
+            Err(ModelError::Input(message)) => assert_eq!(
+                message, "wheel[2].contactForce must be finite, got NaN N",
+                "{message}"
+            ),
+            other => panic!("expected an input refusal, got {other:?}"),
+        }
+        // A finite value with a non-finite rate is refused too (the signal over the step).
+        assert!(check_wheel_input(
+            1,
+            "treadDisplacement",
+            &InputSignal::linear(0.0, f64::INFINITY),
+            "m"
+        )
+        .is_err());
+    }
 
     #[test]
     fn a_diverged_watched_value_is_named() {

@@ -13,7 +13,7 @@ use super::contact::{hertz_compression, hertz_force, hertz_stiffness, WheelRailC
 use super::defects::WheelProfile;
 use super::error::ModelError;
 use super::exponential::ContactForcing;
-use super::guards::{check_dynamic_state, check_input, check_on_track, check_speed, Watched};
+use super::guards::{check_dynamic_state, check_on_track, check_speed, check_wheel_input, Watched};
 use super::initial::moving_start;
 use super::integrator::{InputSignal, OdeSystem, Trajectory};
 use super::motion::Motion;
@@ -198,7 +198,7 @@ impl VehicleSubsystem {
         check_speed(&motion.speed, span)?;
         motion.check(span)?;
         for (j, force) in contact.iter().enumerate() {
-            check_input(&format!("wheel[{}].contactForce", j + 1), force, "N")?;
+            check_wheel_input(j + 1, "contactForce", force, "N")?;
         }
         self.equations.contact = contact;
         self.equations.acceleration = motion.acceleration;
@@ -547,12 +547,8 @@ impl TrackSubsystem {
     ) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
         for j in 0..2 {
-            check_input(
-                &format!("wheel[{}].treadDisplacement", j + 1),
-                &tread[j],
-                "m",
-            )?;
-            check_input(&format!("wheel[{}].position", j + 1), &positions[j], "m")?;
+            check_wheel_input(j + 1, "treadDisplacement", &tread[j], "m")?;
+            check_wheel_input(j + 1, "position", &positions[j], "m")?;
         }
         let rail_end =
             self.equations
