@@ -751,12 +751,17 @@ fn multiply_terms<const T: usize>(
             2 => multiply_fixed::<T, 2>(out, matrices, xs, rows, stride, init),
             3 => multiply_fixed::<T, 3>(out, matrices, xs, rows, stride, init),
             4 => multiply_fixed::<T, 4>(out, matrices, xs, rows, stride, init),
-            // Every state of a block (the full propagator) or more than four rail modes.
+            // Every state of a block (the full propagator, 2(r + 2) columns) or more than four
+            // rail modes (r columns), for every r up to 8 (K ≤ 8N).
+            5 => multiply_by_terms::<T, 5>(out, matrices, xs, rows, stride, init),
             6 => multiply_by_terms::<T, 6>(out, matrices, xs, rows, stride, init),
+            7 => multiply_by_terms::<T, 7>(out, matrices, xs, rows, stride, init),
             8 => multiply_by_terms::<T, 8>(out, matrices, xs, rows, stride, init),
             10 => multiply_by_terms::<T, 10>(out, matrices, xs, rows, stride, init),
             12 => multiply_by_terms::<T, 12>(out, matrices, xs, rows, stride, init),
+            14 => multiply_by_terms::<T, 14>(out, matrices, xs, rows, stride, init),
             16 => multiply_by_terms::<T, 16>(out, matrices, xs, rows, stride, init),
+            18 => multiply_by_terms::<T, 18>(out, matrices, xs, rows, stride, init),
             20 => multiply_by_terms::<T, 20>(out, matrices, xs, rows, stride, init),
             _ => multiply_general(out, matrices, xs, rows, cols, stride, init),
         }
@@ -1383,7 +1388,13 @@ mod tests {
             (4, 12),
             (12, 4),
             (20, 20),
-            (5, 7),
+            (14, 14),
+            (5, 14),
+            (14, 5),
+            (18, 18),
+            (7, 18),
+            (18, 7),
+            (5, 9),
         ] {
             let matrices: Vec<Vec<f64>> = (0..3)
                 .map(|t| values(rows * cols * stride, 10 + t))
