@@ -155,6 +155,7 @@ fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
         "src/fmi/logging.rs",       // the call of the host's C logger
         "src/model/integrator.rs",  // the AVX2 build of the RK4 step
         "src/model/exponential.rs", // the AVX2 build of the exponential step, its unchecked products
+        "src/model/guards.rs",      // the AVX2 build of the divergence check
         "fmu-build/src/lib.rs",     // the importer module
     ];
     let mut found = Vec::new();

@@ -106,8 +106,29 @@ pub fn check_finite(time: f64, state: &[f64], watched: &[Watched]) -> Result<(),
 }
 
 /// `0·v` is 0 for a finite `v` and NaN otherwise; summed in independent lanes this checks a
-/// whole state at vector speed.
+/// whole state at vector speed. It runs after every integration step (`check_finite`), so
+/// where the CPU has AVX2 it runs in AVX2 registers (twice the lanes of baseline x86-64's SSE2;
+/// the answer does not depend on the order of the sums).
 pub fn all_finite(values: &[f64]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: AVX2 was detected on this CPU.
+        #[allow(unsafe_code)] // SIMD: the AVX2 build of the same loop
+        return unsafe { all_finite_avx2(values) };
+    }
+    all_finite_by_lanes(values)
+}
+
+/// `all_finite` compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
+unsafe fn all_finite_avx2(values: &[f64]) -> bool {
+    all_finite_by_lanes(values)
+}
+
+#[inline(always)]
+fn all_finite_by_lanes(values: &[f64]) -> bool {
     const LANES: usize = 8;
     let mut lanes = [0.0; LANES];
     let mut chunks = values.chunks_exact(LANES);
@@ -194,6 +215,26 @@ mod tests {
                 assert!(!all_finite(&values), "len {len} at {at}");
             }
             assert!(all_finite(&vec![1.0; len]));
+        }
+    }
+
+    #[test]
+    fn both_builds_of_all_finite_agree() {
+        for len in [0, 1, 8, 9, 610, 1203] {
+            for bad in [
+                None,
+                Some(f64::NAN),
+                Some(f64::NEG_INFINITY),
+                Some(f64::MAX),
+            ] {
+                let mut values: Vec<f64> = (0..len).map(|i| (i as f64 - 300.0) * 1e-3).collect();
+                if let (Some(value), Some(last)) = (bad, values.last_mut()) {
+                    *last = value;
+                }
+                let expected = values.iter().all(|v| v.is_finite());
+                assert_eq!(all_finite_by_lanes(&values), expected, "len {len}, {bad:?}");
+                assert_eq!(all_finite(&values), expected, "len {len}, {bad:?}");
+            }
         }
     }
 }
