@@ -4,7 +4,7 @@
 //! wrong.
 
 use super::error::ModelError;
-use super::integrator::InputSignal;
+use super::integrator::{cpu_has_avx2, InputSignal};
 
 /// Largest displacement of a watched state value taken as physical (m): beyond it the run
 /// has diverged.
@@ -52,9 +52,17 @@ pub fn check_speed(speed: &InputSignal, span: f64) -> Result<(), ModelError> {
     Ok(())
 }
 
-/// An input signal of wheel `wheel` (1 or 2) that is finite over the step; its variable
-/// `wheel[j].{input}` and `unit` go into the message (formatted only then: this runs at every
-/// communication step).
+/// The variable of input `input`: `wheel[j].{input}` for wheel `j` (1 or 2), else `input`.
+/// The per-step checks call it only for a refusal, so that a step formats no string.
+pub fn input_variable(wheel: Option<usize>, input: &str) -> String {
+    match wheel {
+        Some(wheel) => format!("wheel[{wheel}].{input}"),
+        None => input.to_owned(),
+    }
+}
+
+/// An input signal of wheel `wheel` (1 or 2) that is finite over the step; its variable and
+/// `unit` go into the message.
 pub fn check_wheel_input(
     wheel: usize,
     input: &str,
@@ -65,7 +73,8 @@ pub fn check_wheel_input(
         return Ok(());
     }
     Err(ModelError::Input(format!(
-        "wheel[{wheel}].{input} must be finite, got {} {unit}",
+        "{} must be finite, got {} {unit}",
+        input_variable(Some(wheel), input),
         signal.value
     )))
 }
@@ -111,7 +120,7 @@ pub fn check_finite(time: f64, state: &[f64], watched: &[Watched]) -> Result<(),
 /// the answer does not depend on the order of the sums).
 pub fn all_finite(values: &[f64]) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
+    if cpu_has_avx2() {
         // SAFETY: AVX2 was detected on this CPU.
         #[allow(unsafe_code)] // SIMD: the AVX2 build of the same loop
         return unsafe { all_finite_avx2(values) };

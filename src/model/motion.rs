@@ -4,6 +4,7 @@
 //! the step.
 
 use super::error::ModelError;
+use super::guards::input_variable;
 use super::integrator::InputSignal;
 use super::params::limits;
 
@@ -79,41 +80,37 @@ impl Motion {
     /// Refuses non-finite or implausible accelerations and slip velocities (at the start and
     /// the end of a step of length `span`); the speed is checked by the model that moves.
     pub fn check(&self, span: f64) -> Result<(), ModelError> {
-        // The name is built only for a refusal: this runs at every communication step.
-        let bounded = |name: &dyn Fn() -> String, signal: &InputSignal, max: f64, unit: &str| {
-            let end = signal.at(span);
-            if !signal.is_finite() || !end.is_finite() {
-                return Err(ModelError::Input(format!(
-                    "{} must be finite, got {} {unit} (rate {}, {})",
-                    name(),
-                    signal.value,
-                    signal.first,
-                    signal.second
-                )));
-            }
-            if signal.value.abs() > max || end.abs() > max {
-                return Err(ModelError::Input(format!(
-                    "{} must lie within ±{max} {unit}, got {} {unit} at the start and {end} \
+        let bounded =
+            |wheel: Option<usize>, input: &str, signal: &InputSignal, max: f64, unit: &str| {
+                let end = signal.at(span);
+                if !signal.is_finite() || !end.is_finite() {
+                    return Err(ModelError::Input(format!(
+                        "{} must be finite, got {} {unit} (rate {}, {})",
+                        input_variable(wheel, input),
+                        signal.value,
+                        signal.first,
+                        signal.second
+                    )));
+                }
+                if signal.value.abs() > max || end.abs() > max {
+                    return Err(ModelError::Input(format!(
+                        "{} must lie within ±{max} {unit}, got {} {unit} at the start and {end} \
                      {unit} at the end of the step",
-                    name(),
-                    signal.value
-                )));
-            }
-            Ok(())
-        };
+                        input_variable(wheel, input),
+                        signal.value
+                    )));
+                }
+                Ok(())
+            };
         bounded(
-            &|| "acceleration".to_string(),
+            None,
+            "acceleration",
             &self.acceleration,
             limits::ACCELERATION,
             "m/s2",
         )?;
         for (j, slip) in self.slip.iter().enumerate() {
-            bounded(
-                &|| format!("wheel[{}].slipVelocity", j + 1),
-                slip,
-                MAX_SLIP_VELOCITY,
-                "m/s",
-            )?;
+            bounded(Some(j + 1), "slipVelocity", slip, MAX_SLIP_VELOCITY, "m/s")?;
         }
         Ok(())
     }
