@@ -8,7 +8,8 @@
 //! non-linear term. The step is the five-stage exponential Runge–Kutta scheme of Hochbruck and
 //! Ostermann (SIAM J. Numer. Anal. 43, 2005, eq. 5.19), of order 4 also when `hL` is large
 //! (the Cox–Matthews ETDRK4 scheme drops to order 2–3 there: 6× per halving on S4 with
-//! K = 4N; Krogstad's four-stage scheme to 9–11×, README). With `φ_{k,i} = φ_k(c_i hL)`, `c = (0, ½, ½, 1, ½)`:
+//! K = 4N; Krogstad's four-stage scheme falls 9–11×, README). With `φ_{k,i} = φ_k(c_i hL)`,
+//! `c = (0, ½, ½, 1, ½)`:
 //!
 //! ```text
 //! U_i = e^{c_i hL} z + h Σ_j a_ij B g(U_j, t + c_j h),      z⁺ = e^{hL} z + h Σ_i b_i B g_i
