@@ -137,8 +137,9 @@ fn all_sources(directory: &Path) -> Vec<PathBuf> {
 }
 
 /// `#![deny(unsafe_code)]` at both crate roots (the compiler enforces it), and the places
-/// that allow it again are exactly the C boundary and the SIMD steps (with the exponential
-/// step's products, unchecked within lengths checked once per product).
+/// that allow it again are exactly the C boundary and the AVX2 builds (the steps, the divergence
+/// check, the window shift; and the exponential step's products, unchecked within lengths
+/// checked once per product).
 #[test]
 fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -156,6 +157,7 @@ fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
         "src/model/integrator.rs",  // the AVX2 build of the RK4 step
         "src/model/exponential.rs", // the AVX2 build of the exponential step, its unchecked products
         "src/model/guards.rs",      // the AVX2 build of the divergence check
+        "src/model/shift.rs",       // the AVX2 build of the window shift
         "fmu-build/src/lib.rs",     // the importer module
     ];
     let mut found = Vec::new();

@@ -16,6 +16,7 @@ pub mod motion;
 pub mod outputs;
 pub mod params;
 pub mod scenarios;
+mod shift;
 pub mod split;
 pub mod system;
 pub mod track;

@@ -21,6 +21,7 @@
 //! State layout (`2(K + 2N)` values): `q (K), a (N), b (N)`, then their rates in the same order.
 
 use super::params::TrackParams;
+use super::shift::ShiftTables;
 use std::f64::consts::PI;
 
 /// Where rail mode `k` lands on the sleepers: `sin(kπx_i/l) = sign · S_i,m` for all `i`.
@@ -106,49 +107,6 @@ pub struct Track {
     pad_force_modal: Vec<f64>,
     /// Tables of the window shift (MODEL.md "Running any distance"), see `shift_window`.
     shift: ShiftTables,
-}
-
-/// What the closed forms of the shift operators need, O(K + N) numbers (the K×K and N×N
-/// matrices themselves are never stored: memory stays independent of how far the window moves).
-#[derive(Debug, Clone)]
-struct ShiftTables {
-    /// `sin θ_k`, `θ_k = kπ l_s/l = kπ/(N+1)`, k = 1..max(K, N).
-    sin_bay: Vec<f64>,
-    /// `cos θ_k`, k = 1..max(K, N).
-    cos_bay: Vec<f64>,
-    /// `1/p`, p = 0..2K (entry 0 unused).
-    reciprocal: Vec<f64>,
-    /// `g(p) = cot(pπ/(2(N+1)))` for odd `p`, 0 for even `p`, at index `p + N`, p = −N..2N.
-    half_cot: Vec<f64>,
-    /// Work space: the new rail coordinates and rates, the four new sleeper/ballast vectors.
-    rail_work: Vec<f64>,
-    sleeper_work: Vec<f64>,
-}
-
-impl ShiftTables {
-    fn new(modes: usize, sleepers: usize) -> Self {
-        let n1 = sleepers as f64 + 1.0;
-        let largest = modes.max(sleepers);
-        ShiftTables {
-            sin_bay: (1..=largest).map(|k| (k as f64 * PI / n1).sin()).collect(),
-            cos_bay: (1..=largest).map(|k| (k as f64 * PI / n1).cos()).collect(),
-            reciprocal: (0..=2 * modes)
-                .map(|p| if p == 0 { 0.0 } else { 1.0 / p as f64 })
-                .collect(),
-            half_cot: (0..=3 * sleepers)
-                .map(|index| {
-                    let p = index as i64 - sleepers as i64;
-                    if p % 2 == 0 {
-                        0.0
-                    } else {
-                        1.0 / (p as f64 * PI / (2.0 * n1)).tan()
-                    }
-                })
-                .collect(),
-            rail_work: vec![0.0; 2 * modes],
-            sleeper_work: vec![0.0; 4 * sleepers],
-        }
-    }
 }
 
 /// Which way the window moves by one bay.
@@ -571,86 +529,11 @@ impl Track {
     ///   `σ = (−1)^{j+k}`, `T_kk = (N/(N+1)) cos θ_k + sin θ_k/(kπ)`, `θ_k = kπ/(N+1)`;
     ///   backwards (the mirror image) `T_kj (−1)^{j+k}`.
     ///
-    /// Cost O(K² + N²) per shift from O(K + N) tables: nothing grows with the distance run.
+    /// Cost O(K² + N²) per shift from O(K + N) tables (`shift::ShiftTables`): nothing grows
+    /// with the distance run.
     pub fn shift_window(&mut self, state: &mut [f64], shift: Shift) {
-        let (k_modes, n) = (self.modes, self.sleepers);
         let positions = self.positions_len();
-        let tables = &mut self.shift;
-        let backward = shift == Shift::Backward;
-        // Rail: displacements (q) and rates (q̇) through the same matrix.
-        let (rail_new, rate_new) = tables.rail_work.split_at_mut(k_modes);
-        let sin = &tables.sin_bay;
-        let reciprocal = &tables.reciprocal;
-        let inv_pi = 1.0 / PI;
-        let diagonal_scale = n as f64 / (n as f64 + 1.0);
-        {
-            let q = &state[..k_modes];
-            let q_rate = &state[positions..positions + k_modes];
-            for k in 0..k_modes {
-                let (k1, sin_k) = (k + 1, sin[k]);
-                let (mut displacement, mut rate) = (0.0, 0.0);
-                for j in 0..k_modes {
-                    let j1 = j + 1;
-                    let entry = if j == k {
-                        diagonal_scale * tables.cos_bay[k] + sin_k * inv_pi * reciprocal[k1]
-                    } else {
-                        let parity = if (j1 + k1) % 2 == 0 { 1.0 } else { -1.0 };
-                        let signed_sin = parity * sin_k;
-                        let inverse_difference = if j1 > k1 {
-                            reciprocal[j1 - k1]
-                        } else {
-                            -reciprocal[k1 - j1]
-                        };
-                        let value = inv_pi
-                            * ((signed_sin - sin[j]) * inverse_difference
-                                + (signed_sin + sin[j]) * reciprocal[j1 + k1]);
-                        if backward {
-                            parity * value
-                        } else {
-                            value
-                        }
-                    };
-                    displacement += entry * q[j];
-                    rate += entry * q_rate[j];
-                }
-                rail_new[k] = displacement;
-                rate_new[k] = rate;
-            }
-        }
-        state[..k_modes].copy_from_slice(rail_new);
-        state[positions..positions + k_modes].copy_from_slice(rate_new);
-
-        // Sleepers and ballast: a, b, ȧ, ḃ through the same matrix.
-        let starts = [
-            k_modes,
-            k_modes + n,
-            positions + k_modes,
-            positions + k_modes + n,
-        ];
-        let half_cot = &tables.half_cot;
-        let work = &mut tables.sleeper_work;
-        work.fill(0.0);
-        let n1_inv = 1.0 / (n as f64 + 1.0);
-        for m in 0..n {
-            let m1 = m + 1;
-            for col in 0..n {
-                let n_1 = col + 1;
-                // U_m,col forwards, U_col,m backwards.
-                let (row, column) = if backward { (n_1, m1) } else { (m1, n_1) };
-                let mut entry = n1_inv
-                    * sin[column - 1]
-                    * (half_cot[row + column + n] + half_cot[row + n - column]);
-                if row == column {
-                    entry += tables.cos_bay[column - 1];
-                }
-                for (v, &start) in starts.iter().enumerate() {
-                    work[v * n + m] += entry * state[start + col];
-                }
-            }
-        }
-        for (v, &start) in starts.iter().enumerate() {
-            state[start..start + n].copy_from_slice(&work[v * n..(v + 1) * n]);
-        }
+        self.shift.apply(state, positions, shift == Shift::Backward);
     }
 
     /// The state in physical coordinates (O(N²); for checks and exports, not the hot path).
