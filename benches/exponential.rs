@@ -4,7 +4,9 @@
 //! (`ω_K·h ≤ 2.5`, an equal division of the 78 µs communication step).
 //!
 //! `cargo bench --bench exponential` (`-- 400 exponential` runs only the cases whose mode count
-//! or method is named; e.g. for a profiler). Each case is built untimed (the set-up column times the
+//! or method is named; e.g. for a profiler; `--span=4` runs 4 simulated seconds instead of 0.2,
+//! long enough for the travelling window to move: it first moves when S1's bogie has run about
+//! 21 m, after 1.1 s, then every 31 ms). Each case is built untimed (the set-up column times the
 //! construction, which for the exponential scheme computes the block propagators), run once
 //! to warm up, then timed several times; the best run is the least disturbed by other load on
 //! a shared machine, the median shows how noisy it was.
@@ -15,7 +17,8 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 const COMMUNICATION_STEP: f64 = 78e-6;
-const SPAN: f64 = 0.2;
+/// Simulated seconds per run unless `--span=` says otherwise.
+const DEFAULT_SPAN: f64 = 0.2;
 const TIMED_RUNS: usize = 5;
 
 struct Case {
@@ -45,12 +48,12 @@ fn case(method: SolverMethod, modes: usize) -> Case {
     }
 }
 
-fn run_once(case: &Case) -> (Duration, Duration) {
+fn run_once(case: &Case, span: f64) -> (Duration, Duration) {
     let built = Instant::now();
     let mut model = Monolithic::new(&case.params).expect("benchmark parameters are valid");
     let set_up = built.elapsed();
     let speed = InputSignal::held(case.params.speed);
-    let steps = (SPAN / COMMUNICATION_STEP).round() as usize;
+    let steps = (span / COMMUNICATION_STEP).round() as usize;
     let start = Instant::now();
     for n in 1..=steps {
         model
@@ -64,6 +67,16 @@ fn run_once(case: &Case) -> (Duration, Duration) {
 }
 
 fn main() {
+    let span = match std::env::args().find_map(|a| a.strip_prefix("--span=").map(str::to_owned)) {
+        Some(text) => match text.parse::<f64>() {
+            Ok(span) if span.is_finite() && span >= COMMUNICATION_STEP => span,
+            _ => {
+                eprintln!("--span= takes simulated seconds, at least one communication step");
+                std::process::exit(2);
+            }
+        },
+        None => DEFAULT_SPAN,
+    };
     let filters: Vec<String> = std::env::args()
         .skip(1)
         .filter(|a| !a.starts_with('-'))
@@ -84,27 +97,28 @@ fn main() {
         }
     }
     println!(
-        "S1 parameters, N = 100, {SPAN} s in {} µs communication steps; best and median of \
+        "S1 parameters, N = 100, {span} s in {} µs communication steps; best and median of \
          {TIMED_RUNS} runs after one warm-up (a shared machine: the best is the figure)\n",
         COMMUNICATION_STEP * 1e6
     );
     println!("| K | method | step (µs) | ms per simulated s (best) | (median) | µs per step (best) | set-up (ms) |");
     println!("|---:|---|---:|---:|---:|---:|---:|");
     for case in &cases {
-        run_once(case);
-        let mut runs: Vec<(Duration, Duration)> = (0..TIMED_RUNS).map(|_| run_once(case)).collect();
+        run_once(case, span);
+        let mut runs: Vec<(Duration, Duration)> =
+            (0..TIMED_RUNS).map(|_| run_once(case, span)).collect();
         runs.sort_by_key(|r| r.1);
         let best = runs[0].1.as_secs_f64();
         let median = runs[runs.len() / 2].1.as_secs_f64();
         let set_up = runs.iter().map(|r| r.0).min().unwrap_or_default();
-        let steps = SPAN / case.step;
+        let steps = span / case.step;
         println!(
             "| {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} |",
             case.modes,
             case.method.name(),
             case.step * 1e6,
-            best * 1e3 / SPAN,
-            median * 1e3 / SPAN,
+            best * 1e3 / span,
+            median * 1e3 / span,
             best * 1e6 / steps,
             set_up.as_secs_f64() * 1e3
         );
