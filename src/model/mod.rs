@@ -19,6 +19,8 @@ pub mod scenarios;
 mod shift;
 pub mod split;
 pub mod system;
+#[cfg(test)]
+mod test_values;
 pub mod track;
 pub mod vehicle;
 pub mod window;

@@ -83,6 +83,13 @@ impl ShiftTables {
         }
     }
 
+    /// `T_kk = (N/(N+1)) cos θ_k + sin θ_k/(kπ)` (0-based `k`).
+    #[inline(always)]
+    fn rail_diagonal(&self, k: usize) -> f64 {
+        let n = self.sleepers as f64;
+        (n / (n + 1.0)) * self.cos_bay[k] + self.sin_bay[k] * (1.0 / PI) * self.reciprocal[k + 1]
+    }
+
     /// Moves the track state `state` (`2·positions` values, the layout of `Track`) by one bay,
     /// backwards if `backward`.
     pub(crate) fn apply(&mut self, state: &mut [f64], positions: usize, backward: bool) {
@@ -166,10 +173,9 @@ fn rail_rows_by_lanes<const BACKWARD: bool>(
     rail_new: &mut [f64],
     rate_new: &mut [f64],
 ) {
-    let (k_modes, n) = (tables.modes, tables.sleepers);
+    let k_modes = tables.modes;
     let (sin, reciprocal) = (&tables.sin_bay, &tables.reciprocal);
     let inv_pi = 1.0 / PI;
-    let diagonal_scale = n as f64 / (n as f64 + 1.0);
     for first in (0..whole).step_by(LANES) {
         let mut sin_k = [0.0; LANES];
         let mut diagonal = [0.0; LANES];
@@ -178,7 +184,7 @@ fn rail_rows_by_lanes<const BACKWARD: bool>(
         for l in 0..LANES {
             let k = first + l;
             sin_k[l] = sin[k];
-            diagonal[l] = diagonal_scale * tables.cos_bay[k] + sin[k] * inv_pi * reciprocal[k + 1];
+            diagonal[l] = tables.rail_diagonal(k);
             parity[l] = if k % 2 == 0 { 1.0 } else { -1.0 };
         }
         let mut displacement = [0.0; LANES];
@@ -216,17 +222,16 @@ fn rail_rows_one_by_one(
     rail_new: &mut [f64],
     rate_new: &mut [f64],
 ) {
-    let (k_modes, n) = (tables.modes, tables.sleepers);
+    let k_modes = tables.modes;
     let (sin, reciprocal) = (&tables.sin_bay, &tables.reciprocal);
     let inv_pi = 1.0 / PI;
-    let diagonal_scale = n as f64 / (n as f64 + 1.0);
     for k in rows {
         let (k1, sin_k) = (k + 1, sin[k]);
         let (mut displacement, mut rate) = (0.0, 0.0);
         for j in 0..k_modes {
             let j1 = j + 1;
             let entry = if j == k {
-                diagonal_scale * tables.cos_bay[k] + sin_k * inv_pi * reciprocal[k1]
+                tables.rail_diagonal(k)
             } else {
                 let parity = if (j1 + k1) % 2 == 0 { 1.0 } else { -1.0 };
                 let signed_sin = parity * sin_k;
@@ -350,19 +355,7 @@ fn sleeper_rows_one_by_one(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Values of mixed sign and size, reproducible.
-    fn values(count: usize, seed: u64) -> Vec<f64> {
-        let mut x = seed;
-        (0..count)
-            .map(|_| {
-                x = x
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                ((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 1e-3
-            })
-            .collect()
-    }
+    use crate::model::test_values::values;
 
     /// The shift row after row, the loops the lanes replace.
     fn one_by_one(tables: &ShiftTables, state: &mut [f64], positions: usize, backward: bool) {
