@@ -125,6 +125,25 @@ struct Group {
     members: Vec<TrackBlock>,
 }
 
+impl Group {
+    /// Whether row `r` of the group layout is the slice `r·stride .. (r + 1)·stride` of a track
+    /// state of `track_len` values, for every row (no padding blocks), and its one rail row
+    /// the `modes` rail modes in order.
+    fn is_track_layout(&self, track_len: usize, modes: usize) -> bool {
+        self.stride == self.blocks
+            && self.states * self.stride == track_len
+            && self.state_runs.len() == self.states
+            && self
+                .state_runs
+                .iter()
+                .enumerate()
+                .all(|(row, &run)| run == Run::Ascending(row * self.stride))
+            && self.rails == 1
+            && self.blocks == modes
+            && self.rail_runs == [Run::Ascending(0)]
+    }
+}
+
 /// How one row of a group's indices runs through a vector.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Run {
@@ -251,6 +270,12 @@ pub struct ExponentialStepper {
     /// The same shapes in mode order, `[wheel][slot]` flattened (the system may keep the last
     /// ones, `ContactForcing::keep_mode_shape`).
     modal_shapes: Vec<Vec<f64>>,
+    /// Whether the one group's `[row][block]` layout is the track state's own and its rail
+    /// layout the mode order (K = N with N a multiple of `LANES`): the step then reads the state
+    /// and the mode shapes where they are and writes the new state there, without gathering and
+    /// scattering (the same sums, so the same bits). The group's own state and shapes are then
+    /// unused.
+    in_place: bool,
     /// Explicit-state stages: rates 1–5 and the stage state.
     explicit_rates: [Vec<f64>; 5],
     explicit_stage: Vec<f64>,
@@ -346,7 +371,12 @@ impl ExponentialStepper {
                 }
             })
             .collect();
+        let in_place = match groups.as_slice() {
+            [group] => group.is_track_layout(2 * positions, track.mode_count()),
+            _ => false,
+        };
         let mut stepper = ExponentialStepper {
+            in_place,
             groups: Arc::new(groups),
             work,
             cache: Vec::new(),
@@ -524,8 +554,10 @@ impl ExponentialStepper {
                     x,
                 ),
             }
-            for &index in now {
-                self.gather_shape(index / 3, index % 3);
+            if !self.in_place {
+                for &index in now {
+                    self.gather_shape(index / 3, index % 3);
+                }
             }
             pending = rest;
         }
@@ -533,9 +565,11 @@ impl ExponentialStepper {
         for (index, copy) in copies.iter().enumerate() {
             let Some(from) = *copy else { continue };
             let (wheel, slot) = (index / 3, index % 3);
-            for work in &mut self.work {
-                let (low, high) = work.shapes[wheel].split_at_mut(slot);
-                high[0].copy_from_slice(&low[from]);
+            if !self.in_place {
+                for work in &mut self.work {
+                    let (low, high) = work.shapes[wheel].split_at_mut(slot);
+                    high[0].copy_from_slice(&low[from]);
+                }
             }
             let (low, high) = self.modal_shapes.split_at_mut(index);
             high[0].copy_from_slice(&low[3 * wheel + from]);
@@ -914,24 +948,48 @@ fn multiply_general<const T: usize>(
 
 /// Where the rail-mode displacements of a stage are.
 #[derive(Clone, Copy)]
-enum Rails {
+enum Rails<'a> {
     /// The first rows of the gathered state (the stage at t).
     State,
+    /// The first rows of the track state itself (the stage at t; one group in the track's
+    /// layout, `ExponentialStepper::in_place`).
+    Track(&'a [f64]),
     /// The stage rows computed for a, b or c.
     Stage,
+}
+
+/// The two wheels' mode shapes at `slot` in a group's layout: the group's own `shapes`, or (one
+/// group in the mode order, `ExponentialStepper::in_place`) the shapes in mode order `modal`.
+#[inline(always)]
+fn wheel_shapes<'a>(
+    shapes: &'a [[Vec<f64>; 3]; 2],
+    modal: Option<&'a [Vec<f64>]>,
+    slot: usize,
+) -> [&'a [f64]; 2] {
+    match modal {
+        Some(modal) => [&modal[slot], &modal[3 + slot]],
+        None => [&shapes[0][slot], &shapes[1][slot]],
+    }
 }
 
 /// `Σ_groups shape · q` for each wheel: the rail displacement under it (`dot` stops at the
 /// shorter slice, the rail rows); on the AVX2 path both wheels in one pass (`dot_pair_avx2`).
 #[inline(always)]
-fn rail_under(work: &[GroupWork], rails: Rails, slot: usize, path: CodePath) -> [f64; 2] {
+fn rail_under(
+    work: &[GroupWork],
+    modal: Option<&[Vec<f64>]>,
+    rails: Rails,
+    slot: usize,
+    path: CodePath,
+) -> [f64; 2] {
     let mut total = [-0.0; 2];
     for w in work {
         let q = match rails {
             Rails::State => &w.state,
+            Rails::Track(state) => state,
             Rails::Stage => &w.stage_rail,
         };
-        let shapes = [&w.shapes[0][slot][..], &w.shapes[1][slot][..]];
+        let shapes = wheel_shapes(&w.shapes, modal, slot);
         let under = match path {
             // SAFETY: the path is chosen only where AVX2 and FMA were detected.
             #[cfg(target_arch = "x86_64")]
@@ -1000,14 +1058,17 @@ unsafe fn dot_pair_avx2(a: [&[f64]; 2], b: &[f64]) -> [f64; 2] {
 
 /// `loads = P_1·shape_1 + P_2·shape_2` at one of the three instants.
 #[inline(always)]
-fn set_loads(work: &mut [GroupWork], stage: usize, slot: usize, forces: [f64; 2]) {
+fn set_loads(
+    work: &mut [GroupWork],
+    modal: Option<&[Vec<f64>]>,
+    stage: usize,
+    slot: usize,
+    forces: [f64; 2],
+) {
     for w in work {
         let GroupWork { loads, shapes, .. } = w;
-        for ((g, s1), s2) in loads[stage]
-            .iter_mut()
-            .zip(&shapes[0][slot])
-            .zip(&shapes[1][slot])
-        {
+        let [shape_1, shape_2] = wheel_shapes(shapes, modal, slot);
+        for ((g, s1), s2) in loads[stage].iter_mut().zip(shape_1).zip(shape_2) {
             *g = forces[0] * s1 + forces[1] * s2;
         }
     }
@@ -1091,58 +1152,68 @@ fn exponential_step<S: ContactForcing>(
         groups,
         work,
         explicit_len,
+        in_place,
+        modal_shapes,
         explicit_rates: rates,
         explicit_stage: stage,
         ..
     } = stepper;
     let groups: &[Group] = groups;
+    let in_place = *in_place;
+    let modal: Option<&[Vec<f64>]> = in_place.then_some(&modal_shapes[..]);
     let (explicit, track_state) = state.split_at_mut(*explicit_len);
 
-    // Gather the track state into the group layouts.
-    for (group, w) in groups.iter().zip(work.iter_mut()) {
-        for ((row, indices), run) in w
-            .state
-            .chunks_exact_mut(group.stride)
-            .zip(group.state_index.chunks_exact(group.stride))
-            .zip(&group.state_runs)
-        {
-            run.gather(&mut row[..group.blocks], indices, track_state);
+    // Gather the track state into the group layouts (unless it is in that layout already).
+    if !in_place {
+        for (group, w) in groups.iter().zip(work.iter_mut()) {
+            for ((row, indices), run) in w
+                .state
+                .chunks_exact_mut(group.stride)
+                .zip(group.state_index.chunks_exact(group.stride))
+                .zip(&group.state_runs)
+            {
+                run.gather(&mut row[..group.blocks], indices, track_state);
+            }
         }
     }
 
     // Stage 1 at t.
-    let rail = rail_under(work, Rails::State, 0, path);
+    let start = if in_place {
+        Rails::Track(track_state)
+    } else {
+        Rails::State
+    };
+    let rail = rail_under(work, modal, start, 0, path);
     let forces = system.contact_forces(time, explicit, rail, &mut rates[0]);
-    set_loads(work, 0, 0, forces);
+    set_loads(work, modal, 0, 0, forces);
 
     // e^{hL} z and the rail rows of e^{hL/2} z.
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
-        multiply(&mut w.propagated, &p.full, &w.state, s, s, n, Init::Zero);
-        multiply(
-            &mut w.half_rail,
-            &p.half_rail,
-            &w.state,
-            r,
-            s,
-            n,
-            Init::Zero,
-        );
+        let GroupWork {
+            state,
+            propagated,
+            half_rail,
+            ..
+        } = w;
+        let z: &[f64] = if in_place { track_state } else { state };
+        multiply(propagated, &p.full, z, s, s, n, Init::Zero);
+        multiply(half_rail, &p.half_rail, z, r, s, n, Init::Zero);
     }
 
     // Stage 2 at t + h/2.
     stage_rails(groups, work, propagators, false, &[(A21, 0)]);
-    let rail = rail_under(work, Rails::Stage, 1, path);
+    let rail = rail_under(work, modal, Rails::Stage, 1, path);
     explicit_stage(stage, explicit, &rates[..1], &[half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[1]);
-    set_loads(work, 1, 1, forces);
+    set_loads(work, modal, 1, 1, forces);
 
     // Stage 3 at t + h/2.
     stage_rails(groups, work, propagators, false, &[(A31, 0), (A32, 1)]);
-    let rail = rail_under(work, Rails::Stage, 1, path);
+    let rail = rail_under(work, modal, Rails::Stage, 1, path);
     explicit_stage(stage, explicit, &rates[..2], &[0.0, half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[2]);
-    set_loads(work, 2, 1, forces);
+    set_loads(work, modal, 2, 1, forces);
     for w in work.iter_mut() {
         let [_, g2, g3, _, _, sum] = &mut w.loads;
         for ((total, a), b) in sum.iter_mut().zip(g2.iter()).zip(g3.iter()) {
@@ -1152,10 +1223,10 @@ fn exponential_step<S: ContactForcing>(
 
     // Stage 4 at t + h (a43 = a42).
     stage_rails(groups, work, propagators, true, &[(A41, 0), (A42, 5)]);
-    let rail = rail_under(work, Rails::Stage, 2, path);
+    let rail = rail_under(work, modal, Rails::Stage, 2, path);
     explicit_stage(stage, explicit, &rates[..3], &[0.0, half, half]);
     let forces = system.contact_forces(next, stage, rail, &mut rates[3]);
-    set_loads(work, 3, 2, forces);
+    set_loads(work, modal, 3, 2, forces);
 
     // Stage 5 at t + h/2 (a53 = a52).
     stage_rails(
@@ -1165,7 +1236,7 @@ fn exponential_step<S: ContactForcing>(
         false,
         &[(A51, 0), (A52, 5), (A54, 3)],
     );
-    let rail = rail_under(work, Rails::Stage, 1, path);
+    let rail = rail_under(work, modal, Rails::Stage, 1, path);
     explicit_stage(
         stage,
         explicit,
@@ -1173,15 +1244,28 @@ fn exponential_step<S: ContactForcing>(
         &[0.25 * step, 0.125 * step, 0.125 * step, 0.0],
     );
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[4]);
-    set_loads(work, 4, 1, forces);
+    set_loads(work, modal, 4, 1, forces);
 
-    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5), scattered back.
+    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5), scattered back (or summed into the track state
+    // itself: the same sums).
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
         let GroupWork {
             loads, propagated, ..
         } = w;
         let [b1, b4, b5] = &p.inputs;
+        if in_place {
+            multiply_terms(
+                track_state,
+                [b1, b4, b5],
+                [&loads[0], &loads[3], &loads[4]],
+                s,
+                r,
+                n,
+                Init::From(propagated),
+            );
+            continue;
+        }
         multiply_terms(
             propagated,
             [b1, b4, b5],
@@ -1443,6 +1527,29 @@ mod tests {
 
     /// The AVX2 rotation chains give the mode shapes of the portable loop bit for bit, at many
     /// positions and for mode counts with and without a remainder of four.
+    /// The step works in place exactly where the one group's layout is the track state's
+    /// (K = N, N a multiple of `LANES`); that it gives the gathered step's bits is shown by
+    /// the S4 pin at K = N (`tests/model_exponential.rs`, pinned with the gathered step).
+    #[test]
+    fn the_step_works_in_place_only_in_the_track_layout() {
+        let params = crate::model::Scenario::S1.parameters();
+        for (sleepers, modes, in_place) in [
+            (100, 100, true),
+            (8, 8, true),
+            (100, 200, false),
+            (100, 400, false),
+            (37, 37, false),
+        ] {
+            let mut track_params = params.track.clone();
+            track_params.sleeper_count = sleepers;
+            track_params.mode_count = modes;
+            let track = Track::new(&track_params);
+            let stepper = ExponentialStepper::new(&track, 3, 78e-6);
+            let stepper = stepper.unwrap_or_else(|e| panic!("N {sleepers} K {modes}: {e}"));
+            assert_eq!(stepper.in_place, in_place, "N {sleepers} K {modes}");
+        }
+    }
+
     #[test]
     fn avx2_rotation_gives_the_bits_of_the_portable_chains() {
         let Some(rotation) = Avx2Rotation::on(CodePath::fastest()) else {
