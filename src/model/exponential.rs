@@ -46,7 +46,8 @@
 //! Products of the same input (the three loads of the last update, the terms of a stage) are
 //! summed in one pass. A row of a group is mostly a run of consecutive state
 //! values (the rail modes that alias onto sleeper modes 1, 2, … are k = m, 2(N+1) − m, …):
-//! such rows are gathered and scattered as slices.
+//! such rows are gathered and scattered as slices. At K = N with N a multiple of `LANES` the
+//! one group's layout is the track state's own, and the step works on the state in place.
 
 use std::sync::Arc;
 
