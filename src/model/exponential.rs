@@ -1526,8 +1526,6 @@ mod tests {
         }
     }
 
-    /// The AVX2 rotation chains give the mode shapes of the portable loop bit for bit, at many
-    /// positions and for mode counts with and without a remainder of four.
     /// The step works in place exactly where the one group's layout is the track state's
     /// (K = N, N a multiple of `LANES`); that it gives the gathered step's bits is shown by
     /// the S4 pin at K = N (`tests/model_exponential.rs`, pinned with the gathered step).
@@ -1551,6 +1549,8 @@ mod tests {
         }
     }
 
+    /// The AVX2 rotation chains give the mode shapes of the portable loop bit for bit, at many
+    /// positions and for mode counts with and without a remainder of four.
     #[test]
     fn avx2_rotation_gives_the_bits_of_the_portable_chains() {
         let Some(rotation) = Avx2Rotation::on(CodePath::fastest()) else {

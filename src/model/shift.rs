@@ -100,21 +100,30 @@ impl ShiftTables {
             #[allow(unsafe_code)] // SIMD: the AVX2 build of the same loops
             return unsafe { apply_avx2(self, state, positions, backward) };
         }
-        apply_by_lanes(self, state, positions, backward);
+        apply_rows(self, state, positions, backward, true);
     }
 }
 
-/// `apply_by_lanes` compiled for AVX2 (no FMA: the products and sums round as in the baseline
+/// `apply_rows` compiled for AVX2 (no FMA: the products and sums round as in the baseline
 /// build, so both give the same bits).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
 unsafe fn apply_avx2(tables: &mut ShiftTables, state: &mut [f64], positions: usize, back: bool) {
-    apply_by_lanes(tables, state, positions, back);
+    apply_rows(tables, state, positions, back, true);
 }
 
+/// The shift: the whole groups of `LANES` rows side by side if `side_by_side`, the other rows
+/// (all of them otherwise: the tests' reference) one at a time.
 #[inline(always)]
-fn apply_by_lanes(tables: &mut ShiftTables, state: &mut [f64], positions: usize, backward: bool) {
+fn apply_rows(
+    tables: &mut ShiftTables,
+    state: &mut [f64],
+    positions: usize,
+    backward: bool,
+    side_by_side: bool,
+) {
+    let whole_groups = |rows: usize| if side_by_side { rows - rows % LANES } else { 0 };
     let (k_modes, n) = (tables.modes, tables.sleepers);
     // Rail: displacements (q) and rates (q̇) through the same matrix.
     let mut rail_work = std::mem::take(&mut tables.rail_work);
@@ -122,7 +131,7 @@ fn apply_by_lanes(tables: &mut ShiftTables, state: &mut [f64], positions: usize,
         let (rail_new, rate_new) = rail_work.split_at_mut(k_modes);
         let q = &state[..k_modes];
         let q_rate = &state[positions..positions + k_modes];
-        let whole = k_modes - k_modes % LANES;
+        let whole = whole_groups(k_modes);
         if backward {
             rail_rows_by_lanes::<true>(tables, q, q_rate, whole, rail_new, rate_new);
         } else {
@@ -150,7 +159,7 @@ fn apply_by_lanes(tables: &mut ShiftTables, state: &mut [f64], positions: usize,
         positions + k_modes + n,
     ];
     let mut work = std::mem::take(&mut tables.sleeper_work);
-    let whole = n - n % LANES;
+    let whole = whole_groups(n);
     if backward {
         sleeper_rows_by_lanes::<true>(tables, state, starts, whole, &mut work);
     } else {
@@ -358,28 +367,6 @@ mod tests {
     use super::*;
     use crate::model::test_values::values;
 
-    /// The shift row after row, the loops the lanes replace.
-    fn one_by_one(tables: &ShiftTables, state: &mut [f64], positions: usize, backward: bool) {
-        let (k_modes, n) = (tables.modes, tables.sleepers);
-        let mut rail = vec![0.0; 2 * k_modes];
-        let (rail_new, rate_new) = rail.split_at_mut(k_modes);
-        let (q, q_rate) = (&state[..k_modes], &state[positions..positions + k_modes]);
-        rail_rows_one_by_one(tables, q, q_rate, backward, 0..k_modes, rail_new, rate_new);
-        state[..k_modes].copy_from_slice(rail_new);
-        state[positions..positions + k_modes].copy_from_slice(rate_new);
-        let starts = [
-            k_modes,
-            k_modes + n,
-            positions + k_modes,
-            positions + k_modes + n,
-        ];
-        let mut work = vec![0.0; 4 * n];
-        sleeper_rows_one_by_one(tables, state, starts, backward, 0..n, &mut work);
-        for (v, &start) in starts.iter().enumerate() {
-            state[start..start + n].copy_from_slice(&work[v * n..(v + 1) * n]);
-        }
-    }
-
     #[test]
     fn rows_side_by_side_give_the_bits_of_one_row_at_a_time() {
         // Whole groups of lanes and remainders, K below, at and above N.
@@ -391,9 +378,9 @@ mod tests {
                 let mut by_lanes = start.clone();
                 tables.apply(&mut by_lanes, positions, backward);
                 let mut baseline = start.clone();
-                apply_by_lanes(&mut tables, &mut baseline, positions, backward);
+                apply_rows(&mut tables, &mut baseline, positions, backward, true);
                 let mut reference = start.clone();
-                one_by_one(&tables, &mut reference, positions, backward);
+                apply_rows(&mut tables, &mut reference, positions, backward, false);
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&by_lanes), bits(&reference), "K {modes} N {sleepers}");
                 assert_eq!(bits(&baseline), bits(&reference), "K {modes} N {sleepers}");
