@@ -581,7 +581,9 @@ fn exponential_bits_are_pinned() {
 /// FNV-1a 64 of S4's contact forces with the exponential scheme (K = N, K = 4N at 78 µs).
 /// Changed on purpose, every accuracy test passing: the block products became fused
 /// multiply–adds, the rail displacement of a stage is summed over blocks padded to four
-/// instead of eight (another order of the same sum), and the last step of a call takes its end
-/// time exactly for its stage at `t + h`.
-const EXPONENTIAL_S4_K100_HASH: u64 = 0x9637_8618_cad2_e194;
-const EXPONENTIAL_S4_K400_HASH: u64 = 0x51fe_31d6_4d84_2f21;
+/// instead of eight (another order of the same sum), the last step of a call takes its end
+/// time exactly for its stage at `t + h`, and stages 3 and 5 add to stage 2 with regrouped
+/// coefficients (five stored matrices instead of eight; S4's contact forces moved by at most
+/// 1.5e-9 N, 7e-15 of the peak).
+const EXPONENTIAL_S4_K100_HASH: u64 = 0x0009_2041_3414_c0a2;
+const EXPONENTIAL_S4_K400_HASH: u64 = 0xbf5e_cfa1_72ab_ebf5;

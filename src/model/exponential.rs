@@ -28,7 +28,10 @@
 //!
 //! The contact forces need only the rail displacement under each wheel, so the stages need
 //! only the rail rows of `e^{hL/2} z` and of `e^{hL} z`; the whole block is propagated once per
-//! step.
+//! step. Stages 3 and 5 are summed from stage 2 (`a31 = a21 − φ_{2,3}`, `a51 = a21 − ¼φ_{2,5} −
+//! a52`, `a54 = ¼φ_{2,5} − a52`), so that five r × r matrices hold all the stage coefficients'
+//! rail rows and a stage reads at most two of them: at K ≥ 4N the stage products are bound by
+//! reading their matrices.
 //!
 //! # The propagators
 //! For each block and each step size they are computed once (`nalgebra`'s matrix
@@ -220,22 +223,38 @@ struct GroupPropagators {
     full: Vec<f64>,
     /// Rail rows of `e^{hL/2}` (r × s).
     half_rail: Vec<f64>,
-    /// Rail rows (r × r) of the stage coefficients `h·a_ij(hL)·B`, in the order of `STAGE`.
-    stage: [Vec<f64>; 8],
+    /// Rail rows (r × r) of the stage matrices (`A21` …): the coefficients `h·a_ij(hL)·B`
+    /// that stages 2 and 4 use and the two from which stages 3 and 5 add to stage 2.
+    stage: [Vec<f64>; 5],
     /// `h·b_i(hL)·B` of stages 1, 4 and 5 (s × r).
     inputs: [Vec<f64>; 3],
 }
 
-/// The stage coefficients kept (rail rows): a21, a31, a32, a41, a42 (= a43), a51, a52 (= a53),
-/// a54.
+/// The stage matrices kept (rail rows, `GroupPropagators::stage`): `h·a21·B = ½h·φ1(hL/2)·B`,
+/// `h·φ2(hL/2)·B`, `h·a52·B` (= `h·a53·B`), `h·a41·B` and `h·a42·B` (= `h·a43·B`).
 const A21: usize = 0;
-const A31: usize = 1;
-const A32: usize = 2;
+const HALF_PHI2: usize = 1;
+const A52: usize = 2;
 const A41: usize = 3;
 const A42: usize = 4;
-const A51: usize = 5;
-const A52: usize = 6;
-const A54: usize = 7;
+
+/// Indices into `GroupWork::loads` after those of stages 1–5: the sum of stages 2 and 3, and
+/// two combinations of the loads that a stage product reads (made just before it).
+const SUM_2_3: usize = 5;
+const COMBINATION: usize = 6;
+const SECOND_COMBINATION: usize = 7;
+
+/// Where a stage's rail rows start from (`stage_rails`).
+#[derive(Clone, Copy)]
+enum Start {
+    /// The rail rows of `e^{hL/2} z`.
+    Half,
+    /// The rail rows of `e^{hL} z`.
+    Full,
+    /// Stage 2's rail rows: those of `e^{hL/2} z` plus `h·a21·B g1`, common to stages 2, 3
+    /// and 5.
+    Second,
+}
 
 #[derive(Debug)]
 struct Propagators {
@@ -250,8 +269,11 @@ struct GroupWork {
     propagated: Vec<f64>,
     half_rail: Vec<f64>,
     stage_rail: Vec<f64>,
-    /// Generalized loads of stages 1–5 and the sum of stages 2 and 3 (r × blocks each).
-    loads: [Vec<f64>; 6],
+    /// Stage 2's rail rows, from which stages 3 and 5 start.
+    second_rail: Vec<f64>,
+    /// Generalized loads of stages 1–5, then the sum of stages 2 and 3 and two combinations
+    /// (r × blocks each; `SUM_2_3`, `COMBINATION`, `SECOND_COMBINATION`).
+    loads: [Vec<f64>; 8],
     /// Mode shapes `[wheel][t, t + h/2, t + h]` in the group's rail layout.
     shapes: [[Vec<f64>; 3]; 2],
 }
@@ -367,6 +389,7 @@ impl ExponentialStepper {
                     propagated: vec![0.0; g.states * g.stride],
                     half_rail: rail(),
                     stage_rail: rail(),
+                    second_rail: rail(),
                     loads: std::array::from_fn(|_| rail()),
                     shapes: [[rail(), rail(), rail()], [rail(), rail(), rail()]],
                 }
@@ -1088,26 +1111,33 @@ fn explicit_stage(stage: &mut [f64], start: &[f64], rates: &[Vec<f64>], weights:
     }
 }
 
-/// The rail rows of one stage: `rows of e^{c h L} z` plus `Σ coefficient·loads`.
+/// The rail rows of one stage: `start` plus `Σ coefficient·loads` over `terms` (index into
+/// `GroupPropagators::stage`, index into `GroupWork::loads`).
 #[inline(always)]
 fn stage_rails(
     groups: &[Group],
     work: &mut [GroupWork],
     propagators: &Propagators,
-    full_step: bool,
+    start: Start,
     terms: &[(usize, usize)],
 ) {
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, n) = (group.rails, group.stride);
-        let start = if full_step {
-            &w.propagated[..r * n]
-        } else {
-            &w.half_rail[..]
+        let GroupWork {
+            propagated,
+            half_rail,
+            second_rail,
+            stage_rail,
+            loads,
+            ..
+        } = w;
+        let start: &[f64] = match start {
+            Start::Half => half_rail,
+            Start::Full => &propagated[..r * n],
+            Start::Second => second_rail,
         };
         // The same sums as copying `start` and accumulating term after term.
-        let (stage, loads) = (&p.stage, &w.loads);
-        let out = &mut w.stage_rail;
-        let init = Init::From(start);
+        let (stage, out, init) = (&p.stage, &mut stage_rail[..], Init::From(start));
         match *terms {
             [(a, g)] => multiply_terms(out, [&stage[a]], [&loads[g]], r, r, n, init),
             [(a, g), (b, h)] => multiply_terms(
@@ -1119,16 +1149,43 @@ fn stage_rails(
                 n,
                 init,
             ),
-            [(a, g), (b, h), (c, k)] => multiply_terms(
-                out,
-                [&stage[a], &stage[b], &stage[c]],
-                [&loads[g], &loads[h], &loads[k]],
-                r,
-                r,
-                n,
-                init,
-            ),
             _ => {}
+        }
+    }
+}
+
+/// `loads[target] = combine(loads[a], loads[b])` elementwise in every group (`a`, `b` loads
+/// of stages, or their sum; `target` one of the combinations).
+#[inline(always)]
+fn combine_two(
+    work: &mut [GroupWork],
+    target: usize,
+    [a, b]: [usize; 2],
+    combine: impl Fn(f64, f64) -> f64,
+) {
+    for w in work {
+        let (sources, targets) = w.loads.split_at_mut(COMBINATION);
+        let out = &mut targets[target - COMBINATION];
+        for ((value, x), y) in out.iter_mut().zip(&sources[a]).zip(&sources[b]) {
+            *value = combine(*x, *y);
+        }
+    }
+}
+
+/// `combine_two` of three loads.
+#[inline(always)]
+fn combine_three(
+    work: &mut [GroupWork],
+    target: usize,
+    [a, b, c]: [usize; 3],
+    combine: impl Fn(f64, f64, f64) -> f64,
+) {
+    for w in work {
+        let (sources, targets) = w.loads.split_at_mut(COMBINATION);
+        let out = &mut targets[target - COMBINATION];
+        let inputs = sources[a].iter().zip(&sources[b]).zip(&sources[c]);
+        for (value, ((x, y), z)) in out.iter_mut().zip(inputs) {
+            *value = combine(*x, *y, *z);
         }
     }
 }
@@ -1202,40 +1259,65 @@ fn exponential_step<S: ContactForcing>(
         multiply(half_rail, &p.half_rail, z, r, s, n, Init::Zero);
     }
 
-    // Stage 2 at t + h/2.
-    stage_rails(groups, work, propagators, false, &[(A21, 0)]);
+    // Stage 2 at t + h/2. Stages 3 and 5 add to it (with `φ'` of hL/2 and `R_i` the rail rows
+    // of `U_i`, the scheme's sums regrouped):
+    //   R3 = R2 + φ2'(g2 − g1),   R5 = R2 + φ2'·¼(g4 − g1) + a52·((g2 + g3) − g1 − g4),
+    // as a31 = a21 − φ2', a32 = φ2', a51 = a21 − ¼φ2' − a52, a54 = ¼φ2' − a52. Each stage so
+    // reads at most two r × r matrices (three before), and five hold every stage (eight): the
+    // stage products are bound by reading their matrices at K ≥ 4N.
+    stage_rails(groups, work, propagators, Start::Half, &[(A21, 0)]);
+    for w in work.iter_mut() {
+        w.second_rail.copy_from_slice(&w.stage_rail);
+    }
     let rail = rail_under(work, modal, Rails::Stage, 1, path);
     explicit_stage(stage, explicit, &rates[..1], &[half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[1]);
     set_loads(work, modal, 1, 1, forces);
 
     // Stage 3 at t + h/2.
-    stage_rails(groups, work, propagators, false, &[(A31, 0), (A32, 1)]);
+    combine_two(work, COMBINATION, [0, 1], |g1, g2| g2 - g1);
+    stage_rails(
+        groups,
+        work,
+        propagators,
+        Start::Second,
+        &[(HALF_PHI2, COMBINATION)],
+    );
     let rail = rail_under(work, modal, Rails::Stage, 1, path);
     explicit_stage(stage, explicit, &rates[..2], &[0.0, half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[2]);
     set_loads(work, modal, 2, 1, forces);
     for w in work.iter_mut() {
-        let [_, g2, g3, _, _, sum] = &mut w.loads;
+        let [_, g2, g3, _, _, sum, ..] = &mut w.loads;
         for ((total, a), b) in sum.iter_mut().zip(g2.iter()).zip(g3.iter()) {
             *total = a + b;
         }
     }
 
     // Stage 4 at t + h (a43 = a42).
-    stage_rails(groups, work, propagators, true, &[(A41, 0), (A42, 5)]);
+    stage_rails(
+        groups,
+        work,
+        propagators,
+        Start::Full,
+        &[(A41, 0), (A42, SUM_2_3)],
+    );
     let rail = rail_under(work, modal, Rails::Stage, 2, path);
     explicit_stage(stage, explicit, &rates[..3], &[0.0, half, half]);
     let forces = system.contact_forces(next, stage, rail, &mut rates[3]);
     set_loads(work, modal, 3, 2, forces);
 
     // Stage 5 at t + h/2 (a53 = a52).
+    combine_two(work, COMBINATION, [0, 3], |g1, g4| 0.25 * (g4 - g1));
+    combine_three(work, SECOND_COMBINATION, [SUM_2_3, 0, 3], |sum, g1, g4| {
+        (sum - g1) - g4
+    });
     stage_rails(
         groups,
         work,
         propagators,
-        false,
-        &[(A51, 0), (A52, 5), (A54, 3)],
+        Start::Second,
+        &[(HALF_PHI2, COMBINATION), (A52, SECOND_COMBINATION)],
     );
     let rail = rail_under(work, modal, Rails::Stage, 1, path);
     explicit_stage(
@@ -1328,18 +1410,7 @@ fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, Strin
         let [p1, p2, p3] = half.phi.map(|m| m * 2.0);
         let [q1, q2, q3] = &full.phi;
         let a52 = &p2 * 0.5 - q3 + q2 * 0.25 - &p3 * 0.5;
-        let a54 = &p2 * 0.25 - &a52;
-        let a51 = &p1 * 0.5 - &a52 * 2.0 - &a54;
-        let stages = [
-            &p1 * 0.5,
-            &p1 * 0.5 - &p2,
-            p2.clone(),
-            q1 - q2 * 2.0,
-            q2.clone(),
-            a51,
-            a52,
-            a54,
-        ];
+        let stages = [&p1 * 0.5, p2, a52, q1 - q2 * 2.0, q2.clone()];
         for (target, matrix) in out.stage.iter_mut().zip(&stages) {
             store(target, matrix, r, r, b, n);
         }
@@ -1524,6 +1595,110 @@ mod tests {
                 Init::Zero
             ));
         }
+    }
+
+    /// Stages 3 and 5, summed from stage 2 with the regrouped matrices, are the scheme's
+    /// sums `e^{hL/2}z + h·Σ a_ij·B g_j` with a31, a32, a51, a52 = a53, a54 computed from
+    /// the φ functions as the module docs write them, to round-off, in every group of a
+    /// track with one to four rail modes per bay (and bays without a sleeper mode).
+    #[test]
+    fn regrouped_stages_are_the_schemes_sums() {
+        let mut track_params = crate::model::Scenario::S1.parameters().track;
+        track_params.sleeper_count = 7;
+        track_params.mode_count = 29;
+        let track = Track::new(&track_params);
+        let step = 78e-6;
+        let mut stepper =
+            ExponentialStepper::new(&track, 3, step).unwrap_or_else(|e| panic!("{e}"));
+        let propagators = stepper.propagators(step).unwrap_or_else(|e| panic!("{e}"));
+        // The step the propagators are for (`canonical_step`).
+        let step = propagators.step;
+        let groups = stepper.groups.clone();
+        assert!(groups.len() >= 3, "groups of several shapes");
+        // Loads of every sign and of similar sizes (the combinations are differences).
+        for (g, w) in groups.iter().zip(stepper.work.iter_mut()) {
+            // A start of the size of the stage terms, so that the comparison sees them.
+            w.half_rail = values(g.rails * g.stride, 1)
+                .iter()
+                .map(|v| 1e-9 * v)
+                .collect();
+            for (k, load) in w.loads.iter_mut().take(5).enumerate() {
+                *load = values(g.rails * g.stride, 2)
+                    .iter()
+                    .zip(values(g.rails * g.stride, 3 + k as u64))
+                    .map(|(a, b)| 1e3 * a + b)
+                    .collect();
+            }
+            let [_, g2, g3, _, _, sum, ..] = &mut w.loads;
+            for ((total, a), b) in sum.iter_mut().zip(g2.iter()).zip(g3.iter()) {
+                *total = a + b;
+            }
+        }
+        let work = &mut stepper.work;
+        stage_rails(&groups, work, &propagators, Start::Half, &[(A21, 0)]);
+        for w in work.iter_mut() {
+            w.second_rail.copy_from_slice(&w.stage_rail);
+        }
+        combine_two(work, COMBINATION, [0, 1], |g1, g2| g2 - g1);
+        stage_rails(
+            &groups,
+            work,
+            &propagators,
+            Start::Second,
+            &[(HALF_PHI2, COMBINATION)],
+        );
+        let third: Vec<Vec<f64>> = work.iter().map(|w| w.stage_rail.clone()).collect();
+        combine_two(work, COMBINATION, [0, 3], |g1, g4| 0.25 * (g4 - g1));
+        combine_three(work, SECOND_COMBINATION, [SUM_2_3, 0, 3], |sum, g1, g4| {
+            (sum - g1) - g4
+        });
+        let terms = [(HALF_PHI2, COMBINATION), (A52, SECOND_COMBINATION)];
+        stage_rails(&groups, work, &propagators, Start::Second, &terms);
+        let mut compared = 0;
+        for ((g, w), third) in groups.iter().zip(work.iter()).zip(&third) {
+            let (r, n) = (g.rails, g.stride);
+            for (b, block) in g.members.iter().enumerate() {
+                let full = BlockFunctions::new(block, step).unwrap_or_else(|e| panic!("{e}"));
+                let half = BlockFunctions::new(block, 0.5 * step).unwrap_or_else(|e| panic!("{e}"));
+                let [p1, p2, p3] = half.phi.map(|m| m * 2.0);
+                let [_, q2, q3] = &full.phi;
+                let a52 = &p2 * 0.5 - q3 + q2 * 0.25 - &p3 * 0.5;
+                let a54 = &p2 * 0.25 - &a52;
+                let a51 = &p1 * 0.5 - &a52 * 2.0 - &a54;
+                let a31 = &p1 * 0.5 - &p2;
+                let load = |k: usize| {
+                    nalgebra::DVector::from_iterator(r, (0..r).map(|i| w.loads[k][i * n + b]))
+                };
+                let rows =
+                    |m: &DMatrix<f64>, x: &nalgebra::DVector<f64>| (m * x).rows(0, r).into_owned();
+                let start =
+                    nalgebra::DVector::from_iterator(r, (0..r).map(|i| w.half_rail[i * n + b]));
+                let expected_3 = &start + rows(&a31, &load(0)) + rows(&p2, &load(1));
+                let expected_5 = &start
+                    + rows(&a51, &load(0))
+                    + rows(&a52, &load(1))
+                    + rows(&a52, &load(2))
+                    + rows(&a54, &load(3));
+                // The size of the summands, against which round-off is measured.
+                let size = |m: &DMatrix<f64>, k: usize| rows(&m.abs(), &load(k).abs());
+                let size_3 = start.abs() + size(&a31, 0) + size(&p2, 1);
+                let size_5 =
+                    start.abs() + size(&a51, 0) + size(&a52, 1) + size(&a52, 2) + size(&a54, 3);
+                for i in 0..r {
+                    for (got, expected, scale, stage) in [
+                        (third[i * n + b], expected_3[i], size_3[i], 3),
+                        (w.stage_rail[i * n + b], expected_5[i], size_5[i], 5),
+                    ] {
+                        assert!(
+                            (got - expected).abs() <= 1e-13 * scale,
+                            "stage {stage}, r = {r}, block {b}, row {i}: {got} against {expected}"
+                        );
+                    }
+                    compared += 1;
+                }
+            }
+        }
+        assert_eq!(compared, track_params.mode_count);
     }
 
     /// The step works in place exactly where the one group's layout is the track state's
