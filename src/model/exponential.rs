@@ -247,7 +247,7 @@ const SECOND_COMBINATION: usize = 7;
 /// Where a stage's rail rows start from (`stage_rails`).
 #[derive(Clone, Copy)]
 enum Start {
-    /// The rail rows of `e^{hL/2} z`.
+    /// The rail rows of `e^{hL/2} z` (stage 2, summed into `GroupWork::second_rail`).
     Half,
     /// The rail rows of `e^{hL} z`.
     Full,
@@ -978,8 +978,10 @@ enum Rails<'a> {
     /// The first rows of the track state itself (the stage at t; one group in the track's
     /// layout, `ExponentialStepper::in_place`).
     Track(&'a [f64]),
-    /// The stage rows computed for a, b or c.
+    /// The stage rows computed for stage 3, 4 or 5.
     Stage,
+    /// Stage 2's rows.
+    Second,
 }
 
 /// The two wheels' mode shapes at `slot` in a group's layout: the group's own `shapes`, or (one
@@ -1012,6 +1014,7 @@ fn rail_under(
             Rails::State => &w.state,
             Rails::Track(state) => state,
             Rails::Stage => &w.stage_rail,
+            Rails::Second => &w.second_rail,
         };
         let shapes = wheel_shapes(&w.shapes, modal, slot);
         let under = match path {
@@ -1080,7 +1083,10 @@ unsafe fn dot_pair_avx2(a: [&[f64]; 2], b: &[f64]) -> [f64; 2] {
     ]
 }
 
-/// `loads = P_1·shape_1 + P_2·shape_2` at one of the three instants.
+/// `g_i = P_1·shape_1 + P_2·shape_2` of stage `stage + 1` (shapes at `slot`), and in the same
+/// pass what later stages read of it: after g2 `g2 − g1` (stage 3), after g3 the sum `g2 + g3`
+/// (stages 4 and 5), after g4 `¼(g4 − g1)` and `(g2 + g3) − g1 − g4` (stage 5; each zero for
+/// equal loads, so a constant load stays exact).
 #[inline(always)]
 fn set_loads(
     work: &mut [GroupWork],
@@ -1089,11 +1095,46 @@ fn set_loads(
     slot: usize,
     forces: [f64; 2],
 ) {
+    let load = |s1: &f64, s2: &f64| forces[0] * s1 + forces[1] * s2;
     for w in work {
         let GroupWork { loads, shapes, .. } = w;
-        let [shape_1, shape_2] = wheel_shapes(shapes, modal, slot);
-        for ((g, s1), s2) in loads[stage].iter_mut().zip(shape_1).zip(shape_2) {
-            *g = forces[0] * s1 + forces[1] * s2;
+        let shapes = wheel_shapes(shapes, modal, slot);
+        let new = shapes[0].iter().zip(shapes[1]);
+        let [g1, g2, g3, g4, g5, sum, combination, second] = loads;
+        match stage {
+            1 => {
+                let derived = g2.iter_mut().zip(combination.iter_mut()).zip(g1.iter());
+                for (((g2, difference), g1), (s1, s2)) in derived.zip(new) {
+                    *g2 = load(s1, s2);
+                    *difference = *g2 - g1;
+                }
+            }
+            2 => {
+                let derived = g3.iter_mut().zip(sum.iter_mut()).zip(g2.iter());
+                for (((g3, sum), g2), (s1, s2)) in derived.zip(new) {
+                    *g3 = load(s1, s2);
+                    *sum = g2 + *g3;
+                }
+            }
+            3 => {
+                let derived = g4
+                    .iter_mut()
+                    .zip(combination.iter_mut())
+                    .zip(second.iter_mut());
+                let sources = g1.iter().zip(sum.iter());
+                for (((g4, quarter), rest), ((g1, sum), (s1, s2))) in derived.zip(sources.zip(new))
+                {
+                    *g4 = load(s1, s2);
+                    *quarter = 0.25 * (*g4 - g1);
+                    *rest = (sum - g1) - *g4;
+                }
+            }
+            _ => {
+                let g = if stage == 0 { g1 } else { g5 };
+                for (g, (s1, s2)) in g.iter_mut().zip(new) {
+                    *g = load(s1, s2);
+                }
+            }
         }
     }
 }
@@ -1112,7 +1153,8 @@ fn explicit_stage(stage: &mut [f64], start: &[f64], rates: &[Vec<f64>], weights:
 }
 
 /// The rail rows of one stage: `start` plus `Σ coefficient·loads` over `terms` (index into
-/// `GroupPropagators::stage`, index into `GroupWork::loads`).
+/// `GroupPropagators::stage`, index into `GroupWork::loads`), into `stage_rail` or (stage 2,
+/// which stages 3 and 5 start from) `second_rail`.
 #[inline(always)]
 fn stage_rails(
     groups: &[Group],
@@ -1131,13 +1173,13 @@ fn stage_rails(
             loads,
             ..
         } = w;
-        let start: &[f64] = match start {
-            Start::Half => half_rail,
-            Start::Full => &propagated[..r * n],
-            Start::Second => second_rail,
+        let (start, out): (&[f64], &mut [f64]) = match start {
+            Start::Half => (half_rail, second_rail),
+            Start::Full => (&propagated[..r * n], stage_rail),
+            Start::Second => (second_rail, stage_rail),
         };
         // The same sums as copying `start` and accumulating term after term.
-        let (stage, out, init) = (&p.stage, &mut stage_rail[..], Init::From(start));
+        let (stage, init) = (&p.stage, Init::From(start));
         match *terms {
             [(a, g)] => multiply_terms(out, [&stage[a]], [&loads[g]], r, r, n, init),
             [(a, g), (b, h)] => multiply_terms(
@@ -1150,42 +1192,6 @@ fn stage_rails(
                 init,
             ),
             _ => {}
-        }
-    }
-}
-
-/// `loads[target] = combine(loads[a], loads[b])` elementwise in every group (`a`, `b` loads
-/// of stages, or their sum; `target` one of the combinations).
-#[inline(always)]
-fn combine_two(
-    work: &mut [GroupWork],
-    target: usize,
-    [a, b]: [usize; 2],
-    combine: impl Fn(f64, f64) -> f64,
-) {
-    for w in work {
-        let (sources, targets) = w.loads.split_at_mut(COMBINATION);
-        let out = &mut targets[target - COMBINATION];
-        for ((value, x), y) in out.iter_mut().zip(&sources[a]).zip(&sources[b]) {
-            *value = combine(*x, *y);
-        }
-    }
-}
-
-/// `combine_two` of three loads.
-#[inline(always)]
-fn combine_three(
-    work: &mut [GroupWork],
-    target: usize,
-    [a, b, c]: [usize; 3],
-    combine: impl Fn(f64, f64, f64) -> f64,
-) {
-    for w in work {
-        let (sources, targets) = w.loads.split_at_mut(COMBINATION);
-        let out = &mut targets[target - COMBINATION];
-        let inputs = sources[a].iter().zip(&sources[b]).zip(&sources[c]);
-        for (value, ((x, y), z)) in out.iter_mut().zip(inputs) {
-            *value = combine(*x, *y, *z);
         }
     }
 }
@@ -1266,16 +1272,12 @@ fn exponential_step<S: ContactForcing>(
     // reads at most two r × r matrices (three before), and five hold every stage (eight): the
     // stage products are bound by reading their matrices at K ≥ 4N.
     stage_rails(groups, work, propagators, Start::Half, &[(A21, 0)]);
-    for w in work.iter_mut() {
-        w.second_rail.copy_from_slice(&w.stage_rail);
-    }
-    let rail = rail_under(work, modal, Rails::Stage, 1, path);
+    let rail = rail_under(work, modal, Rails::Second, 1, path);
     explicit_stage(stage, explicit, &rates[..1], &[half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[1]);
     set_loads(work, modal, 1, 1, forces);
 
     // Stage 3 at t + h/2.
-    combine_two(work, COMBINATION, [0, 1], |g1, g2| g2 - g1);
     stage_rails(
         groups,
         work,
@@ -1287,12 +1289,6 @@ fn exponential_step<S: ContactForcing>(
     explicit_stage(stage, explicit, &rates[..2], &[0.0, half]);
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[2]);
     set_loads(work, modal, 2, 1, forces);
-    for w in work.iter_mut() {
-        let [_, g2, g3, _, _, sum, ..] = &mut w.loads;
-        for ((total, a), b) in sum.iter_mut().zip(g2.iter()).zip(g3.iter()) {
-            *total = a + b;
-        }
-    }
 
     // Stage 4 at t + h (a43 = a42).
     stage_rails(
@@ -1308,10 +1304,6 @@ fn exponential_step<S: ContactForcing>(
     set_loads(work, modal, 3, 2, forces);
 
     // Stage 5 at t + h/2 (a53 = a52).
-    combine_two(work, COMBINATION, [0, 3], |g1, g4| 0.25 * (g4 - g1));
-    combine_three(work, SECOND_COMBINATION, [SUM_2_3, 0, 3], |sum, g1, g4| {
-        (sum - g1) - g4
-    });
     stage_rails(
         groups,
         work,
@@ -1615,31 +1607,25 @@ mod tests {
         let step = propagators.step;
         let groups = stepper.groups.clone();
         assert!(groups.len() >= 3, "groups of several shapes");
-        // Loads of every sign and of similar sizes (the combinations are differences).
+        // Mode shapes at the three instants and forces of the five stages close to each other,
+        // as in a step (the combinations are differences), the rail rows of e^{hL/2} z of the
+        // size of the stage terms (so that the comparison sees them).
         for (g, w) in groups.iter().zip(stepper.work.iter_mut()) {
-            // A start of the size of the stage terms, so that the comparison sees them.
-            w.half_rail = values(g.rails * g.stride, 1)
-                .iter()
-                .map(|v| 1e-9 * v)
-                .collect();
-            for (k, load) in w.loads.iter_mut().take(5).enumerate() {
-                *load = values(g.rails * g.stride, 2)
-                    .iter()
-                    .zip(values(g.rails * g.stride, 3 + k as u64))
-                    .map(|(a, b)| 1e3 * a + b)
-                    .collect();
-            }
-            let [_, g2, g3, _, _, sum, ..] = &mut w.loads;
-            for ((total, a), b) in sum.iter_mut().zip(g2.iter()).zip(g3.iter()) {
-                *total = a + b;
+            let len = g.rails * g.stride;
+            w.half_rail = values(len, 1).iter().map(|v| 1e-9 * v).collect();
+            for (wheel, shapes) in w.shapes.iter_mut().enumerate() {
+                for (slot, shape) in shapes.iter_mut().enumerate() {
+                    let near = values(len, 10 + 3 * wheel as u64 + slot as u64);
+                    let base = values(len, 2 + wheel as u64);
+                    *shape = base.iter().zip(near).map(|(b, n)| b + 1e-3 * n).collect();
+                }
             }
         }
+        let force = |stage: usize| [1.0e5 + 37.0 * stage as f64, 0.6e5 - 11.0 * stage as f64];
         let work = &mut stepper.work;
+        set_loads(work, None, 0, 0, force(0));
         stage_rails(&groups, work, &propagators, Start::Half, &[(A21, 0)]);
-        for w in work.iter_mut() {
-            w.second_rail.copy_from_slice(&w.stage_rail);
-        }
-        combine_two(work, COMBINATION, [0, 1], |g1, g2| g2 - g1);
+        set_loads(work, None, 1, 1, force(1));
         stage_rails(
             &groups,
             work,
@@ -1648,10 +1634,8 @@ mod tests {
             &[(HALF_PHI2, COMBINATION)],
         );
         let third: Vec<Vec<f64>> = work.iter().map(|w| w.stage_rail.clone()).collect();
-        combine_two(work, COMBINATION, [0, 3], |g1, g4| 0.25 * (g4 - g1));
-        combine_three(work, SECOND_COMBINATION, [SUM_2_3, 0, 3], |sum, g1, g4| {
-            (sum - g1) - g4
-        });
+        set_loads(work, None, 2, 1, force(2));
+        set_loads(work, None, 3, 2, force(3));
         let terms = [(HALF_PHI2, COMBINATION), (A52, SECOND_COMBINATION)];
         stage_rails(&groups, work, &propagators, Start::Second, &terms);
         let mut compared = 0;
