@@ -945,6 +945,10 @@ fn multiply_general<const T: usize>(
     init: Init,
 ) {
     let size = rows * cols * LANES;
+    if size == 0 {
+        // No rows or no columns: nothing to sum (and no chunks to split the matrix into).
+        return;
+    }
     for (term, (matrix, x)) in matrices.iter().zip(&xs).enumerate() {
         let init = if term == 0 { init } else { Init::Accumulate };
         for (lane_group, block_matrix) in matrix.chunks_exact(size).enumerate() {
@@ -1565,6 +1569,13 @@ mod tests {
                     assert!(same, "{rows} × {cols}, {} terms", terms + 1);
                     assert!(f.iter().zip(&start).any(|(a, b)| a != b), "{rows} × {cols}");
                 }
+            }
+            // No rows, or no columns: nothing changes (and nothing panics).
+            for (no_rows, no_cols) in [(0, cols), (rows, 0)] {
+                let mut untouched = start.clone();
+                let (m, x) = ([&matrices[0][..]], [&xs[0][..]]);
+                multiply_terms(&mut untouched, m, x, no_rows, no_cols, stride, Init::Zero);
+                assert_eq!(untouched, start, "{no_rows} × {no_cols}");
             }
             // One input too short: `multiply_terms` does not take the unchecked loops for it.
             let short = &xs[0][..cols * stride - 1];
