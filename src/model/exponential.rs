@@ -1273,8 +1273,8 @@ fn exponential_step<S: ContactForcing>(
     // of `U_i`, the scheme's sums regrouped):
     //   R3 = R2 + φ2'(g2 − g1),   R5 = R2 + φ2'·¼(g4 − g1) + a52·((g2 + g3) − g1 − g4),
     // as a31 = a21 − φ2', a32 = φ2', a51 = a21 − ¼φ2' − a52, a54 = ¼φ2' − a52. Each stage so
-    // reads at most two r × r matrices (three before), and five hold every stage (eight): the
-    // stage products are bound by reading their matrices at K ≥ 4N.
+    // reads at most two r × r matrices, and five hold every stage: the stage products are
+    // bound by reading their matrices at K ≥ 4N.
     stage_rails(groups, work, propagators, Start::Half, &[(A21, 0)]);
     let rail = rail_under(work, modal, Rails::Second, 1, path);
     explicit_stage(stage, explicit, &rates[..1], &[half]);
@@ -1402,14 +1402,18 @@ fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, Strin
         let half = BlockFunctions::new(block, 0.5 * step)?;
         store(&mut out.full, &full.exponential, s, s, b, n);
         store(&mut out.half_rail, &half.exponential, r, s, b, n);
-        // P_k = h·φ_k(hL/2)·B, Q_k = h·φ_k(hL)·B.
-        let [p1, p2, p3] = half.phi.map(|m| m * 2.0);
-        let [q1, q2, q3] = &full.phi;
-        let a52 = &p2 * 0.5 - q3 + q2 * 0.25 - &p3 * 0.5;
-        let stages = [&p1 * 0.5, p2, a52, q1 - q2 * 2.0, q2.clone()];
-        for (target, matrix) in out.stage.iter_mut().zip(&stages) {
-            store(target, matrix, r, r, b, n);
+        let StageCoefficients {
+            a21,
+            a32,
+            a41,
+            a42,
+            a52,
+        } = StageCoefficients::new(&half, &full);
+        // In the order of `A21`, `HALF_PHI2` (= a32), `A52`, `A41`, `A42`.
+        for (target, matrix) in out.stage.iter_mut().zip([a21, a32, a52, a41, a42]) {
+            store(target, &matrix, r, r, b, n);
         }
+        let [q1, q2, q3] = &full.phi;
         store(&mut out.inputs[0], &(q1 - q2 * 3.0 + q3 * 4.0), s, r, b, n);
         store(&mut out.inputs[1], &(q3 * 4.0 - q2), s, r, b, n);
         store(&mut out.inputs[2], &(q2 * 4.0 - q3 * 8.0), s, r, b, n);
@@ -1426,6 +1430,54 @@ fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, Strin
         ));
     }
     Ok(out)
+}
+
+/// The stage coefficients `h·a_ij(hL)·B` of one block (module docs) that the step stores, from
+/// its functions over `h/2` and `h`; the others follow from them.
+struct StageCoefficients {
+    /// `½h·φ1(hL/2)·B`.
+    a21: DMatrix<f64>,
+    /// `h·φ2(hL/2)·B`.
+    a32: DMatrix<f64>,
+    /// `h(φ1(hL) − 2φ2(hL))·B`.
+    a41: DMatrix<f64>,
+    /// `h·φ2(hL)·B` (= a43).
+    a42: DMatrix<f64>,
+    /// `h(½φ2(hL/2) − φ3(hL) + ¼φ2(hL) − ½φ3(hL/2))·B` (= a53).
+    a52: DMatrix<f64>,
+}
+
+impl StageCoefficients {
+    fn new(half: &BlockFunctions, full: &BlockFunctions) -> Self {
+        // P_k = h·φ_k(hL/2)·B, Q_k = h·φ_k(hL)·B.
+        let [p1, p2, p3] = half.phi.clone().map(|m| m * 2.0);
+        let [q1, q2, q3] = &full.phi;
+        StageCoefficients {
+            a21: &p1 * 0.5,
+            a41: q1 - q2 * 2.0,
+            a42: q2.clone(),
+            a52: &p2 * 0.5 - q3 + q2 * 0.25 - &p3 * 0.5,
+            a32: p2,
+        }
+    }
+
+    /// `a31 = ½φ1(hL/2) − φ2(hL/2)`.
+    #[cfg(test)]
+    fn a31(&self) -> DMatrix<f64> {
+        &self.a21 - &self.a32
+    }
+
+    /// `a54 = ¼φ2(hL/2) − a52`.
+    #[cfg(test)]
+    fn a54(&self) -> DMatrix<f64> {
+        &self.a32 * 0.25 - &self.a52
+    }
+
+    /// `a51 = ½φ1(hL/2) − 2·a52 − a54`.
+    #[cfg(test)]
+    fn a51(&self) -> DMatrix<f64> {
+        &self.a21 - &self.a52 * 2.0 - self.a54()
+    }
 }
 
 /// `e^{τL}` and `φ_k(τL)·τB` (k = 1, 2, 3; only the columns of the rail-mode loads) of one
@@ -1655,12 +1707,9 @@ mod tests {
             for (b, block) in g.members.iter().enumerate() {
                 let full = BlockFunctions::new(block, step).unwrap_or_else(|e| panic!("{e}"));
                 let half = BlockFunctions::new(block, 0.5 * step).unwrap_or_else(|e| panic!("{e}"));
-                let [p1, p2, p3] = half.phi.map(|m| m * 2.0);
-                let [_, q2, q3] = &full.phi;
-                let a52 = &p2 * 0.5 - q3 + q2 * 0.25 - &p3 * 0.5;
-                let a54 = &p2 * 0.25 - &a52;
-                let a51 = &p1 * 0.5 - &a52 * 2.0 - &a54;
-                let a31 = &p1 * 0.5 - &p2;
+                let coefficients = StageCoefficients::new(&half, &full);
+                let (a31, a51, a54) = (coefficients.a31(), coefficients.a51(), coefficients.a54());
+                let (p2, a52) = (&coefficients.a32, &coefficients.a52);
                 let load = |k: usize| {
                     nalgebra::DVector::from_iterator(r, (0..r).map(|i| w.loads[k][i * n + b]))
                 };
@@ -1668,17 +1717,17 @@ mod tests {
                     |m: &DMatrix<f64>, x: &nalgebra::DVector<f64>| (m * x).rows(0, r).into_owned();
                 let start =
                     nalgebra::DVector::from_iterator(r, (0..r).map(|i| w.half_rail[i * n + b]));
-                let expected_3 = &start + rows(&a31, &load(0)) + rows(&p2, &load(1));
+                let expected_3 = &start + rows(&a31, &load(0)) + rows(p2, &load(1));
                 let expected_5 = &start
                     + rows(&a51, &load(0))
-                    + rows(&a52, &load(1))
-                    + rows(&a52, &load(2))
+                    + rows(a52, &load(1))
+                    + rows(a52, &load(2))
                     + rows(&a54, &load(3));
                 // The size of the summands, against which round-off is measured.
                 let size = |m: &DMatrix<f64>, k: usize| rows(&m.abs(), &load(k).abs());
-                let size_3 = start.abs() + size(&a31, 0) + size(&p2, 1);
+                let size_3 = start.abs() + size(&a31, 0) + size(p2, 1);
                 let size_5 =
-                    start.abs() + size(&a51, 0) + size(&a52, 1) + size(&a52, 2) + size(&a54, 3);
+                    start.abs() + size(&a51, 0) + size(a52, 1) + size(a52, 2) + size(&a54, 3);
                 for i in 0..r {
                     for (got, expected, scale, stage) in [
                         (third[i * n + b], expected_3[i], size_3[i], 3),
