@@ -582,8 +582,9 @@ fn exponential_bits_are_pinned() {
 /// Changed on purpose, every accuracy test passing: the block products became fused
 /// multiply–adds, the rail displacement of a stage is summed over blocks padded to four
 /// instead of eight (another order of the same sum), the last step of a call takes its end
-/// time exactly for its stage at `t + h`, and stages 3 and 5 add to stage 2 with regrouped
+/// time exactly for its stage at `t + h`, stages 3 and 5 add to stage 2 with regrouped
 /// coefficients (five stored matrices instead of eight; S4's contact forces moved by at most
-/// 1.5e-9 N, 7e-15 of the peak).
-const EXPONENTIAL_S4_K100_HASH: u64 = 0x0009_2041_3414_c0a2;
-const EXPONENTIAL_S4_K400_HASH: u64 = 0xbf5e_cfa1_72ab_ebf5;
+/// 1.5e-9 N, 7e-15 of the peak), and the update is summed in φ-form (four half-height input
+/// matrices instead of three full ones; at most 2.2e-9 N, 1.0e-14 of the peak).
+const EXPONENTIAL_S4_K100_HASH: u64 = 0x920a_ae8d_316c_4c45;
+const EXPONENTIAL_S4_K400_HASH: u64 = 0x5630_dec2_100a_6dff;

@@ -31,7 +31,10 @@
 //! step. Stages 3 and 5 are summed from stage 2 (`a31 = a21 − φ_{2,3}`, `a51 = a21 − ¼φ_{2,5} −
 //! a52`, `a54 = ¼φ_{2,5} − a52`), so that five r × r matrices hold all the stage coefficients'
 //! rail rows and a stage reads at most two of them: at K ≥ 4N the stage products are bound by
-//! reading their matrices.
+//! reading their matrices. The update is summed in φ-form, `z⁺ = e^{hL} z + h(φ1 w1 + φ2 w2 +
+//! φ3 w3)B` with `w1 = g1`, `w2 = 4(g5 − g1) + (g1 − g4)`, `w3 = 4((g1 − g5) + (g4 − g5))`:
+//! the loads act on the rates only, so the rate rows of `φ_{k+1}(hL)·hB` are the displacement
+//! rows of `φ_k(hL)·hB` over h, and four half-height matrices hold its inputs (`update`).
 //!
 //! # The propagators
 //! For each block and each step size they are computed once (`nalgebra`'s matrix
@@ -226,8 +229,10 @@ struct GroupPropagators {
     /// Rail rows (r × r) of the stage matrices (`A21` …): the coefficients `h·a_ij(hL)·B`
     /// that stages 2 and 4 use and the two from which stages 3 and 5 add to stage 2.
     stage: [Vec<f64>; 5],
-    /// `h·b_i(hL)·B` of stages 1, 4 and 5 (s × r).
-    inputs: [Vec<f64>; 3],
+    /// The update's inputs in φ-form (`update`; d × r each, d = s/2 degrees of freedom): the
+    /// displacement rows of `h·φ_k(hL)·B` (k = 1, 2, 3), and h times the rate rows of
+    /// `h·φ1(hL)·B`.
+    inputs: [Vec<f64>; 4],
 }
 
 /// The stage matrices kept (rail rows, `GroupPropagators::stage`): `h·a21·B = ½h·φ1(hL/2)·B`,
@@ -239,7 +244,8 @@ const A41: usize = 3;
 const A42: usize = 4;
 
 /// Indices into `GroupWork::loads` after those of stages 1–5: the sum of stages 2 and 3, and
-/// two combinations of the loads that a stage product reads (made just before it).
+/// two combinations of the loads that a stage product reads (made just before it); after
+/// stage 5 the two are the update's weights of φ2 and φ3 (`phi_weights`).
 const SUM_2_3: usize = 5;
 const COMBINATION: usize = 6;
 const SECOND_COMBINATION: usize = 7;
@@ -974,6 +980,259 @@ fn multiply_general<const T: usize>(
     }
 }
 
+/// The update's weights `(w1, w2, w3)` of `h·φ_k(hL)·B` (k = 1, 2, 3) from the loads of
+/// stages 1, 4 and 5: `Σ_i b_i g_i = φ1·g1 + φ2·(4(g5 − g1) + (g1 − g4)) + φ3·4((g1 − g5) +
+/// (g4 − g5))` (module docs). w2 and w3 are sums of differences, exactly zero for equal loads,
+/// so a constant load stays exact.
+#[inline(always)]
+fn phi_weights(g1: f64, g4: f64, g5: f64) -> [f64; 3] {
+    [
+        g1,
+        4.0 * (g5 - g1) + (g1 - g4),
+        4.0 * ((g1 - g5) + (g4 - g5)),
+    ]
+}
+
+/// `z⁺ = e^{hL} z + h Σ_i b_i(hL)·B g_i` (i = 1, 4, 5) of one group: `out` from `init`
+/// (`e^{hL} z`) plus the inputs in φ-form `[D1, D2, D3, hV1]` (`GroupPropagators::inputs`)
+/// times the weights `[w1, w2, w3]` (`phi_weights`, each r × blocks):
+///
+/// ```text
+/// displacement row i:  out_i     = init_i     + D1_i·w1 + D2_i·w2 + D3_i·w3
+/// rate row i:          out_{d+i} = init_{d+i} + (hV1_i·w1 + D1_i·w2 + D2_i·w3) / h
+/// ```
+///
+/// The loads act on the rates only and the displacements' rate is the rates, so the rate rows
+/// of `h·φ_{k+1}(hL)·B` are the displacement rows of `h·φ_k(hL)·B` divided by h (integration
+/// by parts of `φ_k(Z) = ∫₀¹ e^{(1−θ)Z} θ^{k−1}/(k−1)! dθ`): four d × r matrices hold what
+/// three s × r would, and both rows of `i` are summed in one pass, which reads D1 and D2 once.
+/// Each row sums its terms in the order written, each over its columns in order, by fused
+/// multiply–adds, so every code path gives the same bits.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn update(
+    out: &mut [f64],
+    inputs: [&[f64]; 4],
+    weights: [&[f64]; 3],
+    rails: usize,
+    states: usize,
+    stride: usize,
+    inverse_step: f64,
+    init: Init,
+) {
+    let rows = states / 2;
+    let fits = update_operands_fit(out, &inputs, &weights, rows, rails, stride, init);
+    if !fits || 2 * rows != states {
+        return update_general(
+            out,
+            inputs,
+            weights,
+            rows,
+            rails,
+            stride,
+            inverse_step,
+            init,
+        );
+    }
+    // SAFETY: `update_operands_fit` holds, the precondition of `update_fixed`.
+    #[allow(unsafe_code)] // unchecked indexing, the lengths checked above
+    unsafe {
+        match rails {
+            1 => update_fixed::<1>(out, inputs, weights, rows, stride, inverse_step, init),
+            2 => update_fixed::<2>(out, inputs, weights, rows, stride, inverse_step, init),
+            3 => update_fixed::<3>(out, inputs, weights, rows, stride, inverse_step, init),
+            4 => update_fixed::<4>(out, inputs, weights, rows, stride, inverse_step, init),
+            5 => update_fixed::<5>(out, inputs, weights, rows, stride, inverse_step, init),
+            6 => update_fixed::<6>(out, inputs, weights, rows, stride, inverse_step, init),
+            7 => update_fixed::<7>(out, inputs, weights, rows, stride, inverse_step, init),
+            8 => update_fixed::<8>(out, inputs, weights, rows, stride, inverse_step, init),
+            _ => update_general(
+                out,
+                inputs,
+                weights,
+                rows,
+                rails,
+                stride,
+                inverse_step,
+                init,
+            ),
+        }
+    }
+}
+
+/// Whether the operands of `update` hold what its loops read and write: `out` (and a `From`
+/// base) `2·rows × stride` values, each weight `cols × stride`, each input
+/// `rows × cols × stride`, `stride` a multiple of `LANES`.
+#[inline(always)]
+fn update_operands_fit(
+    out: &[f64],
+    inputs: &[&[f64]; 4],
+    loads: &[&[f64]; 3],
+    rows: usize,
+    cols: usize,
+    stride: usize,
+    init: Init,
+) -> bool {
+    let (Some(vector), Some(load), Some(matrix)) = (
+        rows.checked_mul(2).and_then(|r| r.checked_mul(stride)),
+        cols.checked_mul(stride),
+        rows.checked_mul(cols)
+            .and_then(|entries| entries.checked_mul(stride)),
+    ) else {
+        return false;
+    };
+    let base_fits = match init {
+        Init::From(base) => base.len() >= vector,
+        Init::Zero | Init::Accumulate => true,
+    };
+    stride.is_multiple_of(LANES)
+        && out.len() >= vector
+        && base_fits
+        && loads.iter().all(|g| g.len() >= load)
+        && inputs.iter().all(|m| m.len() >= matrix)
+}
+
+/// `update` for `COLS` rail modes per block (the weights of a group of `LANES` blocks stay in
+/// registers).
+///
+/// # Safety
+/// `update_operands_fit(out, &inputs, &weights, rows, COLS, stride, init)` holds.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked indexing within the lengths `update_operands_fit` checked
+unsafe fn update_fixed<const COLS: usize>(
+    out: &mut [f64],
+    inputs: [&[f64]; 4],
+    weights: [&[f64]; 3],
+    rows: usize,
+    stride: usize,
+    inverse_step: f64,
+    init: Init,
+) {
+    let size = rows * COLS * LANES;
+    let target_start = out.as_mut_ptr();
+    let lanes = |start: *const f64, at: usize| -> [f64; LANES] {
+        // SAFETY: within the operand (the caller's precondition), `[f64; LANES]` has the
+        // alignment of `f64`.
+        unsafe { start.add(at).cast::<[f64; LANES]>().read() }
+    };
+    let [d1, d2, d3, v1] = inputs.map(|m| m.as_ptr());
+    for lane_group in 0..stride / LANES {
+        let lane = lane_group * LANES;
+        let mut columns = [[[0.0; LANES]; COLS]; 3];
+        for (term, weight) in columns.iter_mut().zip(&weights) {
+            for (j, column) in term.iter_mut().enumerate() {
+                *column = lanes(weight.as_ptr(), j * stride + lane);
+            }
+        }
+        for i in 0..rows {
+            let row = lane_group * size + i * COLS * LANES;
+            let (at_displacement, at_rate) = (i * stride + lane, (rows + i) * stride + lane);
+            let base = |at: usize| match init {
+                Init::Zero => [0.0; LANES],
+                Init::Accumulate => lanes(target_start, at),
+                Init::From(base) => lanes(base.as_ptr(), at),
+            };
+            // SAFETY (both): `row + COLS·LANES ≤ rows × COLS × stride`, the length of each
+            // input (the precondition).
+            let displacement =
+                unsafe { add_terms(base(at_displacement), [d1, d2, d3], &columns, row) };
+            let rate_sum = unsafe { add_terms([0.0; LANES], [v1, d1, d2], &columns, row) };
+            let mut rate = base(at_rate);
+            for l in 0..LANES {
+                rate[l] = rate_sum[l].mul_add(inverse_step, rate[l]);
+            }
+            // SAFETY: both `at + LANES ≤ 2·rows × stride ≤ out.len()` (the precondition).
+            unsafe {
+                target_start
+                    .add(at_displacement)
+                    .cast::<[f64; LANES]>()
+                    .write(displacement);
+                target_start.add(at_rate).cast::<[f64; LANES]>().write(rate);
+            }
+        }
+    }
+}
+
+/// `sum + Σ_t Σ_j matrices[t][row + j·LANES]·weights[t][j]`, term after term, each over its
+/// columns in order (fused multiply–adds).
+///
+/// # Safety
+/// Each matrix holds `row + COLS·LANES` values.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked reads within the lengths the caller checked
+unsafe fn add_terms<const COLS: usize>(
+    mut sum: [f64; LANES],
+    matrices: [*const f64; 3],
+    weights: &[[[f64; LANES]; COLS]; 3],
+    row: usize,
+) -> [f64; LANES] {
+    for (matrix, weight) in matrices.into_iter().zip(weights) {
+        for (j, weight) in weight.iter().enumerate() {
+            // SAFETY: within the matrix (the caller's precondition); `[f64; LANES]` has the
+            // alignment of `f64`.
+            let entry = unsafe { matrix.add(row + j * LANES).cast::<[f64; LANES]>().read() };
+            for l in 0..LANES {
+                sum[l] = entry[l].mul_add(weight[l], sum[l]);
+            }
+        }
+    }
+    sum
+}
+
+/// `update` for any shape, with checked indexing (the same sums).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn update_general(
+    out: &mut [f64],
+    inputs: [&[f64]; 4],
+    weights: [&[f64]; 3],
+    rows: usize,
+    cols: usize,
+    stride: usize,
+    inverse_step: f64,
+    init: Init,
+) {
+    let size = rows * cols * LANES;
+    let [d1, d2, d3, v1] = inputs;
+    for lane_group in 0..stride / LANES {
+        let lane = lane_group * LANES;
+        let weight = |w: usize, j: usize, l: usize| weights[w][j * stride + lane + l];
+        for i in 0..rows {
+            let row = lane_group * size + i * cols * LANES;
+            let (at_displacement, at_rate) = (i * stride + lane, (rows + i) * stride + lane);
+            let base = |out: &[f64], at: usize| {
+                let mut sum = [0.0; LANES];
+                match init {
+                    Init::Zero => {}
+                    Init::Accumulate => sum.copy_from_slice(&out[at..at + LANES]),
+                    Init::From(base) => sum.copy_from_slice(&base[at..at + LANES]),
+                }
+                sum
+            };
+            let mut displacement = base(out, at_displacement);
+            let mut rate_sum = [0.0; LANES];
+            for (sum, matrices) in [
+                (&mut displacement, [d1, d2, d3]),
+                (&mut rate_sum, [v1, d1, d2]),
+            ] {
+                for (w, matrix) in matrices.into_iter().enumerate() {
+                    for j in 0..cols {
+                        for (l, s) in sum.iter_mut().enumerate() {
+                            *s = matrix[row + j * LANES + l].mul_add(weight(w, j, l), *s);
+                        }
+                    }
+                }
+            }
+            let mut rate = base(out, at_rate);
+            for (r, s) in rate.iter_mut().zip(rate_sum) {
+                *r = s.mul_add(inverse_step, *r);
+            }
+            out[at_displacement..at_displacement + LANES].copy_from_slice(&displacement);
+            out[at_rate..at_rate + LANES].copy_from_slice(&rate);
+        }
+    }
+}
+
 /// Where the rail-mode displacements of a stage are.
 #[derive(Clone, Copy)]
 enum Rails<'a> {
@@ -1089,8 +1348,9 @@ unsafe fn dot_pair_avx2(a: [&[f64]; 2], b: &[f64]) -> [f64; 2] {
 
 /// `g_i = P_1·shape_1 + P_2·shape_2` of stage `stage + 1` (shapes at `slot`), and in the same
 /// pass what later stages read of it: after g2 `g2 − g1` (stage 3), after g3 the sum `g2 + g3`
-/// (stages 4 and 5), after g4 `¼(g4 − g1)` and `(g2 + g3) − g1 − g4` (stage 5; each zero for
-/// equal loads, so a constant load stays exact).
+/// (stages 4 and 5), after g4 `¼(g4 − g1)` and `(g2 + g3) − g1 − g4` (stage 5), after g5 the
+/// update's weights of φ2 and φ3 (`phi_weights`). Each combination is zero for equal loads, so
+/// a constant load stays exact.
 #[inline(always)]
 fn set_loads(
     work: &mut [GroupWork],
@@ -1133,9 +1393,20 @@ fn set_loads(
                     *rest = (sum - g1) - *g4;
                 }
             }
+            4 => {
+                // The update's weights of φ2 and φ3 (`phi_weights`).
+                let derived = g5
+                    .iter_mut()
+                    .zip(combination.iter_mut())
+                    .zip(second.iter_mut());
+                let sources = g1.iter().zip(g4.iter());
+                for (((g5, w2), w3), ((g1, g4), (s1, s2))) in derived.zip(sources.zip(new)) {
+                    *g5 = load(s1, s2);
+                    [_, *w2, *w3] = phi_weights(*g1, *g4, *g5);
+                }
+            }
             _ => {
-                let g = if stage == 0 { g1 } else { g5 };
-                for (g, (s1, s2)) in g.iter_mut().zip(new) {
+                for (g, (s1, s2)) in g1.iter_mut().zip(new) {
                     *g = load(s1, s2);
                 }
             }
@@ -1213,7 +1484,7 @@ fn exponential_step<S: ContactForcing>(
 ) {
     // `next` is `time + h` up to round-off (exactly the end of the call on its last step).
     let step = propagators.step;
-    let half = 0.5 * step;
+    let (half, inverse_step) = (0.5 * step, 1.0 / step);
     stepper.update_shapes(system, [time, time + half, next]);
     let path = stepper.path;
     let ExponentialStepper {
@@ -1325,33 +1596,40 @@ fn exponential_step<S: ContactForcing>(
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[4]);
     set_loads(work, modal, 4, 1, forces);
 
-    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5), scattered back (or summed into the track state
-    // itself: the same sums).
+    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5) in φ-form (`update`), scattered back (or summed
+    // into the track state itself: the same sums).
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
         let GroupWork {
             loads, propagated, ..
         } = w;
-        let [b1, b4, b5] = &p.inputs;
+        let inputs = [&p.inputs[0][..], &p.inputs[1], &p.inputs[2], &p.inputs[3]];
+        let loads = [
+            &loads[0][..],
+            &loads[COMBINATION],
+            &loads[SECOND_COMBINATION],
+        ];
         if in_place {
-            multiply_terms(
+            update(
                 track_state,
-                [b1, b4, b5],
-                [&loads[0], &loads[3], &loads[4]],
-                s,
+                inputs,
+                loads,
                 r,
+                s,
                 n,
+                inverse_step,
                 Init::From(propagated),
             );
             continue;
         }
-        multiply_terms(
+        update(
             propagated,
-            [b1, b4, b5],
-            [&loads[0], &loads[3], &loads[4]],
-            s,
+            inputs,
+            loads,
             r,
+            s,
             n,
+            inverse_step,
             Init::Accumulate,
         );
         for ((row, indices), run) in propagated
@@ -1395,7 +1673,7 @@ fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, Strin
         full: vec![0.0; s * s * n],
         half_rail: vec![0.0; r * s * n],
         stage: std::array::from_fn(|_| vec![0.0; r * r * n]),
-        inputs: std::array::from_fn(|_| vec![0.0; s * r * n]),
+        inputs: std::array::from_fn(|_| vec![0.0; s / 2 * r * n]),
     };
     for (b, block) in group.members.iter().enumerate() {
         let full = BlockFunctions::new(block, step)?;
@@ -1413,10 +1691,13 @@ fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, Strin
         for (target, matrix) in out.stage.iter_mut().zip([a21, a32, a52, a41, a42]) {
             store(target, &matrix, r, r, b, n);
         }
+        // In the order of `update`: D1, D2, D3, then h·V1.
         let [q1, q2, q3] = &full.phi;
-        store(&mut out.inputs[0], &(q1 - q2 * 3.0 + q3 * 4.0), s, r, b, n);
-        store(&mut out.inputs[1], &(q3 * 4.0 - q2), s, r, b, n);
-        store(&mut out.inputs[2], &(q2 * 4.0 - q3 * 8.0), s, r, b, n);
+        let d = s / 2;
+        for (target, phi) in out.inputs.iter_mut().zip([q1, q2, q3]) {
+            store(target, &phi.rows(0, d).into_owned(), d, r, b, n);
+        }
+        store(&mut out.inputs[3], &(q1.rows(d, d) * step), d, r, b, n);
     }
     let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
     if !(finite(&out.full)
@@ -1652,12 +1933,11 @@ mod tests {
         }
     }
 
-    /// Stages 3 and 5, summed from stage 2 with the regrouped matrices, are the scheme's
-    /// sums `e^{hL/2}z + h·Σ a_ij·B g_j` with a31, a32, a51, a52 = a53, a54 computed from
-    /// the φ functions as the module docs write them, to round-off, in every group of a
-    /// track with one to four rail modes per bay (and bays without a sleeper mode).
-    #[test]
-    fn regrouped_stages_are_the_schemes_sums() {
+    /// A stepper over a track of one to four rail modes per bay (and bays without a sleeper
+    /// mode: N = 7, K = 29, groups of several shapes), with its propagators at 78 µs and the mode
+    /// shapes at the three instants close to each other, as in a step (the load combinations
+    /// are differences), and its mode count.
+    fn stepper_with_near_shapes() -> (ExponentialStepper, Arc<Propagators>, usize) {
         let mut track_params = crate::model::Scenario::S1.parameters().track;
         track_params.sleeper_count = 7;
         track_params.mode_count = 29;
@@ -1666,16 +1946,10 @@ mod tests {
         let mut stepper =
             ExponentialStepper::new(&track, 3, step).unwrap_or_else(|e| panic!("{e}"));
         let propagators = stepper.propagators(step).unwrap_or_else(|e| panic!("{e}"));
-        // The step the propagators are for (`canonical_step`).
-        let step = propagators.step;
+        assert!(stepper.groups.len() >= 3, "groups of several shapes");
         let groups = stepper.groups.clone();
-        assert!(groups.len() >= 3, "groups of several shapes");
-        // Mode shapes at the three instants and forces of the five stages close to each other,
-        // as in a step (the combinations are differences), the rail rows of e^{hL/2} z of the
-        // size of the stage terms (so that the comparison sees them).
         for (g, w) in groups.iter().zip(stepper.work.iter_mut()) {
             let len = g.rails * g.stride;
-            w.half_rail = values(len, 1).iter().map(|v| 1e-9 * v).collect();
             for (wheel, shapes) in w.shapes.iter_mut().enumerate() {
                 for (slot, shape) in shapes.iter_mut().enumerate() {
                     let near = values(len, 10 + 3 * wheel as u64 + slot as u64);
@@ -1683,6 +1957,181 @@ mod tests {
                     *shape = base.iter().zip(near).map(|(b, n)| b + 1e-3 * n).collect();
                 }
             }
+        }
+        (stepper, propagators, track_params.mode_count)
+    }
+
+    /// The update's unchecked loop gives the bits of its checked loop for every rail count it
+    /// is compiled for (and one beyond, which takes the checked loop), from either start.
+    #[test]
+    fn update_gives_the_bits_of_the_checked_loop() {
+        let stride = 3 * LANES;
+        let inverse_step = 1.0 / 78e-6;
+        for (rows, cols) in [
+            (1, 1),
+            (3, 1),
+            (4, 2),
+            (5, 3),
+            (6, 4),
+            (7, 5),
+            (8, 6),
+            (9, 7),
+            (10, 8),
+            (11, 9),
+        ] {
+            let inputs: Vec<Vec<f64>> = (0..4)
+                .map(|t| values(rows * cols * stride, 10 + t))
+                .collect();
+            let inputs = [&inputs[0][..], &inputs[1], &inputs[2], &inputs[3]];
+            let weights: Vec<Vec<f64>> = (0..3).map(|t| values(cols * stride, 20 + t)).collect();
+            let weights = [&weights[0][..], &weights[1], &weights[2]];
+            let base = values(2 * rows * stride, 30);
+            let start = values(2 * rows * stride, 40);
+            for init in [Init::Zero, Init::Accumulate, Init::From(&base)] {
+                let (mut fast, mut checked) = (start.clone(), start.clone());
+                let states = 2 * rows;
+                update(
+                    &mut fast,
+                    inputs,
+                    weights,
+                    cols,
+                    states,
+                    stride,
+                    inverse_step,
+                    init,
+                );
+                update_general(
+                    &mut checked,
+                    inputs,
+                    weights,
+                    rows,
+                    cols,
+                    stride,
+                    inverse_step,
+                    init,
+                );
+                let same = fast
+                    .iter()
+                    .zip(&checked)
+                    .all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same, "{rows} × {cols}");
+                // Every displacement and rate row changed.
+                for (row, (f, s)) in fast.chunks(stride).zip(start.chunks(stride)).enumerate() {
+                    assert!(
+                        f.iter().zip(s).all(|(a, b)| a != b),
+                        "{rows} × {cols}, row {row}"
+                    );
+                }
+            }
+            let short = [weights[0], weights[1], &weights[2][..cols * stride - 1]];
+            assert!(!update_operands_fit(
+                &start,
+                &inputs,
+                &short,
+                rows,
+                cols,
+                stride,
+                Init::Zero
+            ));
+            assert!(update_operands_fit(
+                &start,
+                &inputs,
+                &weights,
+                rows,
+                cols,
+                stride,
+                Init::Zero
+            ));
+        }
+    }
+
+    /// The update in φ-form is the scheme's `h(b1 g1 + b4 g4 + b5 g5)B` (module docs, with the
+    /// b_i from the φ functions of the whole state), to round-off, in every group; and the rate
+    /// rows of `h·φ_{k+1}(hL)·B` are those of the displacements of `h·φ_k(hL)·B` over h.
+    #[test]
+    fn phi_form_update_is_the_schemes_sum() {
+        let (mut stepper, propagators, modes) = stepper_with_near_shapes();
+        // The step the propagators are for (`canonical_step`).
+        let step = propagators.step;
+        let groups = stepper.groups.clone();
+        let work = &mut stepper.work;
+        // Loads of the five stages as far apart as in a hard step (the weights of φ2 and φ3
+        // are differences), the stage products between them left out (the update reads only
+        // g1, g4, g5 and the weights).
+        let force = |stage: usize| {
+            [
+                1.0e5 * (1.0 + 0.07 * stage as f64),
+                0.6e5 - 3e3 * stage as f64,
+            ]
+        };
+        for (stage, slot) in [(0, 0), (1, 1), (2, 1), (3, 2), (4, 1)] {
+            set_loads(work, None, stage, slot, force(stage));
+        }
+        let mut compared = 0;
+        for ((g, w), p) in groups.iter().zip(work.iter()).zip(&propagators.groups) {
+            let (r, s, n) = (g.rails, g.states, g.stride);
+            let inputs = [&p.inputs[0][..], &p.inputs[1], &p.inputs[2], &p.inputs[3]];
+            let weights = [
+                &w.loads[0][..],
+                &w.loads[COMBINATION],
+                &w.loads[SECOND_COMBINATION],
+            ];
+            let mut sum = vec![0.0; s * n];
+            update(&mut sum, inputs, weights, r, s, n, 1.0 / step, Init::Zero);
+            for (b, block) in g.members.iter().enumerate() {
+                let full = BlockFunctions::new(block, step).unwrap_or_else(|e| panic!("{e}"));
+                let [q1, q2, q3] = &full.phi;
+                let d = s / 2;
+                for (higher, lower) in [(q2, q1), (q3, q2)] {
+                    let rates = higher.rows(d, d);
+                    let displacements = lower.rows(0, d) / step;
+                    let scale = displacements.abs().max();
+                    assert!(
+                        (rates - &displacements).abs().max() <= 1e-12 * scale,
+                        "r = {r}, block {b}: {rates} against {displacements}"
+                    );
+                }
+                let b1 = q1 - q2 * 3.0 + q3 * 4.0;
+                let b4 = q3 * 4.0 - q2;
+                let b5 = q2 * 4.0 - q3 * 8.0;
+                let load = |k: usize| {
+                    nalgebra::DVector::from_iterator(r, (0..r).map(|i| w.loads[k][i * n + b]))
+                };
+                let (g1, g4, g5) = (load(0), load(3), load(4));
+                let expected = &b1 * &g1 + &b4 * &g4 + &b5 * &g5;
+                let size = b1.abs() * g1.abs() + b4.abs() * g4.abs() + b5.abs() * g5.abs();
+                for i in 0..s {
+                    let got = sum[i * n + b];
+                    assert!(
+                        (got - expected[i]).abs() <= 1e-12 * size[i],
+                        "r = {r}, block {b}, row {i}: {got} against {}",
+                        expected[i]
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        // Every state of the track: two per rail mode, two more per sleeper mode.
+        assert_eq!(compared, 2 * modes + 4 * 7);
+    }
+
+    /// Stages 3 and 5, summed from stage 2 with the regrouped matrices, are the scheme's
+    /// sums `e^{hL/2}z + h·Σ a_ij·B g_j` with a31, a32, a51, a52 = a53, a54 computed from
+    /// the φ functions as the module docs write them, to round-off, in every group of a
+    /// track with one to four rail modes per bay (and bays without a sleeper mode).
+    #[test]
+    fn regrouped_stages_are_the_schemes_sums() {
+        let (mut stepper, propagators, modes) = stepper_with_near_shapes();
+        // The step the propagators are for (`canonical_step`).
+        let step = propagators.step;
+        let groups = stepper.groups.clone();
+        // The rail rows of e^{hL/2} z of the size of the stage terms (so that the comparison
+        // sees them).
+        for (g, w) in groups.iter().zip(stepper.work.iter_mut()) {
+            w.half_rail = values(g.rails * g.stride, 1)
+                .iter()
+                .map(|v| 1e-9 * v)
+                .collect();
         }
         let force = |stage: usize| [1.0e5 + 37.0 * stage as f64, 0.6e5 - 11.0 * stage as f64];
         let work = &mut stepper.work;
@@ -1742,7 +2191,7 @@ mod tests {
                 }
             }
         }
-        assert_eq!(compared, track_params.mode_count);
+        assert_eq!(compared, modes);
     }
 
     /// The step works in place exactly where the one group's layout is the track state's
