@@ -805,7 +805,7 @@ fn multiply_terms<const T: usize>(
     stride: usize,
     init: Init,
 ) {
-    if !operands_fit(out, &matrices, &xs, rows, cols, stride, init) {
+    if !operands_fit(out, rows, &matrices, &xs, (rows, cols), stride, init) {
         return multiply_general(out, matrices, xs, rows, cols, stride, init);
     }
     // SAFETY: `operands_fit` holds, the precondition of `multiply_fixed`.
@@ -833,21 +833,21 @@ fn multiply_terms<const T: usize>(
     }
 }
 
-/// Whether the operands of `multiply_terms` hold what its loops read and write: `out` (and a
-/// `From` base) `rows × stride` values, each input `cols × stride`, each matrix
-/// `rows × cols × stride`, `stride` a multiple of `LANES`.
+/// Whether the operands of a block product (`multiply_terms`, `update`) hold what its loops
+/// read and write: `out` (and a `From` base) `out_rows × stride` values, each input
+/// `cols × stride`, each matrix `rows × cols × stride`, `stride` a multiple of `LANES`.
 #[inline(always)]
-fn operands_fit<const T: usize>(
+fn operands_fit(
     out: &[f64],
-    matrices: &[&[f64]; T],
-    xs: &[&[f64]; T],
-    rows: usize,
-    cols: usize,
+    out_rows: usize,
+    matrices: &[&[f64]],
+    xs: &[&[f64]],
+    (rows, cols): (usize, usize),
     stride: usize,
     init: Init,
 ) -> bool {
     let (Some(vector), Some(input), Some(matrix)) = (
-        rows.checked_mul(stride),
+        out_rows.checked_mul(stride),
         cols.checked_mul(stride),
         rows.checked_mul(cols)
             .and_then(|entries| entries.checked_mul(stride)),
@@ -868,7 +868,7 @@ fn operands_fit<const T: usize>(
 /// `multiply_terms` for `COLS` columns per term.
 ///
 /// # Safety
-/// `operands_fit(out, &matrices, &xs, rows, COLS, stride, init)` holds.
+/// `operands_fit(out, rows, &matrices, &xs, (rows, COLS), stride, init)` holds.
 #[inline(always)]
 #[allow(unsafe_code)] // unchecked indexing within the lengths `operands_fit` checked
 unsafe fn multiply_fixed<const T: usize, const COLS: usize>(
@@ -1021,7 +1021,7 @@ fn update(
     init: Init,
 ) {
     let rows = states / 2;
-    let fits = update_operands_fit(out, &inputs, &weights, rows, rails, stride, init);
+    let fits = operands_fit(out, states, &inputs, &weights, (rows, rails), stride, init);
     if !fits || 2 * rows != states {
         return update_general(
             out,
@@ -1034,7 +1034,7 @@ fn update(
             init,
         );
     }
-    // SAFETY: `update_operands_fit` holds, the precondition of `update_fixed`.
+    // SAFETY: `operands_fit` holds, the precondition of `update_fixed`.
     #[allow(unsafe_code)] // unchecked indexing, the lengths checked above
     unsafe {
         match rails {
@@ -1060,45 +1060,13 @@ fn update(
     }
 }
 
-/// Whether the operands of `update` hold what its loops read and write: `out` (and a `From`
-/// base) `2·rows × stride` values, each weight `cols × stride`, each input
-/// `rows × cols × stride`, `stride` a multiple of `LANES`.
-#[inline(always)]
-fn update_operands_fit(
-    out: &[f64],
-    inputs: &[&[f64]; 4],
-    loads: &[&[f64]; 3],
-    rows: usize,
-    cols: usize,
-    stride: usize,
-    init: Init,
-) -> bool {
-    let (Some(vector), Some(load), Some(matrix)) = (
-        rows.checked_mul(2).and_then(|r| r.checked_mul(stride)),
-        cols.checked_mul(stride),
-        rows.checked_mul(cols)
-            .and_then(|entries| entries.checked_mul(stride)),
-    ) else {
-        return false;
-    };
-    let base_fits = match init {
-        Init::From(base) => base.len() >= vector,
-        Init::Zero | Init::Accumulate => true,
-    };
-    stride.is_multiple_of(LANES)
-        && out.len() >= vector
-        && base_fits
-        && loads.iter().all(|g| g.len() >= load)
-        && inputs.iter().all(|m| m.len() >= matrix)
-}
-
 /// `update` for `COLS` rail modes per block (the weights of a group of `LANES` blocks stay in
 /// registers).
 ///
 /// # Safety
-/// `update_operands_fit(out, &inputs, &weights, rows, COLS, stride, init)` holds.
+/// `operands_fit(out, 2·rows, &inputs, &weights, (rows, COLS), stride, init)` holds.
 #[inline(always)]
-#[allow(unsafe_code)] // unchecked indexing within the lengths `update_operands_fit` checked
+#[allow(unsafe_code)] // unchecked indexing within the lengths `operands_fit` checked
 unsafe fn update_fixed<const COLS: usize>(
     out: &mut [f64],
     inputs: [&[f64]; 4],
@@ -1912,21 +1880,22 @@ mod tests {
             }
             // One input too short: `multiply_terms` does not take the unchecked loops for it.
             let short = &xs[0][..cols * stride - 1];
+            let (m, shape) = ([&matrices[0][..]], (rows, cols));
             assert!(!operands_fit(
                 &start,
-                &[&matrices[0][..]],
-                &[short],
                 rows,
-                cols,
+                &m,
+                &[short],
+                shape,
                 stride,
                 Init::Zero
             ));
             assert!(operands_fit(
                 &start,
-                &[&matrices[0][..]],
-                &[&xs[0][..]],
                 rows,
-                cols,
+                &m,
+                &[&xs[0][..]],
+                shape,
                 stride,
                 Init::Zero
             ));
@@ -2024,21 +1993,22 @@ mod tests {
                 }
             }
             let short = [weights[0], weights[1], &weights[2][..cols * stride - 1]];
-            assert!(!update_operands_fit(
+            let (states, shape) = (2 * rows, (rows, cols));
+            assert!(!operands_fit(
                 &start,
+                states,
                 &inputs,
                 &short,
-                rows,
-                cols,
+                shape,
                 stride,
                 Init::Zero
             ));
-            assert!(update_operands_fit(
+            assert!(operands_fit(
                 &start,
+                states,
                 &inputs,
                 &weights,
-                rows,
-                cols,
+                shape,
                 stride,
                 Init::Zero
             ));
