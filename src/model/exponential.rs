@@ -222,10 +222,9 @@ impl Run {
 /// A group's propagators for one step size (layout of `multiply`).
 #[derive(Debug, Clone)]
 struct GroupPropagators {
-    /// `e^{hL}` (s × s).
-    full: Vec<f64>,
-    /// Rail rows of `e^{hL/2}` (r × s).
-    half_rail: Vec<f64>,
+    /// `e^{hL}` (s × s) with the rail rows of `e^{hL/2}` (r × s) below it, as one
+    /// (s + r) × s matrix: one product gives both, reading each block's state once.
+    propagation: Vec<f64>,
     /// Rail rows (r × r) of the stage matrices (`A21` …): the coefficients `h·a_ij(hL)·B`
     /// that stages 2 and 4 use and the two from which stages 3 and 5 add to stage 2.
     stage: [Vec<f64>; 5],
@@ -272,8 +271,8 @@ struct Propagators {
 #[derive(Debug, Clone)]
 struct GroupWork {
     state: Vec<f64>,
+    /// `e^{hL} z` (s rows), then the rail rows of `e^{hL/2} z` (r rows).
     propagated: Vec<f64>,
-    half_rail: Vec<f64>,
     stage_rail: Vec<f64>,
     /// Stage 2's rail rows, from which stages 3 and 5 start.
     second_rail: Vec<f64>,
@@ -392,8 +391,7 @@ impl ExponentialStepper {
                 let rail = || vec![0.0; g.rails * g.stride];
                 GroupWork {
                     state: vec![0.0; g.states * g.stride],
-                    propagated: vec![0.0; g.states * g.stride],
-                    half_rail: rail(),
+                    propagated: vec![0.0; (g.states + g.rails) * g.stride],
                     stage_rail: rail(),
                     second_rail: rail(),
                     loads: std::array::from_fn(|_| rail()),
@@ -1407,17 +1405,16 @@ fn stage_rails(
     terms: &[(usize, usize)],
 ) {
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
-        let (r, n) = (group.rails, group.stride);
+        let (r, s, n) = (group.rails, group.states, group.stride);
         let GroupWork {
             propagated,
-            half_rail,
             second_rail,
             stage_rail,
             loads,
             ..
         } = w;
         let (start, out): (&[f64], &mut [f64]) = match start {
-            Start::Half => (half_rail, second_rail),
+            Start::Half => (&propagated[s * n..(s + r) * n], second_rail),
             Start::Full => (&propagated[..r * n], stage_rail),
             Start::Second => (second_rail, stage_rail),
         };
@@ -1494,18 +1491,14 @@ fn exponential_step<S: ContactForcing>(
     let forces = system.contact_forces(time, explicit, rail, &mut rates[0]);
     set_loads(work, modal, 0, 0, forces);
 
-    // e^{hL} z and the rail rows of e^{hL/2} z.
+    // e^{hL} z and the rail rows of e^{hL/2} z, in one product.
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
         let GroupWork {
-            state,
-            propagated,
-            half_rail,
-            ..
+            state, propagated, ..
         } = w;
         let z: &[f64] = if in_place { track_state } else { state };
-        multiply(propagated, &p.full, z, s, s, n, Init::Zero);
-        multiply(half_rail, &p.half_rail, z, r, s, n, Init::Zero);
+        multiply(propagated, &p.propagation, z, s + r, s, n, Init::Zero);
     }
 
     // Stage 2 at t + h/2. Stages 3 and 5 add to it (with `φ'` of hL/2 and `R_i` the rail rows
@@ -1600,7 +1593,7 @@ fn exponential_step<S: ContactForcing>(
             inverse_step,
             Init::Accumulate,
         );
-        for ((row, indices), run) in propagated
+        for ((row, indices), run) in propagated[..s * n]
             .chunks_exact(group.stride)
             .zip(group.state_index.chunks_exact(group.stride))
             .zip(&group.state_runs)
@@ -1638,16 +1631,21 @@ fn store(
 fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, String> {
     let (r, s, n) = (group.rails, group.states, group.stride);
     let mut out = GroupPropagators {
-        full: vec![0.0; s * s * n],
-        half_rail: vec![0.0; r * s * n],
+        propagation: vec![0.0; (s + r) * s * n],
         stage: std::array::from_fn(|_| vec![0.0; r * r * n]),
         inputs: std::array::from_fn(|_| vec![0.0; s / 2 * r * n]),
     };
     for (b, block) in group.members.iter().enumerate() {
         let full = BlockFunctions::new(block, step)?;
         let half = BlockFunctions::new(block, 0.5 * step)?;
-        store(&mut out.full, &full.exponential, s, s, b, n);
-        store(&mut out.half_rail, &half.exponential, r, s, b, n);
+        let propagation = DMatrix::from_fn(s + r, s, |i, j| {
+            if i < s {
+                full.exponential[(i, j)]
+            } else {
+                half.exponential[(i - s, j)]
+            }
+        });
+        store(&mut out.propagation, &propagation, s + r, s, b, n);
         let StageCoefficients {
             a21,
             a32,
@@ -1668,8 +1666,7 @@ fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, Strin
         store(&mut out.inputs[3], &(q1.rows(d, d) * step), d, r, b, n);
     }
     let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-    if !(finite(&out.full)
-        && finite(&out.half_rail)
+    if !(finite(&out.propagation)
         && out.stage.iter().all(|m| finite(m))
         && out.inputs.iter().all(|m| finite(m)))
     {
@@ -2098,10 +2095,10 @@ mod tests {
         // The rail rows of e^{hL/2} z of the size of the stage terms (so that the comparison
         // sees them).
         for (g, w) in groups.iter().zip(stepper.work.iter_mut()) {
-            w.half_rail = values(g.rails * g.stride, 1)
-                .iter()
-                .map(|v| 1e-9 * v)
-                .collect();
+            let half_rail = &mut w.propagated[g.states * g.stride..];
+            for (value, v) in half_rail.iter_mut().zip(values(g.rails * g.stride, 1)) {
+                *value = 1e-9 * v;
+            }
         }
         let force = |stage: usize| [1.0e5 + 37.0 * stage as f64, 0.6e5 - 11.0 * stage as f64];
         let work = &mut stepper.work;
@@ -2134,8 +2131,9 @@ mod tests {
                 };
                 let rows =
                     |m: &DMatrix<f64>, x: &nalgebra::DVector<f64>| (m * x).rows(0, r).into_owned();
+                let half_rail = &w.propagated[g.states * n..];
                 let start =
-                    nalgebra::DVector::from_iterator(r, (0..r).map(|i| w.half_rail[i * n + b]));
+                    nalgebra::DVector::from_iterator(r, (0..r).map(|i| half_rail[i * n + b]));
                 let expected_3 = &start + rows(&a31, &load(0)) + rows(p2, &load(1));
                 let expected_5 = &start
                     + rows(&a51, &load(0))
