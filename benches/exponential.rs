@@ -8,8 +8,9 @@
 //! long enough for the travelling window to move: it first moves when S1's bogie has run about
 //! 21 m, after 1.1 s, then every 31 ms). Each case is built untimed (the set-up column times the
 //! construction, which for the exponential scheme computes the block propagators), run once
-//! to warm up, then timed several times; the best run is the least disturbed by other load on
-//! a shared machine, the median shows how noisy it was.
+//! to warm up, then timed once for each of `HEAP_OFFSETS`; the best run is the least disturbed
+//! by other load on a shared machine and by where the model's vectors fell in memory, the
+//! median shows how much both moved it.
 
 use railvti::model::params::{SolverMethod, MAX_RK4_OMEGA_STEP};
 use railvti::model::{InputSignal, Monolithic, Parameters, Scenario};
@@ -19,7 +20,13 @@ use std::time::{Duration, Instant};
 const COMMUNICATION_STEP: f64 = 78e-6;
 /// Simulated seconds per run unless `--span=` says otherwise.
 const DEFAULT_SPAN: f64 = 0.2;
-const TIMED_RUNS: usize = 5;
+/// Bytes held allocated while each timed run builds and runs its model, one value per run, so
+/// that the model's vectors fall at other places relative to the cache's sets. RK4 at K = N,
+/// whose vectors nearly fill the first-level data cache, misses it up to 16 % more often at
+/// some of these offsets than at others (cachegrind, the same instructions); the exponential
+/// scheme, which streams its propagators through that cache whatever the layout, within 1 %.
+/// A single layout could give one scheme the heap's luck.
+const HEAP_OFFSETS: [usize; 8] = [0, 512, 1024, 1536, 2048, 2560, 3072, 3584];
 
 struct Case {
     method: SolverMethod,
@@ -48,7 +55,8 @@ fn case(method: SolverMethod, modes: usize) -> Case {
     }
 }
 
-fn run_once(case: &Case, span: f64) -> (Duration, Duration) {
+fn run_once(case: &Case, span: f64, heap_offset: usize) -> (Duration, Duration) {
+    let offset = black_box(vec![0u8; heap_offset]);
     let built = Instant::now();
     let mut model = Monolithic::new(&case.params).expect("benchmark parameters are valid");
     let set_up = built.elapsed();
@@ -63,6 +71,7 @@ fn run_once(case: &Case, span: f64) -> (Duration, Duration) {
     }
     let elapsed = start.elapsed();
     black_box(model.state());
+    drop(offset);
     (set_up, elapsed)
 }
 
@@ -98,15 +107,19 @@ fn main() {
     }
     println!(
         "S1 parameters, N = 100, {span} s in {} µs communication steps; best and median of \
-         {TIMED_RUNS} runs after one warm-up (a shared machine: the best is the figure)\n",
-        COMMUNICATION_STEP * 1e6
+         {} runs after one warm-up, each with the model at another heap offset (a shared \
+         machine: the best is the figure)\n",
+        COMMUNICATION_STEP * 1e6,
+        HEAP_OFFSETS.len()
     );
     println!("| K | method | step (µs) | ms per simulated s (best) | (median) | µs per step (best) | set-up (ms) |");
     println!("|---:|---|---:|---:|---:|---:|---:|");
     for case in &cases {
-        run_once(case, span);
-        let mut runs: Vec<(Duration, Duration)> =
-            (0..TIMED_RUNS).map(|_| run_once(case, span)).collect();
+        run_once(case, span, 0);
+        let mut runs: Vec<(Duration, Duration)> = HEAP_OFFSETS
+            .iter()
+            .map(|&offset| run_once(case, span, offset))
+            .collect();
         runs.sort_by_key(|r| r.1);
         let best = runs[0].1.as_secs_f64();
         let median = runs[runs.len() / 2].1.as_secs_f64();
