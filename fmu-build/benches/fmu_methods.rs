@@ -21,7 +21,8 @@ use railvti::model::params::{SolverMethod, MAX_RK4_OMEGA_STEP};
 use railvti::model::Scenario;
 
 const COMMUNICATION_STEP: f64 = 78e-6;
-/// Simulated seconds per run: S1's bogie runs 3.9 m, over the flat's first impacts.
+/// Simulated seconds per run: at 27 km/h the wheels roll 1.5 m, the front flat (at 0.5 m) striking
+/// the rail once.
 const SPAN: f64 = 0.2;
 const DEFAULT_ROUNDS: usize = 20;
 const METHODS: [SolverMethod; 2] = [SolverMethod::Exponential, SolverMethod::Rk4];
