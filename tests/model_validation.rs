@@ -245,6 +245,11 @@ fn fewer_modes_than_sleepers_are_refused_by_name() {
         ] {
             assert!(error.message.contains(needle), "{needle}: {error}");
         }
+        // One sentence for a host's log: no line breaks or runs of blanks from the source.
+        assert!(
+            !error.message.contains("  ") && !error.message.contains('\n'),
+            "{error:?}"
+        );
     }
     for (sleepers, modes) in [(100, 100), (100, 101), (350, 350), (50, 90)] {
         assert_valid(

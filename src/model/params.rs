@@ -535,7 +535,10 @@ impl TrackParams {
             return Err(reject(
                 "track.modeCount",
                 format!(
-                    "{} rail modes are fewer than the {} sleepers of track.sleeperCount: with                      fewer rail modes than sleepers the rail's deflection under a wheel and                      between the pads cannot be resolved and the forces are silently wrong;                      use track.modeCount >= track.sleeperCount (K = N is the paper's choice)",
+                    "{} rail modes are fewer than the {} sleepers of track.sleeperCount: with \
+                     fewer rail modes than sleepers the rail's deflection under a wheel and \
+                     between the pads cannot be resolved and the forces are silently wrong; \
+                     use track.modeCount >= track.sleeperCount (K = N is the paper's choice)",
                     self.mode_count, self.sleeper_count
                 ),
             ));
