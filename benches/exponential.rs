@@ -12,7 +12,7 @@
 //! by other load on a shared machine and by where the model's vectors fell in memory, the
 //! median shows how much both moved it.
 
-use railvti::model::params::{SolverMethod, MAX_RK4_OMEGA_STEP};
+use railvti::model::params::SolverMethod;
 use railvti::model::{InputSignal, Monolithic, Parameters, Scenario};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -42,7 +42,7 @@ fn case(method: SolverMethod, modes: usize) -> Case {
     let step = match method {
         SolverMethod::Exponential => COMMUNICATION_STEP,
         SolverMethod::Rk4 => {
-            let stable = MAX_RK4_OMEGA_STEP / params.track.rail_mode_frequency(modes);
+            let stable = params.track.largest_rk4_step(modes);
             COMMUNICATION_STEP / (COMMUNICATION_STEP / stable).ceil()
         }
     };

@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 
 use fmu_build::importer::CsFmu;
 use railvti::fmus::parameters::start_values;
-use railvti::model::params::{SolverMethod, MAX_RK4_OMEGA_STEP};
+use railvti::model::params::SolverMethod;
 use railvti::model::Scenario;
 
 const COMMUNICATION_STEP: f64 = 78e-6;
@@ -37,7 +37,7 @@ fn run_once(fmu_path: &Path, method: SolverMethod, modes: usize) -> Result<Durat
         // The largest equal division of the communication step that RK4's stability allows
         // (as `cargo bench --bench exponential`).
         SolverMethod::Rk4 => {
-            let stable = MAX_RK4_OMEGA_STEP / params.track.rail_mode_frequency(modes);
+            let stable = params.track.largest_rk4_step(modes);
             COMMUNICATION_STEP / (COMMUNICATION_STEP / stable).ceil()
         }
     };

@@ -121,6 +121,12 @@ impl TrackParams {
         let wavenumber = k as f64 * PI / self.rail_length();
         (self.rail_bending_stiffness / self.rail_mass_per_length).sqrt() * wavenumber * wavenumber
     }
+
+    /// The largest step at which RK4 is stable with `modes` rail modes: `ω_K·h` =
+    /// `MAX_RK4_OMEGA_STEP` (the bound `validate` applies to `solver.maxStep`).
+    pub fn largest_rk4_step(&self, modes: usize) -> f64 {
+        MAX_RK4_OMEGA_STEP / self.rail_mode_frequency(modes)
+    }
 }
 
 /// Wheel–rail contact (MODEL.md "Wheel–rail contact").
