@@ -28,8 +28,9 @@
 //!
 //! The contact forces need only the rail displacement under each wheel, so the stages need
 //! only the rail rows of `e^{hL/2} z` and of `e^{hL} z`; the whole block is propagated once per
-//! step. Stages 3 and 5 are summed from stage 2 (`a31 = a21 − φ_{2,3}`, `a51 = a21 − ¼φ_{2,5} −
-//! a52`, `a54 = ¼φ_{2,5} − a52`), so that five r × r matrices hold all the stage coefficients'
+//! step (its other rows, in blocks of one or two rail modes, by the update, in the pass that
+//! writes the new state: `propagate_update`). Stages 3 and 5 are summed from stage 2
+//! (`a31 = a21 − φ_{2,3}`, `a51 = a21 − ¼φ_{2,5} − a52`, `a54 = ¼φ_{2,5} − a52`), so that five r × r matrices hold all the stage coefficients'
 //! rail rows and a stage reads at most two of them: at K ≥ 4N the stage products are bound by
 //! reading their matrices. The update is summed in φ-form, `z⁺ = e^{hL} z + h(φ1 w1 + φ2 w2 +
 //! φ3 w3)B` with `w1 = g1`, `w2 = 4(g5 − g1) + (g1 − g4)`, `w3 = 4((g1 − g5) + (g4 − g5))`:
@@ -222,8 +223,13 @@ impl Run {
 /// A group's propagators for one step size (layout of `multiply`).
 #[derive(Debug, Clone)]
 struct GroupPropagators {
-    /// `e^{hL}` (s × s) with the rail rows of `e^{hL/2}` (r × s) below it, as one
-    /// (s + r) × s matrix: one product gives both, reading each block's state once.
+    /// The rows of `e^{hL}` the step sums first (`early_rows`: the rail rows, or all of them)
+    /// with the rail rows of `e^{hL/2}` (r × s) below them, as one matrix: one product gives
+    /// what the stages read, reading each block's state once.
+    early_propagation: Vec<f64>,
+    /// The other rows of `e^{hL}` ((s − r) × s, none where the early product has them all),
+    /// which only the update reads: summed there, in the pass that writes the new state
+    /// (`propagate_update`), they never pass through a vector of their own.
     propagation: Vec<f64>,
     /// Rail rows (r × r) of the stage matrices (`A21` …): the coefficients `h·a_ij(hL)·B`
     /// that stages 2 and 4 use and the two from which stages 3 and 5 add to stage 2.
@@ -271,7 +277,8 @@ struct Propagators {
 #[derive(Debug, Clone)]
 struct GroupWork {
     state: Vec<f64>,
-    /// `e^{hL} z` (s rows), then the rail rows of `e^{hL/2} z` (r rows).
+    /// The early rows of `e^{hL} z` (`early_rows`, the rail rows first), then the rail rows of
+    /// `e^{hL/2} z` (r rows).
     propagated: Vec<f64>,
     stage_rail: Vec<f64>,
     /// Stage 2's rail rows, from which stages 3 and 5 start.
@@ -391,7 +398,7 @@ impl ExponentialStepper {
                 let rail = || vec![0.0; g.rails * g.stride];
                 GroupWork {
                     state: vec![0.0; g.states * g.stride],
-                    propagated: vec![0.0; (g.states + g.rails) * g.stride],
+                    propagated: vec![0.0; (early_rows(g.rails, g.states) + g.rails) * g.stride],
                     stage_rail: rail(),
                     second_rail: rail(),
                     loads: std::array::from_fn(|_| rail()),
@@ -1199,6 +1206,238 @@ fn update_general(
     }
 }
 
+/// What the update adds to a group's state besides the state itself (`propagate_update`).
+#[derive(Clone, Copy)]
+struct UpdateOperands<'a> {
+    /// The early rows of `e^{hL} z` (`early_rows`, computed before the stages).
+    early_rows: &'a [f64],
+    /// The other rows of `e^{hL}` (`GroupPropagators::propagation`).
+    propagation: &'a [f64],
+    /// `[D1, D2, D3, hV1]` and the weights `[w1, w2, w3]` of `update`.
+    inputs: [&'a [f64]; 4],
+    weights: [&'a [f64]; 3],
+}
+
+/// Whether `propagate_update` sums the propagation and the update in one pass for blocks of
+/// `rails` rail modes and `states` states: K = N (one rail mode and its sleeper mode, and a
+/// rail mode alone) and two rail modes per sleeper mode, whose state columns and weights stay
+/// in the sixteen AVX2 registers. Wider blocks (K ≥ 3N), whose step is bound by reading their
+/// matrices rather than their vectors, keep the two passes.
+fn fused_update(rails: usize, states: usize) -> bool {
+    matches!((rails, states), (1, 2) | (1, 6) | (2, 8))
+}
+
+/// The rows of `e^{hL} z` the step sums before the stages: the rail rows, which stage 4
+/// starts from, where the update sums the others (`fused_update`); otherwise all of them.
+fn early_rows(rails: usize, states: usize) -> usize {
+    if fused_update(rails, states) {
+        rails
+    } else {
+        states
+    }
+}
+
+/// `z⁺ = e^{hL} z + h Σ_i b_i(hL)·B g_i` of one group, written over `z` (`[row][block]`,
+/// `shape` = (r, s, stride)): `update` from `e^{hL} z`. For the shapes of `fused_update` the
+/// early product gave its rail rows and the others are summed here, in one pass per group of
+/// `LANES` blocks that reads their state, sums each row of `e^{hL} z` and adds the update to
+/// it: the state is read once and the other rows of `e^{hL} z` are never stored, so that at
+/// K = N more of the step's vectors stay in the first-level cache beside its matrices
+/// (cachegrind: a quarter fewer write misses, a tenth fewer instructions per step). Otherwise
+/// the early product gave all of `e^{hL} z`. Both give the bits of `multiply` then `update`:
+/// the same sums in the same order.
+#[inline(always)]
+fn propagate_update(
+    z: &mut [f64],
+    operands: UpdateOperands,
+    (rails, states, stride): (usize, usize, usize),
+    inverse_step: f64,
+) {
+    let UpdateOperands {
+        early_rows,
+        propagation,
+        inputs,
+        weights,
+    } = operands;
+    if !fused_update(rails, states) {
+        return update(
+            z,
+            inputs,
+            weights,
+            rails,
+            states,
+            stride,
+            inverse_step,
+            Init::From(early_rows),
+        );
+    }
+    let fits = || -> Option<bool> {
+        let vector = states.checked_mul(stride)?;
+        let rails_len = rails.checked_mul(stride)?;
+        let matrix = (states - rails).checked_mul(states)?.checked_mul(stride)?;
+        let input = (states / 2).checked_mul(rails)?.checked_mul(stride)?;
+        Some(
+            stride.is_multiple_of(LANES)
+                && z.len() >= vector
+                && early_rows.len() >= rails_len
+                && propagation.len() >= matrix
+                && inputs.iter().all(|m| m.len() >= input)
+                && weights.iter().all(|w| w.len() >= rails_len),
+        )
+    };
+    if fits() == Some(true) {
+        // SAFETY: `fits` holds, the precondition of `propagate_update_fixed`.
+        #[allow(unsafe_code)] // unchecked indexing, the lengths checked above
+        unsafe {
+            match (rails, states) {
+                (1, 2) => propagate_update_fixed::<1, 2>(z, operands, stride, inverse_step),
+                (1, 6) => propagate_update_fixed::<1, 6>(z, operands, stride, inverse_step),
+                _ => propagate_update_fixed::<2, 8>(z, operands, stride, inverse_step),
+            }
+        }
+        return;
+    }
+    // Operands that do not fit (never, by construction): the checked loops.
+    propagate_update_two_pass(z, operands, (rails, states, stride), inverse_step);
+}
+
+/// `propagate_update` for the shapes of `fused_update` in two passes with checked indexing:
+/// `e^{hL} z` into a vector of its own, then `update` from it (the same sums).
+fn propagate_update_two_pass(
+    z: &mut [f64],
+    operands: UpdateOperands,
+    (rails, states, stride): (usize, usize, usize),
+    inverse_step: f64,
+) {
+    let UpdateOperands {
+        early_rows,
+        propagation,
+        inputs,
+        weights,
+    } = operands;
+    let mut full = vec![0.0; states * stride];
+    let rails_len = (rails * stride).min(early_rows.len());
+    full[..rails_len].copy_from_slice(&early_rows[..rails_len]);
+    multiply(
+        &mut full[rails_len..],
+        propagation,
+        z,
+        states - rails,
+        states,
+        stride,
+        Init::Zero,
+    );
+    update(
+        z,
+        inputs,
+        weights,
+        rails,
+        states,
+        stride,
+        inverse_step,
+        Init::From(&full),
+    );
+}
+
+/// `propagate_update` in one pass for blocks of `R` rail modes and `S` states.
+///
+/// # Safety
+/// `z` holds `S × stride` values, `early_rows` and each weight `R × stride`, `propagation`
+/// `(S − R) × S × stride`, each input `S/2 × R × stride`, `stride` a multiple of `LANES`.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked indexing within the lengths the caller checked
+unsafe fn propagate_update_fixed<const R: usize, const S: usize>(
+    z: &mut [f64],
+    operands: UpdateOperands,
+    stride: usize,
+    inverse_step: f64,
+) {
+    let rows = S / 2;
+    let (matrix_size, input_size) = ((S - R) * S * LANES, rows * R * LANES);
+    let target = z.as_mut_ptr();
+    let lanes = |start: *const f64, at: usize| -> [f64; LANES] {
+        // SAFETY: within the operand (the caller's precondition), `[f64; LANES]` has the
+        // alignment of `f64`.
+        unsafe { start.add(at).cast::<[f64; LANES]>().read() }
+    };
+    let UpdateOperands {
+        early_rows,
+        propagation,
+        inputs,
+        weights,
+    } = operands;
+    let [d1, d2, d3, v1] = inputs.map(|m| m.as_ptr());
+    for lane_group in 0..stride / LANES {
+        let lane = lane_group * LANES;
+        // The whole state of these blocks, read before any of it is written.
+        let mut state = [[0.0; LANES]; S];
+        for (j, column) in state.iter_mut().enumerate() {
+            *column = lanes(target, j * stride + lane);
+        }
+        let mut columns = [[[0.0; LANES]; R]; 3];
+        for (term, weight) in columns.iter_mut().zip(&weights) {
+            for (j, column) in term.iter_mut().enumerate() {
+                *column = lanes(weight.as_ptr(), j * stride + lane);
+            }
+        }
+        // Where row R + k of e^{hL} is: `at(k) + S·LANES ≤ (S − R) × S × stride`, the length of
+        // `propagation` (the precondition), for every k < S − R.
+        let at = |k: usize| lane_group * matrix_size + k * S * LANES;
+        let matrix = propagation.as_ptr();
+        for i in 0..rows {
+            let row = lane_group * input_size + i * R * LANES;
+            let (at_displacement, at_rate) = (i * stride + lane, (rows + i) * stride + lane);
+            // SAFETY (both products): i − R and S/2 + i − R are below S − R (above).
+            let displacement_base = if i < R {
+                lanes(early_rows.as_ptr(), at_displacement)
+            } else {
+                unsafe { row_product(matrix, at(i - R), &state) }
+            };
+            // `update_fixed`'s sums. SAFETY (both): `row + R·LANES ≤ S/2 × R × stride`, the
+            // length of each input (the precondition).
+            let displacement = unsafe { add_terms(displacement_base, [d1, d2, d3], &columns, row) };
+            let rate_sum = unsafe { add_terms([0.0; LANES], [v1, d1, d2], &columns, row) };
+            let mut rate = unsafe { row_product(matrix, at(rows + i - R), &state) };
+            for l in 0..LANES {
+                rate[l] = rate_sum[l].mul_add(inverse_step, rate[l]);
+            }
+            // SAFETY: both `at + LANES ≤ S × stride ≤ z.len()` (the precondition).
+            unsafe {
+                target
+                    .add(at_displacement)
+                    .cast::<[f64; LANES]>()
+                    .write(displacement);
+                target.add(at_rate).cast::<[f64; LANES]>().write(rate);
+            }
+        }
+    }
+}
+
+/// `Σ_j matrix[row + j·LANES]·state[j]`, summed over j in order from zero by fused
+/// multiply–adds: `multiply_fixed`'s sum for one row. A function, not a closure, so that it is
+/// compiled for the caller's code path wherever it is inlined.
+///
+/// # Safety
+/// `matrix` holds `row + S·LANES` values.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked reads within the length the caller checked
+unsafe fn row_product<const S: usize>(
+    matrix: *const f64,
+    row: usize,
+    state: &[[f64; LANES]; S],
+) -> [f64; LANES] {
+    let mut sum = [0.0; LANES];
+    for (j, column) in state.iter().enumerate() {
+        // SAFETY: within the matrix (the caller's precondition); `[f64; LANES]` has the
+        // alignment of `f64`.
+        let entry = unsafe { matrix.add(row + j * LANES).cast::<[f64; LANES]>().read() };
+        for l in 0..LANES {
+            sum[l] = entry[l].mul_add(column[l], sum[l]);
+        }
+    }
+    sum
+}
+
 /// Where the rail-mode displacements of a stage are.
 #[derive(Clone, Copy)]
 enum Rails<'a> {
@@ -1405,7 +1644,7 @@ fn stage_rails(
     terms: &[(usize, usize)],
 ) {
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
-        let (r, s, n) = (group.rails, group.states, group.stride);
+        let (r, n) = (group.rails, group.stride);
         let GroupWork {
             propagated,
             second_rail,
@@ -1414,7 +1653,10 @@ fn stage_rails(
             ..
         } = w;
         let (start, out): (&[f64], &mut [f64]) = match start {
-            Start::Half => (&propagated[s * n..(s + r) * n], second_rail),
+            Start::Half => {
+                let half = early_rows(r, group.states) * n;
+                (&propagated[half..half + r * n], second_rail)
+            }
             Start::Full => (&propagated[..r * n], stage_rail),
             Start::Second => (second_rail, stage_rail),
         };
@@ -1491,14 +1733,16 @@ fn exponential_step<S: ContactForcing>(
     let forces = system.contact_forces(time, explicit, rail, &mut rates[0]);
     set_loads(work, modal, 0, 0, forces);
 
-    // e^{hL} z and the rail rows of e^{hL/2} z, in one product.
+    // The early rows of e^{hL} z and the rail rows of e^{hL/2} z, in one product (the other
+    // rows of e^{hL} z are summed by the update).
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
         let GroupWork {
             state, propagated, ..
         } = w;
         let z: &[f64] = if in_place { track_state } else { state };
-        multiply(propagated, &p.propagation, z, s + r, s, n, Init::Zero);
+        let rows = early_rows(r, s) + r;
+        multiply(propagated, &p.early_propagation, z, rows, s, n, Init::Zero);
     }
 
     // Stage 2 at t + h/2. Stages 3 and 5 add to it (with `φ'` of hL/2 and `R_i` the rail rows
@@ -1557,43 +1801,32 @@ fn exponential_step<S: ContactForcing>(
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[4]);
     set_loads(work, modal, 4, 1, forces);
 
-    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5) in φ-form (`update`), scattered back (or summed
-    // into the track state itself: the same sums).
+    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5) in φ-form (`propagate_update`), written over
+    // the group's state and scattered back (or over the track state itself: the same sums).
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
         let GroupWork {
-            loads, propagated, ..
+            state,
+            loads,
+            propagated,
+            ..
         } = w;
-        let inputs = [&p.inputs[0][..], &p.inputs[1], &p.inputs[2], &p.inputs[3]];
-        let loads = [
-            &loads[0][..],
-            &loads[COMBINATION],
-            &loads[SECOND_COMBINATION],
-        ];
+        let operands = UpdateOperands {
+            early_rows: &propagated[..early_rows(r, s) * n],
+            propagation: &p.propagation,
+            inputs: [&p.inputs[0][..], &p.inputs[1], &p.inputs[2], &p.inputs[3]],
+            weights: [
+                &loads[0][..],
+                &loads[COMBINATION],
+                &loads[SECOND_COMBINATION],
+            ],
+        };
         if in_place {
-            update(
-                track_state,
-                inputs,
-                loads,
-                r,
-                s,
-                n,
-                inverse_step,
-                Init::From(propagated),
-            );
+            propagate_update(track_state, operands, (r, s, n), inverse_step);
             continue;
         }
-        update(
-            propagated,
-            inputs,
-            loads,
-            r,
-            s,
-            n,
-            inverse_step,
-            Init::Accumulate,
-        );
-        for ((row, indices), run) in propagated[..s * n]
+        propagate_update(state, operands, (r, s, n), inverse_step);
+        for ((row, indices), run) in state[..s * n]
             .chunks_exact(group.stride)
             .zip(group.state_index.chunks_exact(group.stride))
             .zip(&group.state_runs)
@@ -1631,21 +1864,32 @@ fn store(
 fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, String> {
     let (r, s, n) = (group.rails, group.states, group.stride);
     let mut out = GroupPropagators {
-        propagation: vec![0.0; (s + r) * s * n],
+        early_propagation: vec![0.0; (early_rows(r, s) + r) * s * n],
+        propagation: vec![0.0; (s - early_rows(r, s)) * s * n],
         stage: std::array::from_fn(|_| vec![0.0; r * r * n]),
         inputs: std::array::from_fn(|_| vec![0.0; s / 2 * r * n]),
     };
     for (b, block) in group.members.iter().enumerate() {
         let full = BlockFunctions::new(block, step)?;
         let half = BlockFunctions::new(block, 0.5 * step)?;
-        let propagation = DMatrix::from_fn(s + r, s, |i, j| {
-            if i < s {
+        let early = early_rows(r, s);
+        let early_propagation = DMatrix::from_fn(early + r, s, |i, j| {
+            if i < early {
                 full.exponential[(i, j)]
             } else {
-                half.exponential[(i - s, j)]
+                half.exponential[(i - early, j)]
             }
         });
-        store(&mut out.propagation, &propagation, s + r, s, b, n);
+        store(
+            &mut out.early_propagation,
+            &early_propagation,
+            early + r,
+            s,
+            b,
+            n,
+        );
+        let propagation = full.exponential.rows(early, s - early).into_owned();
+        store(&mut out.propagation, &propagation, s - early, s, b, n);
         let StageCoefficients {
             a21,
             a32,
@@ -1666,7 +1910,8 @@ fn group_propagators(group: &Group, step: f64) -> Result<GroupPropagators, Strin
         store(&mut out.inputs[3], &(q1.rows(d, d) * step), d, r, b, n);
     }
     let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-    if !(finite(&out.propagation)
+    if !(finite(&out.early_propagation)
+        && finite(&out.propagation)
         && out.stage.iter().all(|m| finite(m))
         && out.inputs.iter().all(|m| finite(m)))
     {
@@ -2012,6 +2257,90 @@ mod tests {
         }
     }
 
+    /// The update that sums the rows of `e^{hL} z` the early product left out gives the bits
+    /// of `e^{hL} z` in one product followed by `update` from it, for every block shape the
+    /// step has at K ≤ 4N (one pass or two, `fused_update`), and so does its checked form.
+    #[test]
+    fn propagate_update_gives_the_bits_of_multiply_then_update() {
+        let stride = 3 * LANES;
+        let inverse_step = 1.0 / 78e-6;
+        let mut fused = 0;
+        for (rails, states) in [(1, 2), (1, 6), (2, 8), (3, 10), (4, 12)] {
+            let matrix = values(states * states * stride, 60);
+            // Rows `from..to` of each lane group's matrix (the layout of `store`).
+            let rows = |from: usize, to: usize| -> Vec<f64> {
+                let size = states * states * LANES;
+                matrix
+                    .chunks_exact(size)
+                    .flat_map(|m| m[from * states * LANES..to * states * LANES].to_vec())
+                    .collect()
+            };
+            let z = values(states * stride, 61);
+            let inputs: Vec<Vec<f64>> = (0..4)
+                .map(|t| values(states / 2 * rails * stride, 62 + t))
+                .collect();
+            let inputs = [&inputs[0][..], &inputs[1], &inputs[2], &inputs[3]];
+            let weights: Vec<Vec<f64>> = (0..3).map(|t| values(rails * stride, 70 + t)).collect();
+            let weights = [&weights[0][..], &weights[1], &weights[2]];
+            let mut propagated = vec![0.0; states * stride];
+            multiply(
+                &mut propagated,
+                &matrix,
+                &z,
+                states,
+                states,
+                stride,
+                Init::Zero,
+            );
+            let mut expected = vec![0.0; states * stride];
+            update(
+                &mut expected,
+                inputs,
+                weights,
+                rails,
+                states,
+                stride,
+                inverse_step,
+                Init::From(&propagated),
+            );
+            let early = early_rows(rails, states);
+            let mut early_values = vec![0.0; early * stride];
+            let early_matrix = rows(0, early);
+            multiply(
+                &mut early_values,
+                &early_matrix,
+                &z,
+                early,
+                states,
+                stride,
+                Init::Zero,
+            );
+            let rest = rows(early, states);
+            let operands = UpdateOperands {
+                early_rows: &early_values,
+                propagation: &rest,
+                inputs,
+                weights,
+            };
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            let mut got = z.clone();
+            propagate_update(&mut got, operands, (rails, states, stride), inverse_step);
+            assert_eq!(bits(&got), bits(&expected), "r = {rails}, s = {states}");
+            assert!(expected.iter().all(|x| x.is_finite() && *x != 0.0));
+            if fused_update(rails, states) {
+                fused += 1;
+                assert_eq!(early, rails);
+                let mut checked = z.clone();
+                let shape = (rails, states, stride);
+                propagate_update_two_pass(&mut checked, operands, shape, inverse_step);
+                assert_eq!(bits(&checked), bits(&expected), "checked, r = {rails}");
+            } else {
+                assert_eq!(early, states);
+            }
+        }
+        assert_eq!(fused, 3);
+    }
+
     /// The update in φ-form is the scheme's `h(b1 g1 + b4 g4 + b5 g5)B` (module docs, with the
     /// b_i from the φ functions of the whole state), to round-off, in every group; and the rate
     /// rows of `h·φ_{k+1}(hL)·B` are those of the displacements of `h·φ_k(hL)·B` over h.
@@ -2095,7 +2424,7 @@ mod tests {
         // The rail rows of e^{hL/2} z of the size of the stage terms (so that the comparison
         // sees them).
         for (g, w) in groups.iter().zip(stepper.work.iter_mut()) {
-            let half_rail = &mut w.propagated[g.states * g.stride..];
+            let half_rail = &mut w.propagated[early_rows(g.rails, g.states) * g.stride..];
             for (value, v) in half_rail.iter_mut().zip(values(g.rails * g.stride, 1)) {
                 *value = 1e-9 * v;
             }
@@ -2131,7 +2460,7 @@ mod tests {
                 };
                 let rows =
                     |m: &DMatrix<f64>, x: &nalgebra::DVector<f64>| (m * x).rows(0, r).into_owned();
-                let half_rail = &w.propagated[g.states * n..];
+                let half_rail = &w.propagated[early_rows(r, g.states) * n..];
                 let start =
                     nalgebra::DVector::from_iterator(r, (0..r).map(|i| half_rail[i * n + b]));
                 let expected_3 = &start + rows(&a31, &load(0)) + rows(p2, &load(1));
