@@ -1801,8 +1801,10 @@ fn exponential_step<S: ContactForcing>(
     let forces = system.contact_forces(time + half, stage, rail, &mut rates[4]);
     set_loads(work, modal, 4, 1, forces);
 
-    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5) in φ-form (`propagate_update`), written over
-    // the group's state and scattered back (or over the track state itself: the same sums).
+    // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5) in φ-form, scattered back (or written over the
+    // track state itself: the same sums). Narrow blocks (`fused_update`) write it over the
+    // state they read; wider ones add the update to `e^{hL} z` where the early product left it
+    // (fewer vectors touched: the group's state was gathered long before).
     for ((group, w), p) in groups.iter().zip(work.iter_mut()).zip(&propagators.groups) {
         let (r, s, n) = (group.rails, group.states, group.stride);
         let GroupWork {
@@ -1811,22 +1813,39 @@ fn exponential_step<S: ContactForcing>(
             propagated,
             ..
         } = w;
-        let operands = UpdateOperands {
-            early_rows: &propagated[..early_rows(r, s) * n],
-            propagation: &p.propagation,
-            inputs: [&p.inputs[0][..], &p.inputs[1], &p.inputs[2], &p.inputs[3]],
-            weights: [
-                &loads[0][..],
-                &loads[COMBINATION],
-                &loads[SECOND_COMBINATION],
-            ],
+        let inputs = [&p.inputs[0][..], &p.inputs[1], &p.inputs[2], &p.inputs[3]];
+        let weights = [
+            &loads[0][..],
+            &loads[COMBINATION],
+            &loads[SECOND_COMBINATION],
+        ];
+        let out: &mut [f64] = if !fused_update(r, s) && !in_place {
+            update(
+                propagated,
+                inputs,
+                weights,
+                r,
+                s,
+                n,
+                inverse_step,
+                Init::Accumulate,
+            );
+            propagated
+        } else {
+            let operands = UpdateOperands {
+                early_rows: &propagated[..early_rows(r, s) * n],
+                propagation: &p.propagation,
+                inputs,
+                weights,
+            };
+            if in_place {
+                propagate_update(track_state, operands, (r, s, n), inverse_step);
+                continue;
+            }
+            propagate_update(state, operands, (r, s, n), inverse_step);
+            state
         };
-        if in_place {
-            propagate_update(track_state, operands, (r, s, n), inverse_step);
-            continue;
-        }
-        propagate_update(state, operands, (r, s, n), inverse_step);
-        for ((row, indices), run) in state[..s * n]
+        for ((row, indices), run) in out[..s * n]
             .chunks_exact(group.stride)
             .zip(group.state_index.chunks_exact(group.stride))
             .zip(&group.state_runs)
