@@ -1091,12 +1091,8 @@ unsafe fn update_fixed<const COLS: usize>(
     let [d1, d2, d3, v1] = inputs.map(|m| m.as_ptr());
     for lane_group in 0..stride / LANES {
         let lane = lane_group * LANES;
-        let mut columns = [[[0.0; LANES]; COLS]; 3];
-        for (term, weight) in columns.iter_mut().zip(&weights) {
-            for (j, column) in term.iter_mut().enumerate() {
-                *column = lanes(weight.as_ptr(), j * stride + lane);
-            }
-        }
+        // SAFETY: each weight holds `COLS × stride` values (the precondition).
+        let columns = unsafe { weight_columns::<COLS>(weights, stride, lane) };
         for i in 0..rows {
             let row = lane_group * size + i * COLS * LANES;
             let (at_displacement, at_rate) = (i * stride + lane, (rows + i) * stride + lane);
@@ -1105,25 +1101,82 @@ unsafe fn update_fixed<const COLS: usize>(
                 Init::Accumulate => lanes(target_start, at),
                 Init::From(base) => lanes(base.as_ptr(), at),
             };
-            // SAFETY (both): `row + COLS·LANES ≤ rows × COLS × stride`, the length of each
-            // input (the precondition).
-            let displacement =
-                unsafe { add_terms(base(at_displacement), [d1, d2, d3], &columns, row) };
-            let rate_sum = unsafe { add_terms([0.0; LANES], [v1, d1, d2], &columns, row) };
-            let mut rate = base(at_rate);
-            for l in 0..LANES {
-                rate[l] = rate_sum[l].mul_add(inverse_step, rate[l]);
-            }
-            // SAFETY: both `at + LANES ≤ 2·rows × stride ≤ out.len()` (the precondition).
+            let bases = [base(at_displacement), base(at_rate)];
+            // SAFETY: `row + COLS·LANES ≤ rows × COLS × stride`, the length of each input, and
+            // both `at + LANES ≤ 2·rows × stride ≤ out.len()` (the precondition).
             unsafe {
-                target_start
-                    .add(at_displacement)
-                    .cast::<[f64; LANES]>()
-                    .write(displacement);
-                target_start.add(at_rate).cast::<[f64; LANES]>().write(rate);
+                let [displacement, rate] =
+                    update_row(bases, [d1, d2, d3, v1], &columns, row, inverse_step);
+                write_lanes(target_start, at_displacement, displacement);
+                write_lanes(target_start, at_rate, rate);
             }
         }
     }
+}
+
+/// The weights `[w1, w2, w3]` of `COLS` rail modes of the `LANES` blocks from `lane`.
+///
+/// # Safety
+/// Each weight holds `COLS × stride` values and `lane + LANES ≤ stride`.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked reads within the lengths the caller checked
+unsafe fn weight_columns<const COLS: usize>(
+    weights: [&[f64]; 3],
+    stride: usize,
+    lane: usize,
+) -> [[[f64; LANES]; COLS]; 3] {
+    let mut columns = [[[0.0; LANES]; COLS]; 3];
+    for (term, weight) in columns.iter_mut().zip(weights) {
+        for (j, column) in term.iter_mut().enumerate() {
+            // SAFETY: within the weight (the caller's precondition); `[f64; LANES]` has the
+            // alignment of `f64`.
+            *column = unsafe {
+                weight
+                    .as_ptr()
+                    .add(j * stride + lane)
+                    .cast::<[f64; LANES]>()
+                    .read()
+            };
+        }
+    }
+    columns
+}
+
+/// One degree of freedom of `update` for `LANES` blocks: its displacement and rate rows from
+/// `bases` (those of `e^{hL} z`), `D1·w1 + D2·w2 + D3·w3` and `(hV1·w1 + D1·w2 + D2·w3) / h`
+/// added, the inputs `[D1, D2, D3, hV1]` read at `row`.
+///
+/// # Safety
+/// Each input holds `row + COLS·LANES` values.
+#[inline(always)]
+#[allow(unsafe_code)] // unchecked reads within the lengths the caller checked
+unsafe fn update_row<const COLS: usize>(
+    bases: [[f64; LANES]; 2],
+    [d1, d2, d3, v1]: [*const f64; 4],
+    columns: &[[[f64; LANES]; COLS]; 3],
+    row: usize,
+    inverse_step: f64,
+) -> [[f64; LANES]; 2] {
+    let [displacement, mut rate] = bases;
+    // SAFETY (both): within each input (the caller's precondition).
+    let displacement = unsafe { add_terms(displacement, [d1, d2, d3], columns, row) };
+    let rate_sum = unsafe { add_terms([0.0; LANES], [v1, d1, d2], columns, row) };
+    for l in 0..LANES {
+        rate[l] = rate_sum[l].mul_add(inverse_step, rate[l]);
+    }
+    [displacement, rate]
+}
+
+/// `target[at..at + LANES] = value`.
+///
+/// # Safety
+/// `target` is valid for writes of `at + LANES` values.
+#[inline(always)]
+#[allow(unsafe_code)] // an unchecked write within the length the caller checked
+unsafe fn write_lanes(target: *mut f64, at: usize, value: [f64; LANES]) {
+    // SAFETY: within the target (the caller's precondition); `[f64; LANES]` has the
+    // alignment of `f64`.
+    unsafe { target.add(at).cast::<[f64; LANES]>().write(value) };
 }
 
 /// `sum + Σ_t Σ_j matrices[t][row + j·LANES]·weights[t][j]`, term after term, each over its
@@ -1374,12 +1427,8 @@ unsafe fn propagate_update_fixed<const R: usize, const S: usize>(
         for (j, column) in state.iter_mut().enumerate() {
             *column = lanes(target, j * stride + lane);
         }
-        let mut columns = [[[0.0; LANES]; R]; 3];
-        for (term, weight) in columns.iter_mut().zip(&weights) {
-            for (j, column) in term.iter_mut().enumerate() {
-                *column = lanes(weight.as_ptr(), j * stride + lane);
-            }
-        }
+        // SAFETY: each weight holds `R × stride` values (the precondition).
+        let columns = unsafe { weight_columns::<R>(weights, stride, lane) };
         // Where row R + k of e^{hL} is: `at(k) + S·LANES ≤ (S − R) × S × stride`, the length of
         // `propagation` (the precondition), for every k < S − R.
         let at = |k: usize| lane_group * matrix_size + k * S * LANES;
@@ -1393,21 +1442,15 @@ unsafe fn propagate_update_fixed<const R: usize, const S: usize>(
             } else {
                 unsafe { row_product(matrix, at(i - R), &state) }
             };
-            // `update_fixed`'s sums. SAFETY (both): `row + R·LANES ≤ S/2 × R × stride`, the
-            // length of each input (the precondition).
-            let displacement = unsafe { add_terms(displacement_base, [d1, d2, d3], &columns, row) };
-            let rate_sum = unsafe { add_terms([0.0; LANES], [v1, d1, d2], &columns, row) };
-            let mut rate = unsafe { row_product(matrix, at(rows + i - R), &state) };
-            for l in 0..LANES {
-                rate[l] = rate_sum[l].mul_add(inverse_step, rate[l]);
-            }
-            // SAFETY: both `at + LANES ≤ S × stride ≤ z.len()` (the precondition).
+            let rate_base = unsafe { row_product(matrix, at(rows + i - R), &state) };
+            // `update_fixed`'s sums. SAFETY: `row + R·LANES ≤ S/2 × R × stride`, the length of
+            // each input, and both `at + LANES ≤ S × stride ≤ z.len()` (the precondition).
             unsafe {
-                target
-                    .add(at_displacement)
-                    .cast::<[f64; LANES]>()
-                    .write(displacement);
-                target.add(at_rate).cast::<[f64; LANES]>().write(rate);
+                let bases = [displacement_base, rate_base];
+                let [displacement, rate] =
+                    update_row(bases, [d1, d2, d3, v1], &columns, row, inverse_step);
+                write_lanes(target, at_displacement, displacement);
+                write_lanes(target, at_rate, rate);
             }
         }
     }
