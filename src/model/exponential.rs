@@ -1291,14 +1291,15 @@ fn early_rows(rails: usize, states: usize) -> usize {
 }
 
 /// `z⁺ = e^{hL} z + h Σ_i b_i(hL)·B g_i` of one group, written over `z` (`[row][block]`,
-/// `shape` = (r, s, stride)): `update` from `e^{hL} z`. For the shapes of `fused_update` the
-/// early product gave its rail rows and the others are summed here, in one pass per group of
-/// `LANES` blocks that reads their state, sums each row of `e^{hL} z` and adds the update to
-/// it: the state is read once and the other rows of `e^{hL} z` are never stored, so that at
-/// K = N more of the step's vectors stay in the first-level cache beside its matrices
-/// (cachegrind: a quarter fewer write misses, a tenth fewer instructions per step). Otherwise
-/// the early product gave all of `e^{hL} z`. Both give the bits of `multiply` then `update`:
-/// the same sums in the same order.
+/// `shape` = (r, s, stride)), for the shapes of `fused_update`: the early product gave the rail
+/// rows of `e^{hL} z` and the others are summed here, in one pass per group of `LANES` blocks
+/// that reads their state, sums each row of `e^{hL} z` and adds the update to it. The state is
+/// read once and the other rows of `e^{hL} z` are never stored, so that at K = N more of the
+/// step's vectors stay in the first-level cache beside its matrices (cachegrind: a quarter
+/// fewer write misses, a tenth fewer instructions per step). The bits of `multiply` then
+/// `update`: the same sums in the same order. Other shapes, whose early product gave all of
+/// `e^{hL} z` (the step adds their update to it where it is), and operands that do not fit
+/// (never, by construction) take the two checked passes.
 #[inline(always)]
 fn propagate_update(
     z: &mut [f64],
@@ -1312,78 +1313,68 @@ fn propagate_update(
         inputs,
         weights,
     } = operands;
-    if !fused_update(rails, states) {
-        return update(
-            z,
-            inputs,
-            weights,
+    // What the two passes would read and write: the other rows of e^{hL} z from `z`, then
+    // the update of every row of `z`.
+    let fits = fused_update(rails, states)
+        && operands_fit(
+            early_rows,
             rails,
-            states,
+            &[propagation],
+            &[&*z],
+            (states - rails, states),
             stride,
-            inverse_step,
-            Init::From(early_rows),
-        );
-    }
-    let fits = || -> Option<bool> {
-        let vector = states.checked_mul(stride)?;
-        let rails_len = rails.checked_mul(stride)?;
-        let matrix = (states - rails).checked_mul(states)?.checked_mul(stride)?;
-        let input = (states / 2).checked_mul(rails)?.checked_mul(stride)?;
-        Some(
-            stride.is_multiple_of(LANES)
-                && z.len() >= vector
-                && early_rows.len() >= rails_len
-                && propagation.len() >= matrix
-                && inputs.iter().all(|m| m.len() >= input)
-                && weights.iter().all(|w| w.len() >= rails_len),
+            Init::Zero,
         )
-    };
-    if fits() == Some(true) {
-        // SAFETY: `fits` holds, the precondition of `propagate_update_fixed`.
+        && operands_fit(
+            z,
+            states,
+            &inputs,
+            &weights,
+            (states / 2, rails),
+            stride,
+            Init::Zero,
+        );
+    if fits {
+        // SAFETY: both `operands_fit` hold, the precondition of `propagate_update_fixed`.
         #[allow(unsafe_code)] // unchecked indexing, the lengths checked above
         unsafe {
             match (rails, states) {
-                (1, 2) => propagate_update_fixed::<1, 2>(z, operands, stride, inverse_step),
-                (1, 6) => propagate_update_fixed::<1, 6>(z, operands, stride, inverse_step),
-                _ => propagate_update_fixed::<2, 8>(z, operands, stride, inverse_step),
+                (1, 2) => return propagate_update_fixed::<1, 2>(z, operands, stride, inverse_step),
+                (1, 6) => return propagate_update_fixed::<1, 6>(z, operands, stride, inverse_step),
+                (2, 8) => return propagate_update_fixed::<2, 8>(z, operands, stride, inverse_step),
+                _ => {}
             }
         }
-        return;
     }
-    // Operands that do not fit (never, by construction): the checked loops.
     propagate_update_two_pass(z, operands, (rails, states, stride), inverse_step);
 }
 
-/// `propagate_update` for the shapes of `fused_update` in two passes with checked indexing:
-/// `e^{hL} z` into a vector of its own, then `update` from it (the same sums).
+/// `propagate_update` for any shape in two passes with checked indexing: `e^{hL} z` into a
+/// vector of its own (the early rows, then the others), then `update` from it (the same sums).
 fn propagate_update_two_pass(
     z: &mut [f64],
     operands: UpdateOperands,
     (rails, states, stride): (usize, usize, usize),
     inverse_step: f64,
 ) {
-    let UpdateOperands {
-        early_rows,
-        propagation,
-        inputs,
-        weights,
-    } = operands;
+    let early = early_rows(rails, states).min(states);
     let mut full = vec![0.0; states * stride];
-    let rails_len = (rails * stride).min(early_rows.len());
-    full[..rails_len].copy_from_slice(&early_rows[..rails_len]);
+    let (early_part, other_part) = full.split_at_mut(early * stride);
+    let given = early_part.len().min(operands.early_rows.len());
+    early_part[..given].copy_from_slice(&operands.early_rows[..given]);
     multiply(
-        &mut full[rails_len..],
-        propagation,
+        other_part,
+        operands.propagation,
         z,
-        states - rails,
+        states - early,
         states,
         stride,
         Init::Zero,
     );
     update(
         z,
-        inputs,
-        weights,
+        operands.inputs,
+        operands.weights,
         rails,
         states,
         stride,
@@ -1862,19 +1853,7 @@ fn exponential_step<S: ContactForcing>(
             &loads[COMBINATION],
             &loads[SECOND_COMBINATION],
         ];
-        let out: &mut [f64] = if !fused_update(r, s) && !in_place {
-            update(
-                propagated,
-                inputs,
-                weights,
-                r,
-                s,
-                n,
-                inverse_step,
-                Init::Accumulate,
-            );
-            propagated
-        } else {
+        let out: &mut [f64] = if fused_update(r, s) {
             let operands = UpdateOperands {
                 early_rows: &propagated[..early_rows(r, s) * n],
                 propagation: &p.propagation,
@@ -1887,6 +1866,19 @@ fn exponential_step<S: ContactForcing>(
             }
             propagate_update(state, operands, (r, s, n), inverse_step);
             state
+        } else {
+            // Never in place (that layout has one rail mode per block).
+            update(
+                propagated,
+                inputs,
+                weights,
+                r,
+                s,
+                n,
+                inverse_step,
+                Init::Accumulate,
+            );
+            propagated
         };
         for ((row, indices), run) in out[..s * n]
             .chunks_exact(group.stride)
@@ -2389,13 +2381,13 @@ mod tests {
             propagate_update(&mut got, operands, (rails, states, stride), inverse_step);
             assert_eq!(bits(&got), bits(&expected), "r = {rails}, s = {states}");
             assert!(expected.iter().all(|x| x.is_finite() && *x != 0.0));
+            let mut checked = z.clone();
+            let shape = (rails, states, stride);
+            propagate_update_two_pass(&mut checked, operands, shape, inverse_step);
+            assert_eq!(bits(&checked), bits(&expected), "checked, r = {rails}");
             if fused_update(rails, states) {
                 fused += 1;
                 assert_eq!(early, rails);
-                let mut checked = z.clone();
-                let shape = (rails, states, stride);
-                propagate_update_two_pass(&mut checked, operands, shape, inverse_step);
-                assert_eq!(bits(&checked), bits(&expected), "checked, r = {rails}");
             } else {
                 assert_eq!(early, states);
             }
