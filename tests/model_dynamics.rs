@@ -430,3 +430,65 @@ fn divergence_is_reported_not_returned() {
     let o = model.outputs();
     assert!(o.wheels.iter().all(|w| w.contact_force.is_finite()));
 }
+
+/// The monitored sleeper's forces and displacements (`Track::sleeper_response`, from the modal
+/// state) are MODEL.md's physical sums: `F_p,i`, `F_b,i + S_i` (paper eq. 10, the shear's second
+/// difference with `w_b,0 = w_b,N+1 = 0`) and `w_r(x_i)`, `w_s,i`, `w_b,i`, at every sleeper,
+/// the end sleepers included, for K < N, K = N and K > N.
+#[test]
+fn sleeper_response_is_the_physical_sums_at_every_sleeper() {
+    for (sleepers, modes) in [(12, 5), (7, 7), (7, 16)] {
+        let params = small_track(sleepers, modes);
+        let track = Track::new(&params);
+        let state = random_state(&track, 7 + modes as u64);
+        let p = track.physical_state(&state);
+        let rail_at = |modal: &[f64], x: f64| -> f64 {
+            let l = track.rail_length();
+            (1..=modes)
+                .map(|k| modal[k - 1] * (k as f64 * PI * x / l).sin())
+                .sum()
+        };
+        // Values of a sleeper row, 0 beyond the ends.
+        let at = |row: &[f64], i: usize| -> f64 {
+            if (1..=sleepers).contains(&i) {
+                row[i - 1]
+            } else {
+                0.0
+            }
+        };
+        let second_difference =
+            |row: &[f64], i: usize| -> f64 { 2.0 * at(row, i) - at(row, i - 1) - at(row, i + 1) };
+        for i in 1..=sleepers {
+            let x = i as f64 * params.sleeper_spacing;
+            let (rail, rail_rate) = (rail_at(&p.rail_modes, x), rail_at(&p.rail_mode_rates, x));
+            let (sleeper, sleeper_rate) = (at(&p.sleepers, i), at(&p.sleeper_rates, i));
+            let (ballast, ballast_rate) = (at(&p.ballast, i), at(&p.ballast_rates, i));
+            let pad = params.pad_stiffness * (rail - sleeper)
+                + params.pad_damping * (rail_rate - sleeper_rate);
+            let spring = params.ballast_stiffness * (sleeper - ballast)
+                + params.ballast_damping * (sleeper_rate - ballast_rate);
+            let shear = params.ballast_shear_stiffness * second_difference(&p.ballast, i)
+                + params.ballast_shear_damping * second_difference(&p.ballast_rates, i);
+            let probe = track.sleeper_probe(i).expect("a sleeper of the track");
+            let got = track.sleeper_response(&state, &probe);
+            let close = |got: f64, expected: f64, scale: f64, what: &str| {
+                assert!(
+                    (got - expected).abs() <= 1e-12 * scale,
+                    "N {sleepers} K {modes} sleeper {i} {what}: {got} against {expected}"
+                );
+            };
+            let force_scale = params.pad_stiffness.max(params.ballast_shear_stiffness) * 1e-2;
+            close(got.pad_force, pad, force_scale, "pad force");
+            close(
+                got.ballast_force,
+                spring + shear,
+                force_scale,
+                "ballast force",
+            );
+            close(got.rail_displacement, rail, 1e-2, "rail");
+            close(got.sleeper_displacement, sleeper, 1e-2, "sleeper");
+            close(got.ballast_displacement, ballast, 1e-2, "ballast");
+            assert!(shear.abs() > 1e-3 * force_scale, "the shear takes part");
+        }
+    }
+}

@@ -69,6 +69,9 @@ pub struct SleeperProbe {
     rail_shape: Vec<f64>,
     /// `S_im = sin(mπi/(N+1))`, m = 1..N.
     sleeper_row: Vec<f64>,
+    /// `S_im·λ_m`, m = 1..N, with `λ_m` the eigenvalues of the ballast shear operator: its row
+    /// at sleeper i in the DST-I basis, so that `S_i` (MODEL.md, paper eq. 10) is two sums.
+    shear_row: Vec<f64>,
 }
 
 /// Track displacements and rates in physical coordinates (sleepers and ballast per sleeper).
@@ -467,12 +470,18 @@ impl Track {
             ),
             None => (Vec::new(), Vec::new()),
         };
+        let shear_row = sleeper_row
+            .iter()
+            .zip(&self.shear_eigenvalue)
+            .map(|(row, eigenvalue)| row * eigenvalue)
+            .collect();
         SleeperProbe {
             line_sleeper,
             offset,
             sleeper: local,
             rail_shape,
             sleeper_row,
+            shear_row,
         }
     }
 
@@ -496,12 +505,10 @@ impl Track {
         let sleeper_rate = dot(a_rate, row);
         let ballast = dot(b, row);
         let ballast_rate = dot(b_rate, row);
-        let mut shear = 0.0;
-        for m in 0..n {
-            shear += row[m]
-                * self.shear_eigenvalue[m]
-                * (p.ballast_shear_stiffness * b[m] + p.ballast_shear_damping * b_rate[m]);
-        }
+        // S_i = Σ_m S_im λ_m (K_w b_m + C_w ḃ_m): two sums over the shear row (one serial
+        // chain of N additions before, the largest part of these outputs' cost).
+        let shear = p.ballast_shear_stiffness * dot(b, &probe.shear_row)
+            + p.ballast_shear_damping * dot(b_rate, &probe.shear_row);
         let ballast_spring = p.ballast_stiffness * (sleeper - ballast)
             + p.ballast_damping * (sleeper_rate - ballast_rate);
         SleeperResponse {
