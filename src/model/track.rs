@@ -506,7 +506,7 @@ impl Track {
         let ballast = dot(b, row);
         let ballast_rate = dot(b_rate, row);
         // S_i = Σ_m S_im λ_m (K_w b_m + C_w ḃ_m): two sums over the shear row (one serial
-        // chain of N additions before, the largest part of these outputs' cost).
+        // chain of N additions before, a quarter of these outputs' instructions).
         let shear = p.ballast_shear_stiffness * dot(b, &probe.shear_row)
             + p.ballast_shear_damping * dot(b_rate, &probe.shear_row);
         let ballast_spring = p.ballast_stiffness * (sleeper - ballast)
