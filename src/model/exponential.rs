@@ -886,12 +886,8 @@ unsafe fn multiply_fixed<const T: usize, const COLS: usize>(
 ) {
     let size = rows * COLS * LANES;
     let target_start = out.as_mut_ptr();
-    // A group of `LANES` values at `at` (`at + LANES` ≤ the length `operands_fit` checked).
-    let lanes = |start: *const f64, at: usize| -> [f64; LANES] {
-        // SAFETY: within the operand (the caller's precondition), `[f64; LANES]` has the
-        // alignment of `f64`.
-        unsafe { start.add(at).cast::<[f64; LANES]>().read() }
-    };
+    // SAFETY: every `at + LANES` is within its operand (the caller's precondition).
+    let lanes = |start: *const f64, at: usize| unsafe { read_lanes(start, at) };
     for lane_group in 0..stride / LANES {
         let lane = lane_group * LANES;
         let mut columns = [[[0.0; LANES]; COLS]; T];
@@ -917,7 +913,7 @@ unsafe fn multiply_fixed<const T: usize, const COLS: usize>(
                 }
             }
             // SAFETY: `at + LANES ≤ rows × stride ≤ out.len()` (the caller's precondition).
-            unsafe { target_start.add(at).cast::<[f64; LANES]>().write(sum) };
+            unsafe { write_lanes(target_start, at, sum) };
         }
     }
 }
@@ -1083,11 +1079,8 @@ unsafe fn update_fixed<const COLS: usize>(
 ) {
     let size = rows * COLS * LANES;
     let target_start = out.as_mut_ptr();
-    let lanes = |start: *const f64, at: usize| -> [f64; LANES] {
-        // SAFETY: within the operand (the caller's precondition), `[f64; LANES]` has the
-        // alignment of `f64`.
-        unsafe { start.add(at).cast::<[f64; LANES]>().read() }
-    };
+    // SAFETY: every `at + LANES` is within its operand (the caller's precondition).
+    let lanes = |start: *const f64, at: usize| unsafe { read_lanes(start, at) };
     let [d1, d2, d3, v1] = inputs.map(|m| m.as_ptr());
     for lane_group in 0..stride / LANES {
         let lane = lane_group * LANES;
@@ -1128,15 +1121,8 @@ unsafe fn weight_columns<const COLS: usize>(
     let mut columns = [[[0.0; LANES]; COLS]; 3];
     for (term, weight) in columns.iter_mut().zip(weights) {
         for (j, column) in term.iter_mut().enumerate() {
-            // SAFETY: within the weight (the caller's precondition); `[f64; LANES]` has the
-            // alignment of `f64`.
-            *column = unsafe {
-                weight
-                    .as_ptr()
-                    .add(j * stride + lane)
-                    .cast::<[f64; LANES]>()
-                    .read()
-            };
+            // SAFETY: within the weight (the caller's precondition).
+            *column = unsafe { read_lanes(weight.as_ptr(), j * stride + lane) };
         }
     }
     columns
@@ -1167,6 +1153,18 @@ unsafe fn update_row<const COLS: usize>(
     [displacement, rate]
 }
 
+/// `source[at..at + LANES]`.
+///
+/// # Safety
+/// `source` is valid for reads of `at + LANES` values.
+#[inline(always)]
+#[allow(unsafe_code)] // an unchecked read within the length the caller checked
+unsafe fn read_lanes(source: *const f64, at: usize) -> [f64; LANES] {
+    // SAFETY: within the source (the caller's precondition); `[f64; LANES]` has the
+    // alignment of `f64`.
+    unsafe { source.add(at).cast::<[f64; LANES]>().read() }
+}
+
 /// `target[at..at + LANES] = value`.
 ///
 /// # Safety
@@ -1194,9 +1192,8 @@ unsafe fn add_terms<const COLS: usize>(
 ) -> [f64; LANES] {
     for (matrix, weight) in matrices.into_iter().zip(weights) {
         for (j, weight) in weight.iter().enumerate() {
-            // SAFETY: within the matrix (the caller's precondition); `[f64; LANES]` has the
-            // alignment of `f64`.
-            let entry = unsafe { matrix.add(row + j * LANES).cast::<[f64; LANES]>().read() };
+            // SAFETY: within the matrix (the caller's precondition).
+            let entry = unsafe { read_lanes(matrix, row + j * LANES) };
             for l in 0..LANES {
                 sum[l] = entry[l].mul_add(weight[l], sum[l]);
             }
@@ -1399,11 +1396,8 @@ unsafe fn propagate_update_fixed<const R: usize, const S: usize>(
     let rows = S / 2;
     let (matrix_size, input_size) = ((S - R) * S * LANES, rows * R * LANES);
     let target = z.as_mut_ptr();
-    let lanes = |start: *const f64, at: usize| -> [f64; LANES] {
-        // SAFETY: within the operand (the caller's precondition), `[f64; LANES]` has the
-        // alignment of `f64`.
-        unsafe { start.add(at).cast::<[f64; LANES]>().read() }
-    };
+    // SAFETY: every `at + LANES` is within its operand (the caller's precondition).
+    let lanes = |start: *const f64, at: usize| unsafe { read_lanes(start, at) };
     let UpdateOperands {
         early_rows,
         propagation,
@@ -1462,9 +1456,8 @@ unsafe fn row_product<const S: usize>(
 ) -> [f64; LANES] {
     let mut sum = [0.0; LANES];
     for (j, column) in state.iter().enumerate() {
-        // SAFETY: within the matrix (the caller's precondition); `[f64; LANES]` has the
-        // alignment of `f64`.
-        let entry = unsafe { matrix.add(row + j * LANES).cast::<[f64; LANES]>().read() };
+        // SAFETY: within the matrix (the caller's precondition).
+        let entry = unsafe { read_lanes(matrix, row + j * LANES) };
         for l in 0..LANES {
             sum[l] = entry[l].mul_add(column[l], sum[l]);
         }
