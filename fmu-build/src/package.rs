@@ -240,6 +240,20 @@ pub fn documentation_html(description: &FmuDescription) -> String {
     html
 }
 
+/// The licenses the crate is offered under (`MIT OR Apache-2.0`, the FMU's `license`
+/// attribute), shipped in `documentation/licenses/` (FMI 2.0 §2.3: the folder for the
+/// licenses of the FMU and its parts).
+const LICENSES: [(&str, &str); 2] = [
+    (
+        "documentation/licenses/LICENSE-MIT.txt",
+        include_str!("../../LICENSE-MIT"),
+    ),
+    (
+        "documentation/licenses/LICENSE-APACHE.txt",
+        include_str!("../../LICENSE-APACHE"),
+    ),
+];
+
 const RESOURCES_README: &str =
     "This directory is the FMU's resources folder (FMI 2.0 section 2.3); the model needs no files.\n";
 
@@ -260,7 +274,7 @@ pub fn write_fmu(
     let options = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
-    let entries: [(String, Vec<u8>, u32); 4] = [
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
         (
             "modelDescription.xml".to_owned(),
             description.model_description_xml().into_bytes(),
@@ -278,12 +292,18 @@ pub fn write_fmu(
             0o644,
         ),
     ];
+    entries.extend(
+        LICENSES
+            .iter()
+            .map(|(name, text)| ((*name).to_owned(), text.as_bytes().to_vec(), 0o644)),
+    );
     let zip_error = |e: zip::result::ZipError| format!("{}: {e}", path.display());
     let platform_directory = format!("binaries/{}/", platform.folder);
     for directory in [
         "binaries/",
         platform_directory.as_str(),
         "documentation/",
+        "documentation/licenses/",
         "resources/",
     ] {
         archive

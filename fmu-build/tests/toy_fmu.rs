@@ -94,6 +94,8 @@ fn archive_is_valid_and_complete() {
         "modelDescription.xml",
         "binaries/linux64/ToyOscillator.so",
         "documentation/index.html",
+        "documentation/licenses/LICENSE-MIT.txt",
+        "documentation/licenses/LICENSE-APACHE.txt",
         "resources/",
     ] {
         assert!(
