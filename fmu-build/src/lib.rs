@@ -13,6 +13,7 @@ pub mod master;
 pub mod package;
 pub mod pair;
 pub mod plot;
+pub mod scenarios;
 pub mod settings;
 pub mod simulate;
 pub mod ssp;

@@ -174,6 +174,7 @@ fn main() -> ExitCode {
     let adapters = railvti::fmus::adapters();
     let result = match command.as_str() {
         "xml" => package::write_model_descriptions(adapters, &root.join("modelDescription")),
+        "scenarios" => fmu_build::scenarios::write(&root),
         "package" => package::package(adapters, &root.join("target").join("fmu")),
         "run" => package::package(adapters, &root.join("target").join("fmu"))
             .and_then(|paths| main_job(&root).map(|()| paths)),
