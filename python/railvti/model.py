@@ -1,10 +1,12 @@
-"""What the studies need to know about the model: MODEL.md's scenarios as FMU start values,
-the car body mass for a wheel load, and the display units of the FMU's variables."""
+"""What the studies need to know about the model: MODEL.md's scenarios as FMU start values
+(scenarios.json, generated from the library), the car body mass for a wheel load, and the
+display units of the FMU's variables."""
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, field
+import json
+from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 
 GRAVITY = 9.81  # m/s², MODEL.md "Conventions"
@@ -33,64 +35,54 @@ def car_body_mass_for_wheel_load(load, wheel_mass=WHEEL_MASS, bogie_mass=BOGIE_M
     return 2.0 * (load / GRAVITY - wheel_mass) - bogie_mass
 
 
-def flat_position_over_sleeper(sleeper, length, initial_position=INITIAL_POSITION,
-                               wheel_offset=WHEELBASE):
-    """Rolled distance s_0 at which a flat of `length` on a wheel `wheel_offset` behind the
-    front wheel has its centre above `sleeper` (MODEL.md S1: s_0 = (13.2 − (x_0 − 1.25) − L/2)
-    mod 2πR)."""
-    start = initial_position - wheel_offset
-    return (sleeper * SLEEPER_SPACING - start - length / 2.0) % (2.0 * math.pi * WHEEL_RADIUS)
-
-
 @dataclass(frozen=True)
 class Scenario:
-    """A MODEL.md scenario: start values of VehicleTrack.fmu and the simulated time."""
+    """A MODEL.md scenario: start values of VehicleTrack.fmu and the simulated time.
+
+    The scenarios are the library's (`railvti::model::Scenario`), exported by
+    `cargo run --release -p fmu-build -- scenarios` to this package's scenarios.json."""
 
     name: str
-    description: str
-    start: dict = field(default_factory=dict)
-    stop_time: float = 0.25
+    start_values: tuple  # ((FMU variable name, value), ...)
+    stop_time: float
 
     @property
-    def wheel_load(self):
-        return static_wheel_load(self.start.get("vehicle.carBodyMass", CAR_BODY_MASS))
+    def start(self) -> dict:
+        """The start values, a new dict on every call (a caller may change its copy)."""
+        return dict(self.start_values)
+
+    @property
+    def car_body_mass(self) -> float:
+        return self.start.get("vehicle.carBodyMass", CAR_BODY_MASS)
+
+    @property
+    def wheel_load(self) -> float:
+        return static_wheel_load(self.car_body_mass)
+
+    @property
+    def description(self) -> str:
+        """E.g. "W = 82 kN, 70 km/h, rear flat 0.4 mm x 52 mm at s_0 = 1.785 m"."""
+        load = ("Table 1" if self.car_body_mass == CAR_BODY_MASS
+                else f"W = {round(self.wheel_load / 1e3, 1):g} kN")
+        parts = [load, f"{round(self.start['speed'] * 3.6, 3):g} km/h"]
+        for wheel, which in ((1, "front"), (2, "rear")):
+            for slot in (1, 2, 3):
+                flat = f"wheel[{wheel}].flat[{slot}]."
+                depth = self.start.get(flat + "depth", 0.0)
+                if depth > 0.0:
+                    parts.append(f"{which} flat {depth * 1e3:g} mm x "
+                                 f"{self.start[flat + 'length'] * 1e3:g} mm at s_0 = "
+                                 f"{self.start[flat + 'position']:.4g} m")
+        return ", ".join(parts)
 
 
-def _rear_flat_scenario(name, load):
-    speed = 70.0 / 3.6
-    length = 0.052
-    start = {
-        "speed": speed,
-        "wheel[1].flat[1].depth": 0.0,
-        "wheel[2].flat[1].depth": 0.4e-3,
-        "wheel[2].flat[1].length": length,
-        "wheel[2].flat[1].position": flat_position_over_sleeper(22, length),
-    }
-    if load is not None:
-        start["vehicle.carBodyMass"] = car_body_mass_for_wheel_load(load)
-    # Until the rear wheel is 1.5 m past sleeper 22.
-    stop = (22 * SLEEPER_SPACING + 1.5 - (INITIAL_POSITION - WHEELBASE)) / speed
-    what = "Table 1" if load is None else f"W = {load / 1e3:g} kN"
-    return Scenario(name, f"{what}, 70 km/h, rear flat 0.4 mm x 52 mm over sleeper 22", start, stop)
+def _load_scenarios() -> dict:
+    text = resources.files(__package__).joinpath("scenarios.json").read_text(encoding="utf-8")
+    return {s["name"]: Scenario(s["name"], tuple(s["start"].items()), s["stop_time"])
+            for s in json.loads(text)["scenarios"]}
 
 
-SCENARIOS = {
-    "S1": _rear_flat_scenario("S1", None),
-    "S2": _rear_flat_scenario("S2", 82e3),
-    "S3": _rear_flat_scenario("S3", 63e3),
-    "S4": Scenario(
-        "S4",
-        "Table 1, 27 km/h, front flat 1 mm x 52.8 mm at s_0 = 0.5 m",
-        {
-            "speed": 27.0 / 3.6,
-            "wheel[1].flat[1].depth": 1e-3,
-            "wheel[1].flat[1].length": 0.0528,
-            "wheel[1].flat[1].position": 0.5,
-            "wheel[2].flat[1].depth": 0.0,
-        },
-        0.25,
-    ),
-}
+SCENARIOS = _load_scenarios()
 
 
 def scenario(name: str) -> Scenario:

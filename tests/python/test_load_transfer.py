@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from railvti.model import scenario
 
 from conftest import REPO_ROOT
 
@@ -117,13 +118,11 @@ def record(fmu, names, steps, drive=None):
 
 
 S1_STEPS = 3923  # 0.306 s: S1's two flat passages
-S4 = {"wheel[1].flat[1].depth": 1e-3, "wheel[1].flat[1].length": 0.0528,
-      "wheel[1].flat[1].position": 0.5, "wheel[2].flat[1].depth": 0.0, "speed": 7.5}
 S_SCENARIOS = {
-    "S1": ({}, S1_STEPS),
-    "S2": ({"vehicle.carBodyMass": 15217.6}, 2000),
-    "S3": ({"vehicle.carBodyMass": 11344.0}, 2000),
-    "S4": (S4, 3205),
+    "S1": (scenario("S1").start, S1_STEPS),
+    "S2": (scenario("S2").start, 2000),
+    "S3": (scenario("S3").start, 2000),
+    "S4": (scenario("S4").start, 3205),
 }
 
 

@@ -13,6 +13,7 @@ import pytest
 
 from railvti import plot
 from railvti.fmu import LoadedFmu
+from railvti.model import scenario
 
 
 def lines_by_gid(figure):
@@ -26,8 +27,7 @@ def svg_gids(path):
 @pytest.fixture(scope="module")
 def s4_run(fmu_path, tmp_path_factory):
     loaded = LoadedFmu.from_path(fmu_path, tmp_path_factory.mktemp("plot-fmu"))
-    start = {"wheel[1].flat[1].depth": 1e-3, "wheel[1].flat[1].length": 0.0528,
-             "wheel[1].flat[1].position": 0.5, "wheel[2].flat[1].depth": 0.0, "speed": 7.5}
+    start = scenario("S4").start
     names = ["wheel[1].contactForce", "wheel[2].contactForce", "wheel[1].displacement"]
     return loaded.run(start, 0.1, 78e-6, names), names
 

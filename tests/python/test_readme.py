@@ -10,16 +10,11 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import simulate_fmu
+from railvti.model import scenario
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = REPO_ROOT / "target" / "fmu"
-S4_START = {
-    "wheel[1].flat[1].depth": 1e-3,
-    "wheel[1].flat[1].length": 0.0528,
-    "wheel[1].flat[1].position": 0.5,
-    "wheel[2].flat[1].depth": 0.0,
-    "speed": 27 / 3.6,
-}
+S4_START = scenario("S4").start
 
 
 def readme_snippet():

@@ -14,21 +14,17 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
+from railvti.model import scenario
 
 # MODEL.md: static wheel load W = ((M_c + M_t)/2 + M_w) g and the static check values.
 STATIC_WHEEL_LOAD = 102514.5  # N
 STATIC_BEARING_FORCE = 97609.5  # N
 PAPER_STEP = 78e-6  # s, the integration step of the paper and the FMU's default step
 
-# Scenario S4 of MODEL.md: a 1 mm x 52.8 mm flat on the front wheel, 27 km/h, 0.25 s.
-S4_START = {
-    "wheel[1].flat[1].depth": 1e-3,
-    "wheel[1].flat[1].length": 0.0528,
-    "wheel[1].flat[1].position": 0.5,
-    "wheel[2].flat[1].depth": 0.0,  # the default (S1) rear flat is removed
-    "speed": 7.5,
-}
-S4_STOP = 0.25
+# Scenario S4 of MODEL.md: a 1 mm x 52.8 mm flat on the front wheel, 27 km/h, 0.25 s (the
+# default (S1) rear flat removed).
+S4_START = scenario("S4").start
+S4_STOP = scenario("S4").stop_time
 
 # Statics with perfect wheels: the only default flat is S1's rear one. The vehicle stands
 # still: at speed the t = 0 state carries the moving-start rates v * dy/dx_0 (MODEL.md), whose
