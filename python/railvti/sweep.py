@@ -64,14 +64,23 @@ def _worker_folder() -> str | None:
         return None
 
 
+def run_history(fmu_bytes: bytes, sha256: str, start: dict, stop_time: float, step: float,
+                outputs: list) -> Run:
+    """One case's time histories: the FMU travels as bytes and is extracted once per process
+    (in a Dask worker's local directory). Raises CaseError. The sweep's tasks and the
+    report's runs both go through here."""
+    fmu = loaded_from_bytes(fmu_bytes, sha256, _worker_folder())
+    return fmu.run(start, stop_time, step, outputs)
+
+
 def run_case(fmu_bytes: bytes, sha256: str, start: dict, stop_time: float, step: float,
              peak: list, minimum: list) -> dict:
     """The Dask task of one case. Never raises: a failure is returned as the case's error."""
     began = time.perf_counter()
     capture_fmu_log(True)  # a Dask worker process runs railvti's tasks only
     try:
-        fmu = loaded_from_bytes(fmu_bytes, sha256, _worker_folder())
-        run = fmu.run(start, stop_time, step, list(dict.fromkeys(peak + minimum)))
+        run = run_history(fmu_bytes, sha256, start, stop_time, step,
+                          list(dict.fromkeys(peak + minimum)))
         record = {"status": "ok", "error": None, **summarize(run, peak, minimum)}
     except CaseError as error:
         record = {"status": "error", "error": str(error)}

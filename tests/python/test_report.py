@@ -1,5 +1,6 @@
 """docs/validation.md: its numbers equal a fresh computation with the packaged FMU, and the
-paper's contact-force ratios (PAPER.md, Figs. 4–6) stand beside ours.
+paper's contact-force ratios (PAPER.md, Figs. 4–6) stand beside ours. The report names no
+GUID, so a change of the FMU's interface alone leaves it as it is.
 
 The fresh computation is the report's subset at the paper's step (S1–S4 and the S1–S3 runs
 with perfect wheels); the convergence studies are taken from numbers.json as committed.
@@ -25,7 +26,7 @@ def committed():
 @pytest.fixture(scope="module")
 def fresh(fmu_path):
     runs = report.run_all(fmu_path, quick=True, processes=2)
-    return report.compute(runs)
+    return report.compute(runs).to_json()
 
 
 def _pairs(a, b, path=""):
@@ -53,10 +54,11 @@ def test_numbers_equal_a_fresh_computation(fresh, committed):
 
 def test_markdown_is_rendered_from_those_numbers(fresh, committed, fmu_path):
     merged = {**committed, **fresh}
-    meta = report.report_meta(fmu_path, len(report._jobs(str(fmu_path))))
-    expected = report.render(merged, meta)
+    meta = report.report_meta(fmu_path, len(report.jobs()))
+    expected = report.render(report.Numbers.from_json(merged), meta)
     text = (DOCS / "validation.md").read_text()
     assert text == expected, "docs/validation.md differs from a fresh render: `railvti report`"
+    assert "GUID" not in text
     for name in ("fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
                  "convergence"):
         assert f"(validation/{name}.png)" in text
