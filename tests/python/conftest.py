@@ -5,6 +5,9 @@ from pathlib import Path
 import fmpy
 import pytest
 
+# The robustness tests' module-scoped fixtures (log, unzipped, vt, track, vehicle).
+from robustness import log, track, unzipped, vehicle, vt  # noqa: F401
+
 REPO_ROOT = Path(__file__).resolve().parents[2]
 FMU_PATH = REPO_ROOT / "target" / "fmu" / "VehicleTrack.fmu"
 
