@@ -50,6 +50,8 @@ part_done "python environment" "$t"
 
 heading "4/5 Python tests through fmpy (pytest tests/python)"
 t=$SECONDS
+# The lint first (ruff.toml): a few seconds, and its findings name file and line.
+"$root/.venv/bin/python" -m ruff check python tests examples
 # The cache plugin is off so that a run leaves no .pytest_cache in the work tree.
 set +e
 "$root/.venv/bin/python" -m pytest tests/python -q -p no:cacheprovider

@@ -259,7 +259,6 @@ class BrakeModel(Fmi2Slave):
     def do_step(self, current_time, step_size):
         end = current_time + step_size
         time = current_time
-        braking_force = 0.0
         while time < end - 1e-12 * step_size and not self.stopped:
             h = min(self.maxStep, end - time)
             if time < self.brakeStart < time + h and self.brakeStart - time > 1e-12:

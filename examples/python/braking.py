@@ -29,14 +29,14 @@ also runs FMUs that only have a `speed` input (no load transfer, pure rolling).
 from __future__ import annotations
 
 import sys
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, List, Mapping, Optional
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from split_master import Slave, WHEELS, wheel  # noqa: E402
+from split_master import WHEELS, Slave, wheel  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -72,8 +72,8 @@ class BrakingRun:
     flat_depth: np.ndarray  # defect depth at each contact (m)
     # Contact forces the brake model was given for the step ending at each point (N).
     forces_given: np.ndarray
-    stop_time: Optional[float] = None  # first instant with speed 0 (s)
-    params: Dict[str, float] = field(default_factory=dict)
+    stop_time: float | None = None  # first instant with speed 0 (s)
+    params: dict[str, float] = field(default_factory=dict)
 
     def stopping_distance(self) -> float:
         """Front wheel travel from the brake application to standstill (m)."""
@@ -84,7 +84,7 @@ class BrakingRun:
         return stop - start
 
 
-def flat_passages(run: BrakingRun, wheel_index: int) -> List[dict]:
+def flat_passages(run: BrakingRun, wheel_index: int) -> list[dict]:
     """Peak contact force of each passage of a flat on one wheel: a passage runs from the
     instant the flat reaches the contact to the next such instant (or the end)."""
     on = run.flat_depth[:, wheel_index] > 0.0
@@ -225,7 +225,7 @@ class MotionInputs:
 
 
 def run_braking(side, brake_fmu, brake_params: Mapping[str, float], step: float,
-                stop_time: float, after_standstill: Optional[float] = S5_AFTER_STANDSTILL
+                stop_time: float, after_standstill: float | None = S5_AFTER_STANDSTILL
                 ) -> BrakingRun:
     """Co-simulate the brake model with `side` (MonolithicSide or SplitSide, already
     initialized) at the communication step `step` until `stop_time`, or `after_standstill`

@@ -67,9 +67,9 @@ from __future__ import annotations
 import shutil
 import sys
 import tempfile
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Mapping, Optional, Tuple
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -85,7 +85,7 @@ FORCE_TOLERANCE = 1e-6
 
 # A speed profile: time -> (speed in m/s, its time derivative in m/s^2). None = the start
 # value "speed" (default: the FMUs' own), held for the whole run.
-SpeedProfile = Callable[[float], Tuple[float, float]]
+SpeedProfile = Callable[[float], tuple[float, float]]
 
 WHEELS = (1, 2)
 
@@ -105,7 +105,7 @@ class Run:
     position: np.ndarray  # m
     flat_depth: np.ndarray  # m
     # Iterative scheme only: fixed-point iterations of each communication step.
-    iterations: Optional[np.ndarray] = None
+    iterations: np.ndarray | None = None
 
 
 class Slave:
@@ -151,7 +151,7 @@ class Slave:
             shutil.rmtree(self.unzip_dir, ignore_errors=True)
 
 
-def _initial_speed(start_values: Mapping[str, float], speed: Optional[SpeedProfile]):
+def _initial_speed(start_values: Mapping[str, float], speed: SpeedProfile | None):
     values = dict(start_values)
     if speed is not None:
         values["speed"] = speed(0.0)[0]
@@ -325,7 +325,7 @@ def run_split(
     stop_time: float,
     step: float,
     scheme: str = "recommended",
-    speed: Optional[SpeedProfile] = None,
+    speed: SpeedProfile | None = None,
     tread_offset: float = 0.0,
     refresh_track_inputs: bool = True,
 ) -> Run:
@@ -474,7 +474,7 @@ def run_monolithic(
     start_values: Mapping[str, float],
     stop_time: float,
     step: float,
-    speed: Optional[SpeedProfile] = None,
+    speed: SpeedProfile | None = None,
 ) -> Run:
     """The same run through VehicleTrack.fmu (vehicle and track in one FMU, integrated together)
     with the same communication step and speed profile: the reference for run_split."""

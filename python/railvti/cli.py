@@ -157,7 +157,8 @@ def build_parser() -> argparse.ArgumentParser:
     by_sweep = kinds.add_parser("sweep", help="a sweep's result column against a grid variable")
     by_sweep.add_argument("source", help="results.parquet, results.csv or the sweep's folder")
     by_sweep.add_argument("--x", required=True, help="grid variable on the x axis")
-    by_sweep.add_argument("--y", required=True, help="result column, e.g. peak:wheel[2].contactForce")
+    by_sweep.add_argument("--y", required=True,
+                          help="result column, e.g. peak:wheel[2].contactForce")
     by_sweep.add_argument("--by", help="one line per value of this grid variable")
     by_sweep.add_argument("--where", action="append", metavar="NAME=VALUE",
                           help="keep only the cases with this input value (SI), repeatable")

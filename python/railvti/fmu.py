@@ -30,8 +30,8 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
     fmi2Discard,
     fmi2LastSuccessfulTime,
-    fmi2Terminated,
     fmi2Real,
+    fmi2Terminated,
     fmi2ValueReference,
 )
 from fmpy.logging import addLoggerProxy
@@ -269,7 +269,8 @@ def loaded_from_bytes(data: bytes, sha256: str, folder: str | None = None) -> Lo
     with _BY_DIGEST_LOCK:
         loaded = _BY_DIGEST.get(sha256)
         if loaded is None:
-            root = Path(folder or tempfile.gettempdir()) / f"railvti-fmu-{sha256[:16]}-{os.getpid()}"
+            name = f"railvti-fmu-{sha256[:16]}-{os.getpid()}"
+            root = Path(folder or tempfile.gettempdir()) / name
             root.mkdir(parents=True, exist_ok=True)
             archive = root / "model.fmu"
             archive.write_bytes(data)

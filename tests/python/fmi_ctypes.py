@@ -71,7 +71,8 @@ SIGNATURES = {
     "fmi2SetDebugLogging": (fmi2Status, [fmi2Component, fmi2Boolean, c_size_t, POINTER(c_char_p)]),
     "fmi2Instantiate": (
         fmi2Component,
-        [fmi2String, c_int, fmi2String, fmi2String, POINTER(CallbackFunctions), fmi2Boolean, fmi2Boolean],
+        [fmi2String, c_int, fmi2String, fmi2String, POINTER(CallbackFunctions), fmi2Boolean,
+         fmi2Boolean],
     ),
     "fmi2FreeInstance": (None, [fmi2Component]),
     "fmi2SetupExperiment": (
@@ -101,7 +102,8 @@ SIGNATURES = {
     ),
     "fmi2GetDirectionalDerivative": (
         fmi2Status,
-        [fmi2Component, VR_ARRAY, c_size_t, VR_ARRAY, c_size_t, POINTER(fmi2Real), POINTER(fmi2Real)],
+        [fmi2Component, VR_ARRAY, c_size_t, VR_ARRAY, c_size_t, POINTER(fmi2Real),
+         POINTER(fmi2Real)],
     ),
     "fmi2SetRealInputDerivatives": (
         fmi2Status,
@@ -174,7 +176,8 @@ def extract(model, target_dir):
     fmu = FMU_DIR / f"{model}.fmu"
     if not fmu.is_file():
         raise FileNotFoundError(
-            f"{fmu} does not exist: build it first with `cargo run --release -p fmu-build -- package`"
+            f"{fmu} does not exist: build it first with "
+            "`cargo run --release -p fmu-build -- package`"
         )
     target = Path(target_dir)
     with zipfile.ZipFile(fmu) as archive:
@@ -195,7 +198,8 @@ class Model:
         self.max_output_derivative_order = int(cs.get("maxOutputDerivativeOrder", "0"))
         self.variables = {}  # name -> (vr, type, causality, variability)
         for sv in root.find("ModelVariables"):
-            kind = next(child.tag for child in sv if child.tag in ("Real", "Integer", "Enumeration", "Boolean", "String"))
+            kind = next(child.tag for child in sv
+                        if child.tag in ("Real", "Integer", "Enumeration", "Boolean", "String"))
             self.variables[sv.get("name")] = (
                 int(sv.get("valueReference")),
                 kind,
@@ -203,7 +207,8 @@ class Model:
                 sv.get("variability"),
             )
         self.resource_uri = (self.dir / "resources").resolve().as_uri()
-        self.library_path = library_path or (self.dir / "binaries" / "linux64" / f"{self.identifier}.so")
+        self.library_path = library_path or (
+            self.dir / "binaries" / "linux64" / f"{self.identifier}.so")
         self.lib = load_library(self.library_path)
 
     def vr(self, name):
@@ -264,7 +269,8 @@ class Instance:
         worst = OK
         for name, value in values.items():
             vr, kind, _, _ = self.model.variables[name]
-            if kind in ("Integer", "Enumeration"):  # enumerations are set as Integers (FMI 2.0 2.1.7)
+            # Enumerations are set as Integers (FMI 2.0 2.1.7).
+            if kind in ("Integer", "Enumeration"):
                 status = self.lib.fmi2SetInteger(self.c, vr_array([vr]), 1, int_array([value]))
             elif kind == "Boolean":
                 flag = (fmi2Boolean * 1)(1 if value else 0)
@@ -279,7 +285,8 @@ class Instance:
         out = (fmi2Real * len(refs))()
         status = self.lib.fmi2GetReal(self.c, vr_array(refs), len(refs), out)
         if status != OK:
-            raise RuntimeError(f"fmi2GetReal: {STATUS_NAMES[status]}: {self.log.errors_of(self.name)}")
+            raise RuntimeError(
+                f"fmi2GetReal: {STATUS_NAMES[status]}: {self.log.errors_of(self.name)}")
         return list(out)
 
     def start(self, values=None, stop=None):

@@ -18,6 +18,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.logging import addLoggerProxy
 
+
 class LogCapture:
     def __init__(self):
         self.records = []  # (instance name, status, category, message)

@@ -22,6 +22,7 @@ sys.path.insert(0, str(REPO_ROOT / "examples" / "brake"))
 import braking as bm  # noqa: E402
 import build as brake_build  # noqa: E402
 from BrakeModel import analytic_stop  # noqa: E402
+
 from split_master import Slave  # noqa: E402
 
 FMU_DIR = REPO_ROOT / "target" / "fmu"
@@ -45,7 +46,8 @@ def brake_fmu(tmp_path_factory):
     return path
 
 
-# A hard stop of some 40 m (it would fit even the fixed Table 1 rail): 5 m/s^2 after a 0.2 s cylinder lag, mu = 0.6 (rolling).
+# A hard stop of some 40 m (it would fit even the fixed Table 1 rail): 5 m/s^2 after a 0.2 s
+# cylinder lag, mu = 0.6 (rolling).
 HARD_STOP = dict(bm.S5_BRAKE, demandDeceleration=5.0, cylinderTimeConstant=0.2, brakeStart=0.1,
                  adhesionCoefficient=0.6)
 
@@ -90,7 +92,8 @@ def test_coupled_stopping_distance_through_vehicle_track(brake_fmu):
                                    p["cylinderTimeConstant"])
     analytic = x_stop - p["initialSpeed"] * p["brakeStart"]
     print(f"stopping distance {run.stopping_distance():.4f} m (vehicle), "
-          f"{run.brake_distance[-1] - V0 * p['brakeStart']:.4f} m (brake), analytic {analytic:.4f} m")
+          f"{run.brake_distance[-1] - V0 * p['brakeStart']:.4f} m (brake), "
+          f"analytic {analytic:.4f} m")
     # Not exactly the analytic value: where the flat unloads a wheel (down to loss of contact)
     # it slides for a moment, and the rail's sliding force mu P_j through the impact's peak
     # brakes a little harder than the rolling wheel would.

@@ -42,7 +42,8 @@ class Slave:
     def initialize(self, modes=30, method=1):
         if "track.sleeperCount" in self.vr:
             self.fmu.setInteger(
-                [self.vr["track.sleeperCount"], self.vr["track.modeCount"], self.vr["monitor.sleeper"]],
+                [self.vr["track.sleeperCount"], self.vr["track.modeCount"],
+                 self.vr["monitor.sleeper"]],
                 [30, modes, 15],
             )
             self.fmu.setInteger([self.vr["solver.method"]], [method])
@@ -82,7 +83,8 @@ def unzipped(tmp_path_factory):
 def test_capabilities_are_declared():
     for model in MODELS:
         cs = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu")).coSimulation
-        assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate and cs.providesDirectionalDerivative
+        assert (cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+                and cs.providesDirectionalDerivative)
 
 
 @pytest.mark.parametrize("model", MODELS)

@@ -4,8 +4,8 @@ transfer follows `acceleration` alone (never a derivative of `speed`), zero heig
 slip giving the FMU's results bit for bit, and a locked wheel's flat held at the contact.
 """
 
-import tempfile
 import shutil
+import tempfile
 
 import numpy as np
 import pytest

@@ -8,7 +8,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 from fmpy import simulate_fmu
 from railvti.model import scenario
 
@@ -70,7 +69,8 @@ def test_step_independence_as_the_readme_states_it():
     assert len(common) == 7
     relative = [abs(f[i] - c[j]) / abs(c[j]) for i, j in common]
     assert max(relative) < 5e-8
-    away_from_impact = [r for (i, j), r in zip(common, relative) if abs(coarse["time"][j] - 0.078) > 1e-6]
+    away_from_impact = [r for (i, j), r in zip(common, relative)
+                        if abs(coarse["time"][j] - 0.078) > 1e-6]
     assert max(away_from_impact) < 1e-8
     # Not to round-off: the sub-step grids differ.
     assert max(relative) > 1e-12

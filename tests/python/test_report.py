@@ -11,7 +11,6 @@ import math
 from pathlib import Path
 
 import pytest
-
 from railvti import report
 
 REPO = Path(__file__).resolve().parents[2]

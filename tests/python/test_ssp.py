@@ -48,7 +48,8 @@ def test_system_structure_is_valid_ssp_1_0(ssp_path):
         for c in ssd.system.connections
     }
     for j in (1, 2):
-        assert ("Track", f"wheel[{j}].contactForce", "Vehicle", f"wheel[{j}].contactForce") in wiring
+        wire = ("Track", f"wheel[{j}].contactForce", "Vehicle", f"wheel[{j}].contactForce")
+        assert wire in wiring
         for name in ("treadDisplacement", "position"):
             assert ("Vehicle", f"wheel[{j}].{name}", "Track", f"wheel[{j}].{name}") in wiring
     assert (None, "speed", "Vehicle", "speed") in wiring

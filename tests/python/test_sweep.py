@@ -19,7 +19,6 @@ import numpy as np
 import pyarrow.csv as pa_csv
 import pyarrow.parquet as pq
 import pytest
-
 from railvti.model import car_body_mass_for_wheel_load
 from railvti.spec import Spec
 
@@ -191,9 +190,8 @@ def _stop(processes):
 
 
 def test_sweep_on_a_distributed_scheduler(fmu_path, tmp_path):
-    from distributed import Client
-
     import railvti.fmu
+    from distributed import Client
 
     # The client's copy of the FMU lives in a folder no worker ever sees.
     client_dir = tmp_path / "client"
@@ -230,7 +228,8 @@ def test_sweep_on_a_distributed_scheduler(fmu_path, tmp_path):
         with Client(address, timeout="30s") as client:
             client.wait_for_workers(2, timeout=90)
 
-        spec = write_spec(client_dir / "spec.toml", fmu_copy, "speed = [17.0, 19.444444444444446, 22.0]")
+        spec = write_spec(client_dir / "spec.toml", fmu_copy,
+                          "speed = [17.0, 19.444444444444446, 22.0]")
         done = run_cli("sweep", spec, "--out", client_dir / "out", "--scheduler", address,
                        "--no-progress", timeout=240)
         assert done.returncode == 0, done.stdout + done.stderr
@@ -308,7 +307,8 @@ def test_resume_after_a_kill(fmu_path, tmp_path):
     assert [r["status"] for r in table] == ["ok"] * 10
     by_id = {r["case_id"]: r for r in after}
     for row in table:
-        assert row["peak:wheel[2].contactForce"] == by_id[row["case_id"]]["peak:wheel[2].contactForce"]
+        peak = "peak:wheel[2].contactForce"
+        assert row[peak] == by_id[row["case_id"]][peak]
     # A case finished before the kill is the same as a fresh one-by-one fmpy run.
     first = next(r for r in table if r["case_id"] == before[0]["case_id"])
     reference = fmpy_reference(fmu_path, {"speed": first["speed"]}, stop=0.1, step=1e-5)

@@ -48,7 +48,6 @@ def assert_rel(value, reference, tol, what):
 # Log capture: one process-wide callback struct (see fmi_log.py).
 from fmi_log import LOG  # noqa: E402
 
-
 # --------------------------------------------------------------------------------------------
 # A minimal master on FMU2Slave.
 
@@ -187,7 +186,8 @@ def test_s1_defaults_run_to_stop_time(fmu_path, model_description, capsys):
     with capsys.disabled():
         print(
             "\nS1 peaks: P2 = {:.1f} kN at t = {:.4f} s (x2 = {:.3f} m), min P2 = {:.1f} kN, "
-            "P1 = {:.1f} kN, rear bearing = {:.1f} kN, pad(22) = {:.1f} kN, ballast(22) = {:.1f} kN, "
+            "P1 = {:.1f} kN, rear bearing = {:.1f} kN, pad(22) = {:.1f} kN, "
+            "ballast(22) = {:.1f} kN, "
             "rail(22) = {:.4f} mm".format(
                 peak_p2 / 1e3,
                 res["time"][i_peak],
@@ -351,7 +351,8 @@ def test_moving_start_rates_at_t0(fmu_path):
         for name in ("monitor.railDisplacement", "monitor.sleeperDisplacement",
                      "monitor.ballastDisplacement", "wheel[1].displacement"):
             assert_rel(rolling[name], still[name], 1e-9, f"{name} at sleeper {sleeper}")
-        change = (rolling["monitor.padForce"] - still["monitor.padForce"]) / still["monitor.padForce"]
+        pad = still["monitor.padForce"]
+        change = (rolling["monitor.padForce"] - pad) / pad
         assert sign * change > 0.01, f"pad force at sleeper {sleeper} changed by {change:.3%}"
         assert abs(change) < 0.1
 
@@ -603,7 +604,8 @@ def test_running_off_the_fixed_rail_is_a_discard_not_nan(unzip_dir, model_descri
         assert failed_at is not None, "the wheel left the rail without a Discard"
         assert 0.081 <= failed_at <= 0.083
         assert LOG.errors_of("off track") == [], LOG.of("off track")
-        assert slave.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx((60.6 - 59.0) / (70 / 3.6), abs=1e-9)
+        assert slave.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(
+            (60.6 - 59.0) / (70 / 3.6), abs=1e-9)
         after = slave.getReal(outs)
         assert np.all(np.isfinite(after))
         assert slave.getReal([x1])[0] == pytest.approx(60.6, abs=1e-9)

@@ -186,7 +186,8 @@ def render(n: Numbers, meta: ReportMeta) -> str:
     add("![Fig. 6](validation/fig6.png)\n")
     add("The impact at sleeper 22 is the flat's second strike (t ≈ "
         f"{n.loads['S1'].flat_passages[1]:.3f} s); the first, at t ≈ "
-        f"{n.loads['S1'].flat_passages[0]:.3f} s, is 2πR earlier. \"Static\" pad and ballast forces "
+        f"{n.loads['S1'].flat_passages[0]:.3f} s, is 2πR earlier. \"Static\" pad and ballast "
+        "forces "
         "at sleeper 22 are their largest values while the same vehicle with perfect wheels "
         "passes over the sleeper (the paper does not define them); the static bearing force is "
         "the value at rest.\n")
@@ -207,7 +208,7 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         lines.append(f"| | ours | {' | '.join(o)} | |")
         lines.append(f"| | difference | {' | '.join(d)} | |")
     s1 = n.loads["S1"]
-    lines.append(f"| bearing force, W = 102 kN | paper | static ≈ 100 kN, peak ≈ 160 kN | | | "
+    lines.append("| bearing force, W = 102 kN | paper | static ≈ 100 kN, peak ≈ 160 kN | | | "
                  "[B](#b-bearing-force) |")
     lines.append(f"| | ours | static {kn(s1.static_bearing)}, peak {kn(s1.peak_bearing)} "
                  f"| | | |")
@@ -292,7 +293,8 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         "bearing force follows the contact force less the wheel's inertia: ours peaks at "
         f"{100 * s1.peak_bearing / s1.peak_p2:.0f} % of the peak contact force, the "
         f"paper's (1.59 × the static bearing force against 1.77 × W) at "
-        f"{100 * 1.59 * s1.static_bearing / (1.77 * W):.0f} %. The difference is not numerical (the step and "
+        f"{100 * 1.59 * s1.static_bearing / (1.77 * W):.0f} %. The difference is not numerical "
+        "(the step and "
         "mode studies below move these peaks by well under 1 %); the paper does not say which "
         "force it plots as the bearing force (MODEL.md: F_1 = K_s1(w_t + l_f ψ − w_w1) + "
         "C_s1(…)), and its ratios would need a softer primary suspension than Table 1's: a "
@@ -310,6 +312,8 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         f"{91.64 - 51.57:.1f} kN, ours "
         + " / ".join(f"{(n.loads[s].peak_pad - n.loads[s].static_pad) * KN:.1f}" for s in LOADS)
         + " kN; with a smaller static part our peak/static ratios are larger.\n")
+    ballast_ratio_spread = max(abs(n.loads[s].ratio_ballast / p - 1)
+                               for s, p in zip(LOADS, paper_fig4_6("ratio_ballast")))
     add("### D. Ballast force\n")
     add("The paper's ratios imply static ballast forces of "
         + " / ".join(f"{p / r:.1f}" for p, r in zip(paper_fig4_6("peak_ballast"),
@@ -319,7 +323,7 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         "statics at sleeper 15: pad 50.35 kN, ballast 63.63 kN; ours at sleeper 22: "
         f"{kn(s1.static_pad)} and {kn(s1.static_ballast)}). The peaks differ with the "
         "static level (C); the peak/static ratios agree within "
-        + f"{max(abs(n.loads[s].ratio_ballast / p - 1) for s, p in zip(LOADS, paper_fig4_6('ratio_ballast'))) * 100:.0f} %.\n")
+        + f"{ballast_ratio_spread * 100:.0f} %.\n")
     add("### E. Track deflections\n")
     add("The front wheel carries no flat, so its passage over sleeper 22 is nearly static: ours "
         f"{mm(d.peak_rail_front)}, where MODEL.md's statics give 1.106 mm under a "
@@ -377,8 +381,8 @@ def render(n: Numbers, meta: ReportMeta) -> str:
                  "|---:|" + "---:|" * len(keys)]
         for h in STEPS:
             row = n.steps[step_key(h)]
-            cells = [f"{getattr(row, k) * KN:.2f} kN ({pct(getattr(row, k), getattr(finest, k), 2)})"
-                     for k in keys]
+            cells = [f"{getattr(row, k) * KN:.2f} kN "
+                     f"({pct(getattr(row, k), getattr(finest, k), 2)})" for k in keys]
             lines.append(f"| {h * 1e6:g} µs | " + " | ".join(cells) + " |")
         add("\n".join(lines) + "\n")
         add("In brackets: against the finest step. 78 µs is converged in the step to about "
