@@ -116,10 +116,22 @@ STEP_COLUMNS = ("s4_peak_p1", "s4_min_p1", "s4_peak_p2", "s1_rear_peak_first",
                 "s1_rear_peak_second")
 
 
+WHY_ZHAI = "[A](#a-fig-2-and-3-are-not-table-1)"
+WHY_READ = "[F](#f-frequencies-and-durations-read-from-plots)"
+WHY_TRACK = "[E](#e-track-deflections)"
+
+
 def render(n: Numbers, meta: ReportMeta) -> str:
     """docs/validation.md from the numbers."""
+    out = [*_introduction(n, meta), *_s4_section(n), *_loads_section(n),
+           *_displacements_section(n), *_explanations(n)]
+    if n.steps is not None:
+        out += _convergence_section(n)
+    return "\n".join(out)
+
+
+def _introduction(n: Numbers, meta: ReportMeta) -> list[str]:
     W = n.static_wheel_load
-    s4 = n.s4
     out = []
     add = out.append
     add("# Validation against the source paper\n")
@@ -137,13 +149,18 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         "difference within the precision it is given to is an agreement.\n")
     add(f"Static wheel load of Table 1: W = ((M_c + M_t)/2 + M_w) g = {kn(W)} "
         "(MODEL.md); the paper's \"102 kN\".\n")
+    return out
 
-    # Fig. 2 and 3 ----------------------------------------------------------------------------
+
+def _s4_section(n: Numbers) -> list[str]:
+    """Figs. 2 and 3."""
+    s4 = n.s4
+    out = []
+    add = out.append
     add("## Figs. 2 and 3: 27 km/h, a 1 mm × 52.8 mm flat on the leading wheel (S4)\n")
     add("![Fig. 2](validation/fig2.png)\n")
     add("![Fig. 3](validation/fig3.png)\n")
-    why_zhai = ("[A](#a-fig-2-and-3-are-not-table-1)")
-    why_read = "[F](#f-frequencies-and-durations-read-from-plots)"
+    why_zhai, why_read = WHY_ZHAI, WHY_READ
     rows = [
         _force_row("Fig. 2: peak impact force", 245, s4.peak_p1, why_zhai),
         _s_row("Fig. 2: dominant period during the impact (first 0.02 s)", 0.01,
@@ -177,8 +194,13 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         f"t = {s4.time_of_p2_peak_before_drop:.4f} s, then "
         f"{kn(s4.p2_after_drop)} at t = {s4.time_of_p2_after_drop:.4f} s, before "
         f"its peak of {kn(s4.peak_p2)} at t = {s4.time_of_peak_p2:.4f} s.\n")
+    return out
 
-    # Figs. 4–6 -------------------------------------------------------------------------------
+
+def _loads_section(n: Numbers) -> list[str]:
+    """Figs. 4–6."""
+    out = []
+    add = out.append
     add("## Figs. 4–6: a 0.4 mm × 52 mm flat on the rear wheel at 70 km/h, W = 102, 82, 63 kN "
         "(S1–S3)\n")
     add("![Fig. 4](validation/fig4.png)\n")
@@ -218,15 +240,21 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         lines.append(f"| dominant frequency of the {what} force after the impact | ours | "
                      f"{values} | paper: the wheel load does not change it; nor does it here |")
     add("\n".join(lines) + "\n")
+    return out
 
-    # Figs. 7–10 ------------------------------------------------------------------------------
+
+def _displacements_section(n: Numbers) -> list[str]:
+    """Figs. 7–10."""
     d = n.s1_displacements
+    why_read = WHY_READ
+    out = []
+    add = out.append
     add("## Figs. 7–10: displacements, W = 102 kN, rear-wheel flat (S1)\n")
     add("![Fig. 7](validation/fig7.png)\n")
     add("![Fig. 8](validation/fig8.png)\n")
     add("![Fig. 9](validation/fig9.png)\n")
     add("![Fig. 10](validation/fig10.png)\n")
-    why_track = "[E](#e-track-deflections)"
+    why_track = WHY_TRACK
     rows = [
         _mm_row("Fig. 9: rail at sleeper 22, peak under the front wheel", 1.58,
                 d.peak_rail_front, why_track),
@@ -264,9 +292,15 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         f"(static) to {mm(d.rail_rear_least_during_flat)} while the flat "
         f"is at the contact, then to {mm(d.rail_rear_peak_after_flat)}. "
         "The same sequence.\n")
+    return out
 
-    # Explanations ------------------------------------------------------------------------
+
+def _explanations(n: Numbers) -> list[str]:
+    """What explains the differences, A to I."""
+    W, s4, s1, d = n.static_wheel_load, n.s4, n.loads["S1"], n.s1_displacements
     k800 = MODEL_MD_CONVERGED
+    out = []
+    add = out.append
     pad_fraction = [n.loads[s].static_pad / n.loads[s].static_wheel_load for s in LOADS]
     paper_fraction = [p / (load * KN) for p, load in zip(paper_fig4_6("static_pad"),
                                                            (102.5145e3, 82e3, 63e3))]
@@ -368,49 +402,54 @@ def render(n: Numbers, meta: ReportMeta) -> str:
         f"{d.peak_pitch:.2e} rad, i.e. {d.peak_pitch * WHEELBASE * MM:.2f} mm between "
         "the wheels. The paper's pitch cannot follow from its own wheel displacements; a "
         "factor 100 in the figure's axis scale is the likeliest reading.\n")
+    return out
 
-    # Convergence -----------------------------------------------------------------------
-    if n.steps is not None:
-        add("## Convergence\n")
-        add("![convergence](validation/convergence.png)\n")
-        add("**Step size** (K = N = 100, RK4 with `solver.maxStep` = communication step = h, "
-            "outputs at every step; 312 µs is refused: rail mode 100 would be unstable):\n")
-        keys = STEP_COLUMNS
-        finest = n.steps[step_key(STEPS[-1])]
-        lines = ["| h | " + " | ".join(Peaks.key_of(k) for k in keys) + " |",
-                 "|---:|" + "---:|" * len(keys)]
-        for h in STEPS:
-            row = n.steps[step_key(h)]
-            cells = [f"{getattr(row, k) * KN:.2f} kN "
-                     f"({pct(getattr(row, k), getattr(finest, k), 2)})" for k in keys]
-            lines.append(f"| {h * 1e6:g} µs | " + " | ".join(cells) + " |")
-        add("\n".join(lines) + "\n")
-        add("In brackets: against the finest step. 78 µs is converged in the step to about "
-            "0.1 % (MODEL.md: \"RK4 at 78 µs already gives these to 0.1 %\").\n")
-        add("**Mode count** K at N = 100 sleepers, up to K = 189, the most RK4 at 78 µs "
-            "allows (ω_K·h ≤ 2.5), then K = 200, 400, 800 at the steps that make them stable. "
-            "In brackets: against MODEL.md's converged values (K = 800, RK4 at 4 µs):\n")
-        keys = [f.name for f in fields(Peaks)]
-        lines = ["| K | h | " + " | ".join(Peaks.key_of(k) for k in keys) + " |",
-                 "|---:|---:|" + "---:|" * len(keys)]
-        for k, h in MODES:
-            row = n.modes[str(k)]
-            cells = []
-            for key in keys:
-                value = getattr(row, key)
-                shown = (f"{value * MM:.4f} mm" if _is_length(key) else f"{value * KN:.2f} kN")
-                cells.append(f"{shown} ({pct(value, getattr(k800, key), 2)})")
-            lines.append(f"| {k} | {h * 1e6:g} µs | " + " | ".join(cells) + " |")
-        lines.append("| MODEL.md | | " + " | ".join(
-            f"{getattr(k800, k) * MM:.5f} mm" if _is_length(k)
-            else f"{getattr(k800, k) * KN:.2f} kN" for k in keys) + " |")
-        add("\n".join(lines) + "\n")
-        k100 = n.modes["100"]
-        add("K = N, the paper's choice, is "
-            f"{pct(k100.s4_peak_p1, k800.s4_peak_p1)} on S4's peak, "
-            f"{pct(k100.s1_rear_peak_first, k800.s1_rear_peak_first)} on "
-            f"S1's and {pct(k100.rail_under_front_wheel, k800.rail_under_front_wheel)} on "
-            "the static rail deflection against the converged values, as MODEL.md states "
-            "(0.3–0.8 % on the peaks, 1.5 % on the statics): the truncation is small beside "
-            "every difference from the paper above, so none of them is explained by it.\n")
-    return "\n".join(out)
+
+def _convergence_section(n: Numbers) -> list[str]:
+    """The step size and mode count studies."""
+    k800 = MODEL_MD_CONVERGED
+    out = []
+    add = out.append
+    add("## Convergence\n")
+    add("![convergence](validation/convergence.png)\n")
+    add("**Step size** (K = N = 100, RK4 with `solver.maxStep` = communication step = h, "
+        "outputs at every step; 312 µs is refused: rail mode 100 would be unstable):\n")
+    keys = STEP_COLUMNS
+    finest = n.steps[step_key(STEPS[-1])]
+    lines = ["| h | " + " | ".join(Peaks.key_of(k) for k in keys) + " |",
+             "|---:|" + "---:|" * len(keys)]
+    for h in STEPS:
+        row = n.steps[step_key(h)]
+        cells = [f"{getattr(row, k) * KN:.2f} kN "
+                 f"({pct(getattr(row, k), getattr(finest, k), 2)})" for k in keys]
+        lines.append(f"| {h * 1e6:g} µs | " + " | ".join(cells) + " |")
+    add("\n".join(lines) + "\n")
+    add("In brackets: against the finest step. 78 µs is converged in the step to about "
+        "0.1 % (MODEL.md: \"RK4 at 78 µs already gives these to 0.1 %\").\n")
+    add("**Mode count** K at N = 100 sleepers, up to K = 189, the most RK4 at 78 µs "
+        "allows (ω_K·h ≤ 2.5), then K = 200, 400, 800 at the steps that make them stable. "
+        "In brackets: against MODEL.md's converged values (K = 800, RK4 at 4 µs):\n")
+    keys = [f.name for f in fields(Peaks)]
+    lines = ["| K | h | " + " | ".join(Peaks.key_of(k) for k in keys) + " |",
+             "|---:|---:|" + "---:|" * len(keys)]
+    for k, h in MODES:
+        row = n.modes[str(k)]
+        cells = []
+        for key in keys:
+            value = getattr(row, key)
+            shown = (f"{value * MM:.4f} mm" if _is_length(key) else f"{value * KN:.2f} kN")
+            cells.append(f"{shown} ({pct(value, getattr(k800, key), 2)})")
+        lines.append(f"| {k} | {h * 1e6:g} µs | " + " | ".join(cells) + " |")
+    lines.append("| MODEL.md | | " + " | ".join(
+        f"{getattr(k800, k) * MM:.5f} mm" if _is_length(k)
+        else f"{getattr(k800, k) * KN:.2f} kN" for k in keys) + " |")
+    add("\n".join(lines) + "\n")
+    k100 = n.modes["100"]
+    add("K = N, the paper's choice, is "
+        f"{pct(k100.s4_peak_p1, k800.s4_peak_p1)} on S4's peak, "
+        f"{pct(k100.s1_rear_peak_first, k800.s1_rear_peak_first)} on "
+        f"S1's and {pct(k100.rail_under_front_wheel, k800.rail_under_front_wheel)} on "
+        "the static rail deflection against the converged values, as MODEL.md states "
+        "(0.3–0.8 % on the peaks, 1.5 % on the statics): the truncation is small beside "
+        "every difference from the paper above, so none of them is explained by it.\n")
+    return out
