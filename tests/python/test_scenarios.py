@@ -61,3 +61,34 @@ def test_a_caller_cannot_change_the_scenarios():
     assert scenario("S4").start["speed"] == 7.5
     with pytest.raises(ValueError, match="unknown scenario 'S9'"):
         scenario("S9")
+
+
+def _size_of_an_absent_flat(start, name):
+    """The length or position of a flat of depth 0, which is no flat whatever its size."""
+    flat, _, field = name.rpartition(".")
+    return field in ("length", "position") and start.get(f"{flat}.depth") == 0.0
+
+
+def test_copies_that_cannot_import_the_package_agree(model_description):
+    """The copyable split master (examples/python/split_master.py, standalone by design) and
+    the example sweep spec write S4 and S1's flat out: they must be the scenarios' values."""
+    import sys
+    import tomllib
+
+    sys.path.insert(0, str(REPO_ROOT / "examples" / "python"))
+    import split_master
+
+    defaults = {v.name: v.start for v in model_description.modelVariables}
+    s4 = scenario("S4")
+    for name, value in s4.start.items():
+        if name in split_master.S4:
+            assert split_master.S4[name] == value, name
+        elif not _size_of_an_absent_flat(s4.start, name):
+            assert float(defaults[name]) == value, name  # left at the FMU's default
+    assert set(split_master.S4) <= set(s4.start)
+    assert split_master.S4_STOP == s4.stop_time
+
+    spec = tomllib.loads((REPO_ROOT / "examples" / "sweeps" / "impact_load.toml").read_text())
+    s1 = scenario("S1").start
+    for name in ("wheel[2].flat[1].length", "wheel[2].flat[1].position"):
+        assert spec["start"][name] == s1[name], name
