@@ -8,18 +8,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 from fmpy import simulate_fmu
+
+from railvti.model import scenario
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = REPO_ROOT / "target" / "fmu"
-S4_START = {
-    "wheel[1].flat[1].depth": 1e-3,
-    "wheel[1].flat[1].length": 0.0528,
-    "wheel[1].flat[1].position": 0.5,
-    "wheel[2].flat[1].depth": 0.0,
-    "speed": 27 / 3.6,
-}
+S4_START = scenario("S4").start
 
 
 def readme_snippet():
@@ -75,7 +70,8 @@ def test_step_independence_as_the_readme_states_it():
     assert len(common) == 7
     relative = [abs(f[i] - c[j]) / abs(c[j]) for i, j in common]
     assert max(relative) < 5e-8
-    away_from_impact = [r for (i, j), r in zip(common, relative) if abs(coarse["time"][j] - 0.078) > 1e-6]
+    away_from_impact = [r for (i, j), r in zip(common, relative)
+                        if abs(coarse["time"][j] - 0.078) > 1e-6]
     assert max(away_from_impact) < 1e-8
     # Not to round-off: the sub-step grids differ.
     assert max(relative) > 1e-12
