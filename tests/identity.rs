@@ -26,7 +26,7 @@ fn every_fmu_has_its_identity_and_cites_the_source() {
             description.description.contains("Uzzal, Ahmed & Rakheja"),
             "{name}"
         );
-        let documentation = description.documentation_html.as_deref().unwrap_or("");
+        let documentation = description.documentation.as_deref().unwrap_or("");
         for equation in [
             "M_w ẅ_wj = M_w g + F_j − P_j",
             "pad force (eq. 7)",

@@ -40,19 +40,3 @@ fn committed_model_descriptions_match_the_code_and_validate() {
         "modelDescription/ holds XML of no registered FMU"
     );
 }
-
-/// README.md's variable tables are generated from the same tables as the XML.
-#[test]
-fn readme_variable_tables_match_the_code() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md");
-    let readme = std::fs::read_to_string(&path).unwrap();
-    let descriptions: Vec<_> = railvti::fmus::adapters()
-        .iter()
-        .map(|a| a.description())
-        .collect();
-    let generated = railvti::fmus::documentation::update_readme(&readme, &descriptions).unwrap();
-    assert!(
-        generated == readme,
-        "README.md's variable tables are stale: run `cargo run -p fmu-build -- xml`"
-    );
-}

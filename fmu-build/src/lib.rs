@@ -1,4 +1,4 @@
-//! Library side of `fmu-build`: packaging, the importer and the masters that run the FMUs,
+//! Library side of `fmu-build`: packaging and the FMUs' documentation, the importer and the masters that run the FMUs,
 //! the SSP writer, the main job and its figure.
 //!
 //! Unsafe code is denied but in the importer, the C boundary to the FMUs' binaries.
@@ -6,6 +6,7 @@
 
 pub mod braking;
 pub mod coupling;
+pub mod documentation;
 #[allow(unsafe_code)] // the C boundary: loads the FMU binary and calls it
 pub mod importer;
 pub mod main_job;
@@ -13,6 +14,7 @@ pub mod master;
 pub mod package;
 pub mod pair;
 pub mod plot;
+pub mod reference;
 pub mod settings;
 pub mod simulate;
 pub mod ssp;

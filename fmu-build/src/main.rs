@@ -1,5 +1,5 @@
 //! `fmu-build xml | package | run | split | convergence | ssp`: generates the model
-//! descriptions and README tables, packages the FMUs, runs the main job, the split pair with a
+//! descriptions and reference pages, packages the FMUs, runs the main job, the split pair with a
 //! coupling scheme and the convergence table, and writes the SSP (see README.md).
 
 use std::process::ExitCode;
@@ -153,7 +153,8 @@ const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4|S5] [ste
                  | split [S1|S2|S3|S4|S5] [step_s] [recommended|gauss-seidel|jacobi|iterative
                                            |iterative-three-point]
                  | convergence [S4] [scheme] | ssp>
-  xml      write modelDescription/<ModelIdentifier>.xml for every FMU
+  xml      write modelDescription/<ModelIdentifier>.xml and
+           docs/reference/<ModelIdentifier>.md for every FMU
   package  build the release binary and write target/fmu/<ModelIdentifier>.fmu
   run      package, then run a MODEL.md scenario (default S1, step 78 us) through
            target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv;

@@ -1,14 +1,16 @@
 //! Each FMU variable is declared once; everything that names it is generated from the model
 //! descriptions built from that declaration. Changing one output's declaration (here: its
-//! name and unit) changes the modelDescription.xml, the README table, the SSP wiring, the
+//! name and unit) changes the modelDescription.xml, the reference page, the SSP wiring, the
 //! masters' recorded columns and the main job's table together, and the shipped generators
-//! are exactly these functions of the shipped descriptions.
+//! are exactly these functions of the shipped descriptions: the committed reference pages
+//! (`docs/reference/*.md`) are what the code writes.
 
 use fmu_build::main_job::table_rows;
 use fmu_build::master::{recorded_outputs, vehicle_track_description};
+use fmu_build::package::workspace_root;
+use fmu_build::reference::{reference_markdown, reference_path};
 use fmu_build::ssp::{system_structure, system_structure_of};
 use railvti::fmi::{FmuAdapter, FmuDescription, VariableKind};
-use railvti::fmus::documentation::markdown_variables;
 use railvti::fmus::track::Track;
 use railvti::fmus::vehicle::Vehicle;
 
@@ -49,7 +51,7 @@ fn renamed(description: &FmuDescription, old: &str, new: &str) -> FmuDescription
 }
 
 #[test]
-fn one_output_declaration_changes_xml_readme_ssp_and_masters_together() {
+fn one_output_declaration_changes_xml_reference_ssp_and_masters_together() {
     let vehicle_track = vehicle_track_description();
     let changed = redeclared(vehicle_track, OLD, NEW);
 
@@ -69,10 +71,11 @@ fn one_output_declaration_changes_xml_readme_ssp_and_masters_together() {
         "the GUID follows the interface"
     );
 
-    // README table
-    let table = markdown_variables(&changed);
-    assert!(table.contains(&format!("`{NEW}`")) && !table.contains(&format!("`{OLD}`")));
-    assert!(markdown_variables(vehicle_track).contains(&format!("`{OLD}`")));
+    // Reference page: the output's row, with the declared unit
+    let page = reference_markdown(&changed);
+    assert!(page.contains(&format!("| `{NEW}` | Real | kN |")), "{page}");
+    assert!(!page.contains(&format!("`{OLD}`")));
+    assert!(reference_markdown(vehicle_track).contains(&format!("| `{OLD}` | Real | N (kN) |")));
 
     // Recorded columns of both masters and the main job's table
     let recorded = recorded_outputs(&changed);
@@ -165,4 +168,35 @@ fn the_shipped_generators_are_those_functions_of_the_shipped_descriptions() {
                 1e-3
             }
     }));
+}
+
+#[test]
+fn committed_reference_pages_match_the_code() {
+    let root = workspace_root();
+    let mut expected = std::collections::BTreeSet::new();
+    for adapter in railvti::fmus::adapters() {
+        let description = adapter.description();
+        let path = reference_path(description.model_identifier);
+        let committed = std::fs::read_to_string(root.join(&path)).unwrap_or_default();
+        assert!(
+            committed == reference_markdown(description),
+            "{path} is missing or stale: run `cargo run -p fmu-build -- xml`"
+        );
+        expected.insert(path);
+    }
+    let committed: std::collections::BTreeSet<String> =
+        std::fs::read_dir(root.join("docs/reference"))
+            .map(|entries| {
+                entries
+                    .filter_map(Result::ok)
+                    .map(|entry| entry.file_name().to_string_lossy().into_owned())
+                    .filter(|name| name.ends_with(".md"))
+                    .map(|name| format!("docs/reference/{name}"))
+                    .collect()
+            })
+            .unwrap_or_default();
+    assert_eq!(
+        committed, expected,
+        "docs/reference/ holds a page of no registered FMU"
+    );
 }

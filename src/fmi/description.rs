@@ -49,8 +49,9 @@ pub struct FmuDescription {
     pub max_output_derivative_order: u32,
     pub units: Vec<UnitDefinition>,
     /// Hook for the FMU's own prose (conventions, equations) in `documentation/index.html`:
-    /// an HTML fragment inserted between the description and the variable table.
-    pub documentation_html: Option<String>,
+    /// Markdown (CommonMark, raw HTML passes through) that the packager renders between the
+    /// description and the variable table.
+    pub documentation: Option<String>,
 }
 
 /// FMI 2.0 §2.2.7 Table: the legal (causality, variability, initial) combinations for the

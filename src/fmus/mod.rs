@@ -41,7 +41,7 @@ fn fmu_description(
     description: &str,
     variables: Vec<crate::fmi::Variable>,
     max_output_derivative_order: u32,
-    documentation_html: String,
+    documentation: String,
 ) -> crate::fmi::FmuDescription {
     crate::fmi::FmuDescription {
         model_identifier,
@@ -57,7 +57,7 @@ fn fmu_description(
         can_interpolate_inputs: true,
         max_output_derivative_order,
         units: standard_units(),
-        documentation_html: Some(documentation_html),
+        documentation: Some(documentation),
     }
 }
 

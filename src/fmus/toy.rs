@@ -78,9 +78,7 @@ fn build() -> FmuDescription {
         can_interpolate_inputs: true,
         max_output_derivative_order: 1,
         units: super::standard_units(),
-        documentation_html: Some(
-            "<p>A test oscillator: <code>m x'' + c x' + k x = F</code>.</p>".into(),
-        ),
+        documentation: Some("A test oscillator: `m x'' + c x' + k x = F`.".into()),
     }
 }
 
