@@ -534,7 +534,7 @@ def render(n: dict, meta: dict) -> str:
     add("## Figs. 2 and 3: 27 km/h, a 1 mm × 52.8 mm flat on the leading wheel (S4)\n")
     add("![Fig. 2](validation/fig2.png)\n")
     add("![Fig. 3](validation/fig3.png)\n")
-    why_zhai = ("[A](#a-fig-2-and-3-are-not-table-1)")
+    why_zhai = ("[A](#a-figs-2-and-3-are-not-table-1)")
     why_read = "[F](#f-frequencies-and-durations-read-from-plots)"
     rows = [
         _force_row("Fig. 2: peak impact force", 245, s4["peak P1"], why_zhai),
