@@ -1,7 +1,7 @@
-"""What README.md says about using the FMUs holds: its fmpy snippet runs from any folder with
-the FMU folder as its argument and prints the figures it states, the copyable split master
-takes its FMU folder as argument from any folder, and the statement on communication-step
-independence is the one measured here through fmpy."""
+"""What README.md and the guide say about using the FMUs holds: the README's fmpy snippet runs
+from any folder with the FMU folder as its argument and prints the figures it states, the
+copyable split master takes its FMU folder as argument from any folder, and the statement on
+communication-step independence in docs/guide/fmus.md is the one measured here through fmpy."""
 
 import re
 import subprocess
@@ -81,3 +81,8 @@ def test_step_independence_as_the_readme_states_it():
     assert max(relative) > 1e-12
     # The 1 ms grid samples the impact peak about 2 % low.
     assert abs(f.max() - 221.6e3) < 0.05e3 and abs(c.max() - 217.4e3) < 0.05e3
+    # The guide states these figures.
+    guide = " ".join((REPO_ROOT / "docs" / "guide" / "fmus.md").read_text(encoding="utf-8").split())
+    for statement in ("within 5e-8 relative", "within 1e-8 at those away from the impact",
+                      "(217.4 kN against 221.6 kN)"):
+        assert statement in guide, statement
