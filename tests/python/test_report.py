@@ -77,7 +77,7 @@ def test_paper_contact_force_ratios_stand_beside_ours(fresh):
     assert "| Fig. 3b: peak rear contact force / static load | 1.62 | 1.24 |" in text
     assert abs(fresh["S4"]["peak P1"] - 221.6e3) < 0.1e3
     # Every difference in the tables has an explanation that exists.
-    for anchor in ("a-fig-2-and-3-are-not-table-1", "b-bearing-force",
+    for anchor in ("a-figs-2-and-3-are-not-table-1", "b-bearing-force",
                    "c-pad-force-at-one-sleeper", "d-ballast-force", "e-track-deflections",
                    "f-frequencies-and-durations-read-from-plots", "g-the-125-hz-of-fig-3",
                    "h-lift-off", "i-bogie"):
