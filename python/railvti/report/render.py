@@ -116,7 +116,7 @@ STEP_COLUMNS = ("s4_peak_p1", "s4_min_p1", "s4_peak_p2", "s1_rear_peak_first",
                 "s1_rear_peak_second")
 
 
-WHY_ZHAI = "[A](#a-fig-2-and-3-are-not-table-1)"
+WHY_ZHAI = "[A](#a-figs-2-and-3-are-not-table-1)"
 WHY_READ = "[F](#f-frequencies-and-durations-read-from-plots)"
 WHY_TRACK = "[E](#e-track-deflections)"
 
