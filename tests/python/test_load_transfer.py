@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+
 from railvti.model import scenario
 
 from conftest import REPO_ROOT

@@ -10,6 +10,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
+
 from railvti import plot
 from railvti.fmu import LoadedFmu
 from railvti.model import scenario

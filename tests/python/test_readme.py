@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from fmpy import simulate_fmu
+
 from railvti.model import scenario
 
 REPO_ROOT = Path(__file__).resolve().parents[2]

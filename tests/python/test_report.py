@@ -11,6 +11,7 @@ import math
 from pathlib import Path
 
 import pytest
+
 from railvti import report
 
 REPO = Path(__file__).resolve().parents[2]

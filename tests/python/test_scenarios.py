@@ -7,6 +7,7 @@ import json
 import math
 
 import pytest
+
 from railvti import model
 from railvti.model import SCENARIOS, scenario, static_wheel_load
 

@@ -19,6 +19,7 @@ import numpy as np
 import pyarrow.csv as pa_csv
 import pyarrow.parquet as pq
 import pytest
+
 from railvti.model import car_body_mass_for_wheel_load
 from railvti.spec import Spec
 
@@ -190,8 +191,9 @@ def _stop(processes):
 
 
 def test_sweep_on_a_distributed_scheduler(fmu_path, tmp_path):
-    import railvti.fmu
     from distributed import Client
+
+    import railvti.fmu
 
     # The client's copy of the FMU lives in a folder no worker ever sees.
     client_dir = tmp_path / "client"

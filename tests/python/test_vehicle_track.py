@@ -14,6 +14,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
+
 from railvti.model import scenario
 
 # MODEL.md: static wheel load W = ((M_c + M_t)/2 + M_w) g and the static check values.
