@@ -5,7 +5,8 @@
 #   2. the Rust tests of the workspace;
 #   3. a private Python environment (.venv, ignored by git) with pinned fmpy, pytest and the
 #      studies package of python/ (Dask, pyarrow, matplotlib);
-#   4. the Python tests, which drive the packaged FMU through fmpy as a real importer would;
+#   4. ruff (ruff.toml), then the Python tests, which drive the packaged FMU through fmpy as a
+#      real importer would;
 #   5. the FMI Compliance Checker on every FMU at 78 us and 1 ms (tests/fmucheck.sh), when
 #      FMUCHECK names the fmuCheck.linux64 binary (.ci/run builds it); skipped otherwise.
 # Any failure stops the run with a non-zero exit code. Set PYTHON to choose the interpreter.
