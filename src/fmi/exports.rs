@@ -3,10 +3,16 @@
 //! `fmi2Instantiate`, exported by `export_fmus!` with the registry of the crate using this
 //! layer, picks the adapter by GUID (`instantiate` here).
 //!
-//! Every function catches panics (no unwinding into C), checks every pointer and the state
-//! table of §4.2.4, and logs why it refused. The safety contract of each function is the one
-//! the FMI 2.0 standard places on the importer: pointers are either NULL or valid for the
-//! stated number of elements, and one instance is not used from two threads at once.
+//! Every function on an instance is declared through `fmi_function!`, which wraps its body in
+//! `call`: the handle is checked, the call is checked against the state table of §4.2.4 (its
+//! `Call` token, spelled as the function, gives its allowed states and the name its messages
+//! carry), panics are caught (no unwinding into C) and every refusal is logged and returned as
+//! `fmi2Error`. Each body checks its pointers and hands safe slices to `Instance`, which checks
+//! every argument before it changes anything: a refused call changes nothing.
+//!
+//! The safety contract of each function is the one the FMI 2.0 standard places on the
+//! importer: pointers are either NULL or valid for the stated number of elements, and one
+//! instance is not used from two threads at once.
 // The C boundary: the one module of the layer where unsafe code is allowed.
 #![allow(non_snake_case, clippy::missing_safety_doc, unsafe_code)]
 
@@ -20,13 +26,12 @@ use super::types::{
     fmi2String, fmi2ValueReference,
 };
 
-use super::instance::Instance;
+use super::instance::{Boolean, Instance, Integer, Real, Text, VariableType};
 use super::logging::{send, CallbackFunctions, LogCategory, Logger};
 use super::machine::{Call, State, StatusKind};
 use super::registry::Registry;
 use super::state::FmuState;
 use super::state::Snapshot;
-use super::uri::file_uri_to_path;
 
 /// `fmi2CoSimulation` in `fmi2Type`; taken as a plain C int so that any value is legal.
 const FMI2_CO_SIMULATION: i32 = 1;
@@ -82,38 +87,62 @@ where
     }
 }
 
-/// A C array of `count` elements as a slice; NULL is fine only when `count` is 0.
+/// Declares one exported FMI function on an instance: `#[no_mangle] pub unsafe extern "C"`,
+/// its body run by `call` under the `Call` token of the same name (its allowed states, the
+/// name in its log messages). The body sees the checked instance as `|instance|` and returns
+/// `Result<fmi2Status, String>`.
+macro_rules! fmi_function {
+    (
+        $(#[$attribute:meta])*
+        fn $name:ident($component:ident: fmi2Component $(, $argument:ident: $type:ty)* $(,)?)
+        |$instance:ident| $body:block
+    ) => {
+        $(#[$attribute])*
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            $component: fmi2Component $(, $argument: $type)*
+        ) -> fmi2Status {
+            call($component, Call::$name, |$instance: &mut Instance| $body)
+        }
+    };
+}
+
+/// Whether a C array of `count` elements at `pointer` can be taken as a slice (`Ok(false)`:
+/// empty, the pointer is not looked at; NULL is fine only then).
+fn array_present<T>(pointer: *const T, count: usize, what: &str) -> Result<bool, String> {
+    if count == 0 {
+        return Ok(false);
+    }
+    if pointer.is_null() {
+        return Err(format!("{what} is NULL but nvr = {count}"));
+    }
+    if count > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(format!("nvr = {count} is too large"));
+    }
+    Ok(true)
+}
+
+/// A C array of `count` elements the importer passes in, as a slice.
 unsafe fn input_slice<'a, T>(
     pointer: *const T,
     count: usize,
     what: &str,
 ) -> Result<&'a [T], String> {
-    if count == 0 {
+    if !array_present(pointer, count, what)? {
         return Ok(&[]);
-    }
-    if pointer.is_null() {
-        return Err(format!("{what} is NULL but nvr = {count}"));
-    }
-    if count > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(format!("nvr = {count} is too large"));
     }
     // SAFETY: the importer guarantees `count` valid elements (see the module doc).
     Ok(unsafe { std::slice::from_raw_parts(pointer, count) })
 }
 
+/// A C array of `count` elements the importer passes for the FMU to fill, as a slice.
 unsafe fn output_slice<'a, T>(
     pointer: *mut T,
     count: usize,
     what: &str,
 ) -> Result<&'a mut [T], String> {
-    if count == 0 {
+    if !array_present(pointer, count, what)? {
         return Ok(&mut []);
-    }
-    if pointer.is_null() {
-        return Err(format!("{what} is NULL but nvr = {count}"));
-    }
-    if count > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(format!("nvr = {count} is too large"));
     }
     // SAFETY: as for `input_slice`.
     Ok(unsafe { std::slice::from_raw_parts_mut(pointer, count) })
@@ -130,24 +159,27 @@ unsafe fn c_text(text: *const c_char) -> Option<String> {
 
 // ---- §2.1.4 inquire platform and version -----------------------------------------------------
 
+/// FMI 2.0 §2.1.4: the types platform of `fmi2TypesPlatform.h`.
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
+/// FMI 2.0 §2.1.4: the version of the standard these functions implement.
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
-    c: fmi2Component,
-    loggingOn: fmi2Boolean,
-    nCategories: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
-    call(c, Call::SetDebugLogging, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.5: logging on or off, for every category or for the named ones
+    /// (`Logger::set_debug_logging`); an unknown name is refused and changes nothing.
+    fn fmi2SetDebugLogging(
+        c: fmi2Component,
+        loggingOn: fmi2Boolean,
+        nCategories: usize,
+        categories: *const fmi2String,
+    ) |instance| {
         let pointers = unsafe { input_slice(categories, nCategories, "categories") }?;
         let mut names = Vec::with_capacity(pointers.len());
         for (position, pointer) in pointers.iter().enumerate() {
@@ -157,7 +189,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         }
         instance.logger.set_debug_logging(loggingOn != 0, &names)?;
         Ok(fmi2Status::Ok)
-    })
+    }
 }
 
 // ---- §2.1.5 creation and destruction --------------------------------------------------------
@@ -205,7 +237,7 @@ macro_rules! export_fmus {
 }
 
 /// `fmi2Instantiate` over the FMUs of `registry` (exported by `export_fmus!`, which hands the
-/// registry in): catches every panic, returns NULL on any refusal.
+/// registry in): every refusal is logged and returns NULL, a panic too.
 ///
 /// # Safety
 /// As `fmi2Instantiate`: NULL or valid NUL-terminated strings and callback structure.
@@ -220,92 +252,49 @@ pub unsafe fn instantiate(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    catch_unwind(AssertUnwindSafe(|| unsafe {
-        instantiate_checked(
-            registry,
-            instance_name,
-            fmu_type,
-            guid,
-            resource_location,
-            functions,
-            logging_on,
-        )
-    }))
-    .unwrap_or(ptr::null_mut())
-}
-
-unsafe fn instantiate_checked(
-    registry: &Registry,
-    instance_name: fmi2String,
-    fmu_type: i32,
-    guid: fmi2String,
-    resource_location: fmi2String,
-    functions: *const CallbackFunctions,
-    logging_on: fmi2Boolean,
-) -> fmi2Component {
-    // SAFETY: NULL or valid during this call; the members are copied (§2.1.5).
-    let Some(functions) = (unsafe { functions.as_ref() }) else {
-        return ptr::null_mut();
-    };
-    let (callback, environment) = (functions.logger, functions.component_environment);
-    // The logger gets the host's instance name back byte for byte (also when it is not
-    // UTF-8: hosts tell their instances' messages apart by it); the lossy text is for checks.
-    // SAFETY: NULL or a NUL-terminated string (FMI 2.0 §2.1.2).
-    let c_name: CString = unsafe { instance_name.as_ref() }
-        .map(|_| unsafe { CStr::from_ptr(instance_name) }.to_owned())
-        .unwrap_or_default();
-    let name = c_name.to_string_lossy().into_owned();
-    let refuse = |message: &str| {
-        send(
-            callback,
-            environment,
-            &c_name,
-            fmi2Status::Error,
-            LogCategory::StatusError,
-            &format!("fmi2Instantiate: {message}"),
-        );
-        ptr::null_mut()
-    };
-    if name.is_empty() {
-        return refuse("instanceName is NULL or empty");
-    }
-    if fmu_type != FMI2_CO_SIMULATION {
-        return refuse(&format!(
-            "fmuType {fmu_type} is not fmi2CoSimulation: these FMUs support co-simulation only"
-        ));
-    }
-    let Some(guid) = (unsafe { c_text(guid) }) else {
-        return refuse("fmuGUID is NULL");
-    };
-    let Some((adapter, guid)) = registry.find(&guid) else {
-        return refuse(&format!(
-            "fmuGUID {guid} matches no model of this binary: modelDescription.xml and the binary do not belong together"
-        ));
-    };
-    let logger = Logger::new(callback, environment, &c_name, logging_on != 0);
-    let resource_dir = match unsafe { c_text(resource_location) } {
-        None => {
-            logger.event("fmi2Instantiate: no fmuResourceLocation given");
+    let created = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NULL or valid during this call; the members are copied (§2.1.5).
+        let functions = unsafe { functions.as_ref() }?;
+        let (callback, environment) = (functions.logger, functions.component_environment);
+        // The logger gets the host's instance name back byte for byte (also when it is not
+        // UTF-8: hosts tell their instances' messages apart by it); the lossy text is for
+        // checks.
+        // SAFETY: NULL or a NUL-terminated string (FMI 2.0 §2.1.2).
+        let c_name: CString = unsafe { instance_name.as_ref() }
+            .map(|_| unsafe { CStr::from_ptr(instance_name) }.to_owned())
+            .unwrap_or_default();
+        let refuse = |message: &str| {
+            let message = format!("fmi2Instantiate: {message}");
+            let (status, category) = (fmi2Status::Error, LogCategory::StatusError);
+            send(callback, environment, &c_name, status, category, &message);
             None
+        };
+        if c_name.as_bytes().is_empty() {
+            return refuse("instanceName is NULL or empty");
         }
-        Some(uri) => match file_uri_to_path(&uri) {
-            Ok(path) => Some(path),
-            Err(message) => {
-                logger.warning(&format!(
-                    "fmi2Instantiate: fmuResourceLocation ignored: {message}"
-                ));
-                None
-            }
-        },
-    };
-    let instance = Instance::new(adapter, guid, logger, resource_dir);
-    instance.logger.event(&format!(
-        "fmi2Instantiate: instance of {} created",
-        instance.model_name()
-    ));
-    Box::into_raw(Box::new(instance)).cast()
+        if fmu_type != FMI2_CO_SIMULATION {
+            return refuse(&format!(
+                "fmuType {fmu_type} is not fmi2CoSimulation: these FMUs support co-simulation only"
+            ));
+        }
+        let Some(guid) = (unsafe { c_text(guid) }) else {
+            return refuse("fmuGUID is NULL");
+        };
+        let Some((adapter, guid)) = registry.find(&guid) else {
+            return refuse(&format!(
+                "fmuGUID {guid} matches no model of this binary: modelDescription.xml and the binary do not belong together"
+            ));
+        };
+        let logger = Logger::new(callback, environment, &c_name, logging_on != 0);
+        let resource_location = unsafe { c_text(resource_location) };
+        let instance = Instance::new(adapter, guid, logger, resource_location.as_deref());
+        Some(Box::into_raw(Box::new(instance)).cast())
+    }));
+    created.ok().flatten().unwrap_or(ptr::null_mut())
 }
 
+/// FMI 2.0 §2.1.5: frees the instance; NULL (or a handle already freed, as far as it can be
+/// told) is ignored.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let instance_ptr = c.cast::<Instance>();
@@ -325,156 +314,94 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 
 // ---- §2.1.6 initialization, termination, resetting ------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
-    c: fmi2Component,
-    _toleranceDefined: fmi2Boolean,
-    _tolerance: fmi2Real,
-    startTime: fmi2Real,
-    stopTimeDefined: fmi2Boolean,
-    stopTime: fmi2Real,
-) -> fmi2Status {
-    call(c, Call::SetupExperiment, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.6: start and stop time (the tolerance is not used: the schemes have fixed
+    /// steps).
+    fn fmi2SetupExperiment(
+        c: fmi2Component,
+        _toleranceDefined: fmi2Boolean,
+        _tolerance: fmi2Real,
+        startTime: fmi2Real,
+        stopTimeDefined: fmi2Boolean,
+        stopTime: fmi2Real,
+    ) |instance| {
         instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, Call::EnterInitializationMode, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.6: parameters and inputs may still be set, outputs read their start values.
+    fn fmi2EnterInitializationMode(c: fmi2Component) |instance| {
         instance.enter_initialization_mode()
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, Call::ExitInitializationMode, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.6: builds the simulation from every value
+    /// (`Instance::exit_initialization_mode`).
+    fn fmi2ExitInitializationMode(c: fmi2Component) |instance| {
         instance.exit_initialization_mode()
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, Call::Terminate, |instance| instance.terminate())
+fmi_function! {
+    /// FMI 2.0 §2.1.6: the end of the run; values stay readable.
+    fn fmi2Terminate(c: fmi2Component) |instance| {
+        instance.terminate()
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, Call::Reset, |instance| instance.reset())
+fmi_function! {
+    /// FMI 2.0 §2.1.6: back to instantiated with the start values.
+    fn fmi2Reset(c: fmi2Component) |instance| {
+        instance.reset()
+    }
 }
 
 // ---- §2.1.7 getting and setting variable values ---------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    call(c, Call::GetReal, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        let out = unsafe { output_slice(value, nvr, "value") }?;
-        instance.get_real(vrs, out)
-    })
+/// FMI 2.0 §2.1.7 `fmi2Get<T>` and `fmi2Set<T>` for each `VariableType`: one body for the
+/// four types (`Instance::get`, `Instance::set`).
+macro_rules! get_set_functions {
+    ($($get:ident, $set:ident: $type:ty;)*) => {$(
+        fmi_function! {
+            /// FMI 2.0 §2.1.7: the values of the `nvr` variables `vr` into `value`, written only
+            /// when every value reference names a variable of this type (`Instance::get`).
+            fn $get(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut <$type as VariableType>::C,
+            ) |instance| {
+                let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+                let out = unsafe { output_slice(value, nvr, "value") }?;
+                instance.get::<$type>(vrs, out)
+            }
+        }
+
+        fmi_function! {
+            /// FMI 2.0 §2.1.7: sets the `nvr` variables `vr` (each of this type, settable in
+            /// this state by §4.2.4, its value within bounds) to `value`, all or none
+            /// (`Instance::set`).
+            fn $set(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const <$type as VariableType>::C,
+            ) |instance| {
+                let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
+                let values = unsafe { input_slice(value, nvr, "value") }?;
+                instance.set::<$type>(vrs, values)
+            }
+        }
+    )*};
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    call(c, Call::GetInteger, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        let out = unsafe { output_slice(value, nvr, "value") }?;
-        instance.get_integer(vrs, out)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    call(c, Call::GetBoolean, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        let out = unsafe { output_slice(value, nvr, "value") }?;
-        instance.get_boolean(vrs, out)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    call(c, Call::GetString, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        unsafe { output_slice(value, nvr, "value") }?;
-        instance.check_no_such_variables(vrs, "String")
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    call(c, Call::SetReal, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        let values = unsafe { input_slice(value, nvr, "value") }?;
-        instance.set_real(vrs, values)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    call(c, Call::SetInteger, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        let values = unsafe { input_slice(value, nvr, "value") }?;
-        instance.set_integer(vrs, values)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    call(c, Call::SetBoolean, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        let values = unsafe { input_slice(value, nvr, "value") }?;
-        instance.set_boolean(vrs, values)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2String,
-) -> fmi2Status {
-    call(c, Call::SetString, |instance| {
-        let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
-        unsafe { input_slice(value, nvr, "value") }?;
-        instance.check_no_such_variables(vrs, "String")
-    })
+get_set_functions! {
+    fmi2GetReal, fmi2SetReal: Real;
+    fmi2GetInteger, fmi2SetInteger: Integer;
+    fmi2GetBoolean, fmi2SetBoolean: Boolean;
+    fmi2GetString, fmi2SetString: Text;
 }
 
 // ---- §2.1.8 FMU state ------------------------------------------------------------------------
@@ -515,33 +442,28 @@ unsafe fn store_fmu_state(
     Ok(fmi2Status::Ok)
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
-    c: fmi2Component,
-    FMUstate: *mut fmi2FMUstate,
-) -> fmi2Status {
-    call(c, Call::GetFMUstate, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.8: a copy of everything that changes, in `*FMUstate` (a new state when it
+    /// is NULL, else the one there, overwritten).
+    fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) |instance| {
         let snapshot = instance.snapshot();
         unsafe { store_fmu_state(instance, FMUstate, snapshot) }
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    call(c, Call::SetFMUstate, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.8: the instance continues as the one the state was taken from; the state
+    /// stays usable.
+    fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) |instance| {
         let object = unsafe { fmu_state(instance, FMUstate) }?;
         instance.restore(&object.snapshot)
-    })
+    }
 }
 
-/// §2.1.8: frees the state and sets `*FMUstate` to NULL; a NULL `FMUstate` or `*FMUstate` is
-/// ignored.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
-    c: fmi2Component,
-    FMUstate: *mut fmi2FMUstate,
-) -> fmi2Status {
-    call(c, Call::FreeFMUstate, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.8: frees the state and sets `*FMUstate` to NULL; a NULL `FMUstate` or
+    /// `*FMUstate` is ignored.
+    fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) |instance| {
         // SAFETY: NULL or a valid location for one fmi2FMUstate.
         let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
             return Ok(fmi2Status::Ok);
@@ -556,16 +478,16 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         drop(unsafe { Box::from_raw(ptr::from_mut(object)) });
         *slot = ptr::null_mut();
         Ok(fmi2Status::Ok)
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    call(c, Call::SerializedFMUstateSize, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.8: the length of the state's bytes (the format in `super::state`).
+    fn fmi2SerializedFMUstateSize(
+        c: fmi2Component,
+        FMUstate: fmi2FMUstate,
+        size: *mut usize,
+    ) |instance| {
         let object = unsafe { fmu_state(instance, FMUstate) }?;
         let out = unsafe { output_slice(size, 1, "size") }?;
         let bytes = instance.serialize_snapshot(&object.snapshot);
@@ -573,17 +495,18 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             *slot = bytes.len();
         }
         Ok(fmi2Status::Ok)
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    serializedState: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    call(c, Call::SerializeFMUstate, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.8: the state's bytes into `serializedState`, which holds exactly
+    /// `fmi2SerializedFMUstateSize` of them.
+    fn fmi2SerializeFMUstate(
+        c: fmi2Component,
+        FMUstate: fmi2FMUstate,
+        serializedState: *mut fmi2Byte,
+        size: usize,
+    ) |instance| {
         let object = unsafe { fmu_state(instance, FMUstate) }?;
         let bytes = instance.serialize_snapshot(&object.snapshot);
         if size != bytes.len() {
@@ -595,17 +518,18 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         let out = unsafe { output_slice(serializedState, size, "serializedState") }?;
         out.copy_from_slice(&bytes);
         Ok(fmi2Status::Ok)
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: fmi2Component,
-    serializedState: *const fmi2Byte,
-    size: usize,
-    FMUstate: *mut fmi2FMUstate,
-) -> fmi2Status {
-    call(c, Call::DeSerializeFMUstate, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.8: a state from bytes of `fmi2SerializeFMUstate`, every field checked
+    /// (`Instance::snapshot_from_bytes`) before `*FMUstate` is written.
+    fn fmi2DeSerializeFMUstate(
+        c: fmi2Component,
+        serializedState: *const fmi2Byte,
+        size: usize,
+        FMUstate: *mut fmi2FMUstate,
+    ) |instance| {
         if FMUstate.is_null() {
             return Err("FMUstate is NULL".to_owned());
         }
@@ -617,162 +541,132 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             .snapshot_from_bytes(bytes)
             .map_err(|message| format!("serialized state refused: {message}"))?;
         unsafe { store_fmu_state(instance, FMUstate, snapshot) }
-    })
+    }
 }
 
 // ---- §2.1.9 directional derivatives ------------------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-    c: fmi2Component,
-    vUnknown_ref: *const fmi2ValueReference,
-    nUnknown: usize,
-    vKnown_ref: *const fmi2ValueReference,
-    nKnown: usize,
-    dvKnown: *const fmi2Real,
-    dvUnknown: *mut fmi2Real,
-) -> fmi2Status {
-    call(c, Call::GetDirectionalDerivative, |instance| {
+fmi_function! {
+    /// FMI 2.0 §2.1.9: `dvUnknown = J · dvKnown` for outputs over inputs
+    /// (`Instance::directional_derivative`).
+    fn fmi2GetDirectionalDerivative(
+        c: fmi2Component,
+        vUnknown_ref: *const fmi2ValueReference,
+        nUnknown: usize,
+        vKnown_ref: *const fmi2ValueReference,
+        nKnown: usize,
+        dvKnown: *const fmi2Real,
+        dvUnknown: *mut fmi2Real,
+    ) |instance| {
         let unknowns = unsafe { input_slice(vUnknown_ref, nUnknown, "vUnknown_ref") }?;
         let knowns = unsafe { input_slice(vKnown_ref, nKnown, "vKnown_ref") }?;
         let seed = unsafe { input_slice(dvKnown, nKnown, "dvKnown") }?;
         let out = unsafe { output_slice(dvUnknown, nUnknown, "dvUnknown") }?;
         instance.directional_derivative(unknowns, knowns, seed, out)
-    })
+    }
 }
 
 // ---- §4.2.1 transfer of input/output values and parameters ----------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    order: *const fmi2Integer,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    call(c, Call::SetRealInputDerivatives, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.1: 1st or 2nd derivatives of Real inputs for the next step.
+    fn fmi2SetRealInputDerivatives(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        nvr: usize,
+        order: *const fmi2Integer,
+        value: *const fmi2Real,
+    ) |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         let orders = unsafe { input_slice(order, nvr, "order") }?;
         let values = unsafe { input_slice(value, nvr, "value") }?;
         instance.set_real_input_derivatives(vrs, orders, values)
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    order: *const fmi2Integer,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    call(c, Call::GetRealOutputDerivatives, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.1: derivatives of Real outputs up to `maxOutputDerivativeOrder`.
+    fn fmi2GetRealOutputDerivatives(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        nvr: usize,
+        order: *const fmi2Integer,
+        value: *mut fmi2Real,
+    ) |instance| {
         let vrs = unsafe { input_slice(vr, nvr, "vr") }?;
         let orders = unsafe { input_slice(order, nvr, "order") }?;
         let out = unsafe { output_slice(value, nvr, "value") }?;
         instance.get_real_output_derivatives(vrs, orders, out)
-    })
+    }
 }
 
 // ---- §4.2.2 computation ---------------------------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
-    c: fmi2Component,
-    currentCommunicationPoint: fmi2Real,
-    communicationStepSize: fmi2Real,
-    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-) -> fmi2Status {
-    call(c, Call::DoStep, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.2: integrates from `currentCommunicationPoint` (the FMU's time) exactly to
+    /// `currentCommunicationPoint + communicationStepSize` (`Instance::do_step`).
+    fn fmi2DoStep(
+        c: fmi2Component,
+        currentCommunicationPoint: fmi2Real,
+        communicationStepSize: fmi2Real,
+        _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    ) |instance| {
         instance.do_step(currentCommunicationPoint, communicationStepSize)
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    // Allowed in stepInProgress only, which is never entered: `Call::check` refuses it and
-    // says why.
-    call(c, Call::CancelStep, |_| Ok(fmi2Status::Ok))
+fmi_function! {
+    /// FMI 2.0 §4.2.2: allowed in stepInProgress only, which is never entered (`fmi2DoStep` is
+    /// synchronous): `Call::check` refuses it and says why.
+    fn fmi2CancelStep(c: fmi2Component) |_instance| {
+        Ok(fmi2Status::Ok)
+    }
 }
 
 // ---- §4.2.3 retrieving the slave status -----------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
-    c: fmi2Component,
-    s: i32,
-    value: *mut fmi2Status,
-) -> fmi2Status {
-    call(c, Call::GetStatus, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.3: no status of this kind is available (`fmi2Discard`).
+    fn fmi2GetStatus(c: fmi2Component, s: i32, value: *mut fmi2Status) |instance| {
         let kind = StatusKind::from_c(s)?;
         unsafe { output_slice(value, 1, "value") }?;
         instance.get_status(kind)
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
-    c: fmi2Component,
-    s: i32,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    call(c, Call::GetRealStatus, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.3: `fmi2LastSuccessfulTime`, the time the last step reached.
+    fn fmi2GetRealStatus(c: fmi2Component, s: i32, value: *mut fmi2Real) |instance| {
         let kind = StatusKind::from_c(s)?;
         let out = unsafe { output_slice(value, 1, "value") }?;
-        let mut result = 0.0;
-        let status = instance.get_real_status(kind, &mut result)?;
-        if status == fmi2Status::Ok {
-            if let Some(slot) = out.first_mut() {
-                *slot = result;
-            }
-        }
-        Ok(status)
-    })
+        instance.get_real_status(kind, out)
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: fmi2Component,
-    s: i32,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    call(c, Call::GetIntegerStatus, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.3: no Integer status is available (`fmi2Discard`).
+    fn fmi2GetIntegerStatus(c: fmi2Component, s: i32, value: *mut fmi2Integer) |instance| {
         let kind = StatusKind::from_c(s)?;
         unsafe { output_slice(value, 1, "value") }?;
         instance.get_integer_status(kind)
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: fmi2Component,
-    s: i32,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    call(c, Call::GetBooleanStatus, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.3: `fmi2Terminated`, true once a step stopped at the end of the model's
+    /// domain.
+    fn fmi2GetBooleanStatus(c: fmi2Component, s: i32, value: *mut fmi2Boolean) |instance| {
         let kind = StatusKind::from_c(s)?;
         let out = unsafe { output_slice(value, 1, "value") }?;
-        let mut result = 0;
-        let status = instance.get_boolean_status(kind, &mut result)?;
-        if status == fmi2Status::Ok {
-            if let Some(slot) = out.first_mut() {
-                *slot = result;
-            }
-        }
-        Ok(status)
-    })
+        instance.get_boolean_status(kind, out)
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    c: fmi2Component,
-    s: i32,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    call(c, Call::GetStringStatus, |instance| {
+fmi_function! {
+    /// FMI 2.0 §4.2.3: no String status is available (`fmi2Discard`).
+    fn fmi2GetStringStatus(c: fmi2Component, s: i32, value: *mut fmi2String) |instance| {
         let kind = StatusKind::from_c(s)?;
         unsafe { output_slice(value, 1, "value") }?;
         instance.get_string_status(kind)
-    })
+    }
 }

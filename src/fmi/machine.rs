@@ -114,11 +114,13 @@ impl StatusKind {
     }
 }
 
-/// Declares `Call` from `Variant => mask` pairs: the exported name is `fmi2` + the variant.
+/// Declares `Call` from `function => mask` pairs: each variant is spelled as the exported C
+/// function it guards, so one token gives the function its Rust name, its C symbol (the
+/// `fmi_function!` of `exports`), the name its log messages carry and its allowed states.
 macro_rules! calls {
     ($($variant:ident => $mask:expr),* $(,)?) => {
         /// An FMI function guarded by the state machine.
-        #[allow(clippy::upper_case_acronyms)]
+        #[allow(non_camel_case_types)]
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
         pub enum Call {
             $($variant),*
@@ -130,7 +132,7 @@ macro_rules! calls {
             /// The exported C name, e.g. `fmi2DoStep`.
             pub fn name(self) -> &'static str {
                 match self {
-                    $(Call::$variant => concat!("fmi2", stringify!($variant))),*
+                    $(Call::$variant => stringify!($variant)),*
                 }
             }
 
@@ -145,36 +147,36 @@ macro_rules! calls {
 }
 
 calls! {
-    SetDebugLogging => allowed::SET_DEBUG_LOGGING,
-    SetupExperiment => allowed::SETUP_EXPERIMENT,
-    EnterInitializationMode => allowed::ENTER_INITIALIZATION_MODE,
-    ExitInitializationMode => allowed::EXIT_INITIALIZATION_MODE,
-    Terminate => allowed::TERMINATE,
-    Reset => allowed::RESET,
-    GetReal => allowed::GET_VALUES,
-    GetInteger => allowed::GET_VALUES,
-    GetBoolean => allowed::GET_VALUES,
-    GetString => allowed::GET_VALUES,
-    SetReal => allowed::SET_VALUES,
-    SetInteger => allowed::SET_VALUES,
-    SetBoolean => allowed::SET_VALUES,
-    SetString => allowed::SET_VALUES,
-    GetFMUstate => allowed::FMU_STATE,
-    SetFMUstate => allowed::FMU_STATE,
-    FreeFMUstate => allowed::FMU_STATE,
-    SerializedFMUstateSize => allowed::FMU_STATE,
-    SerializeFMUstate => allowed::FMU_STATE,
-    DeSerializeFMUstate => allowed::FMU_STATE,
-    GetDirectionalDerivative => allowed::DIRECTIONAL_DERIVATIVE,
-    SetRealInputDerivatives => allowed::SET_REAL_INPUT_DERIVATIVES,
-    GetRealOutputDerivatives => allowed::GET_REAL_OUTPUT_DERIVATIVES,
-    DoStep => allowed::DO_STEP,
-    CancelStep => allowed::CANCEL_STEP,
-    GetStatus => allowed::GET_STATUS,
-    GetRealStatus => allowed::GET_STATUS,
-    GetIntegerStatus => allowed::GET_STATUS,
-    GetBooleanStatus => allowed::GET_STATUS,
-    GetStringStatus => allowed::GET_STATUS,
+    fmi2SetDebugLogging => allowed::SET_DEBUG_LOGGING,
+    fmi2SetupExperiment => allowed::SETUP_EXPERIMENT,
+    fmi2EnterInitializationMode => allowed::ENTER_INITIALIZATION_MODE,
+    fmi2ExitInitializationMode => allowed::EXIT_INITIALIZATION_MODE,
+    fmi2Terminate => allowed::TERMINATE,
+    fmi2Reset => allowed::RESET,
+    fmi2GetReal => allowed::GET_VALUES,
+    fmi2GetInteger => allowed::GET_VALUES,
+    fmi2GetBoolean => allowed::GET_VALUES,
+    fmi2GetString => allowed::GET_VALUES,
+    fmi2SetReal => allowed::SET_VALUES,
+    fmi2SetInteger => allowed::SET_VALUES,
+    fmi2SetBoolean => allowed::SET_VALUES,
+    fmi2SetString => allowed::SET_VALUES,
+    fmi2GetFMUstate => allowed::FMU_STATE,
+    fmi2SetFMUstate => allowed::FMU_STATE,
+    fmi2FreeFMUstate => allowed::FMU_STATE,
+    fmi2SerializedFMUstateSize => allowed::FMU_STATE,
+    fmi2SerializeFMUstate => allowed::FMU_STATE,
+    fmi2DeSerializeFMUstate => allowed::FMU_STATE,
+    fmi2GetDirectionalDerivative => allowed::DIRECTIONAL_DERIVATIVE,
+    fmi2SetRealInputDerivatives => allowed::SET_REAL_INPUT_DERIVATIVES,
+    fmi2GetRealOutputDerivatives => allowed::GET_REAL_OUTPUT_DERIVATIVES,
+    fmi2DoStep => allowed::DO_STEP,
+    fmi2CancelStep => allowed::CANCEL_STEP,
+    fmi2GetStatus => allowed::GET_STATUS,
+    fmi2GetRealStatus => allowed::GET_STATUS,
+    fmi2GetIntegerStatus => allowed::GET_STATUS,
+    fmi2GetBooleanStatus => allowed::GET_STATUS,
+    fmi2GetStringStatus => allowed::GET_STATUS,
 }
 
 impl Call {
@@ -185,7 +187,7 @@ impl Call {
             return Ok(());
         }
         let mut message = format!("{} is not allowed in state {}", self.name(), state.name());
-        if self == Call::CancelStep {
+        if self == Call::fmi2CancelStep {
             // stepInProgress is never entered (fmi2DoStep is synchronous).
             message.push_str(
                 ": not supported, fmi2DoStep is synchronous, there is never a step to cancel",

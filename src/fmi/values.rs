@@ -159,6 +159,15 @@ impl Values {
         }
     }
 
+    /// Stores `value` at `index`, which must hold a value of the same type.
+    pub fn set_at(&mut self, index: usize, value: Value) -> Result<(), String> {
+        match value {
+            Value::Real(value) => self.set_real_at(index, value),
+            Value::Integer(value) => self.set_integer_at(index, value),
+            Value::Boolean(value) => self.set_boolean_at(index, value),
+        }
+    }
+
     pub fn set_real(&mut self, name: &str, value: f64) -> Result<(), String> {
         let index = self.index_of(name)?;
         self.set_real_at(index, value)
