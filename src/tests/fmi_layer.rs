@@ -3,8 +3,8 @@
 use std::ffi::CString;
 use std::ptr;
 
+use super::driver::NO_LOGGER;
 use crate::fmi::exports::*;
-use crate::fmi::logging::CallbackFunctions;
 use crate::fmi::types::{fmi2Component, fmi2Status};
 use crate::fmi::FmuAdapter;
 use crate::fmi2Instantiate;
@@ -17,14 +17,6 @@ fn toy() -> &'static crate::fmi::FmuDescription {
 fn vr(name: &str) -> u32 {
     toy().index_of(name).map(|i| i as u32).unwrap_or(u32::MAX)
 }
-
-const NO_LOGGER: CallbackFunctions = CallbackFunctions {
-    logger: None,
-    allocate_memory: None,
-    free_memory: None,
-    step_finished: None,
-    component_environment: ptr::null_mut(),
-};
 
 fn instantiate(guid: &str) -> fmi2Component {
     let name = CString::new("toy").unwrap();
