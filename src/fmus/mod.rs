@@ -201,6 +201,38 @@ pub const MONITOR: &[Output<crate::model::SleeperResponse>] = &[
     },
 ];
 
+/// The car body and bogie outputs VehicleTrack.fmu and Vehicle.fmu share. `{datum}` in a
+/// description says where the displacements are measured from (`Table::body_outputs`).
+const BODY_OUTPUTS: &[Output<crate::model::BodyOutputs>] = &[
+    Output {
+        name: "carBody.displacement",
+        description: "Car body displacement w_c (downward){datum}",
+        unit: "m",
+        display_unit: Some("mm"),
+        value: |b| b.car_body_displacement,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "bogie.displacement",
+        description: "Bogie displacement w_t (downward){datum}",
+        unit: "m",
+        display_unit: Some("mm"),
+        value: |b| b.bogie_displacement,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "bogie.pitch",
+        description: "Bogie pitch angle psi (positive lowers the front)",
+        unit: "rad",
+        display_unit: None,
+        value: |b| b.bogie_pitch,
+        rate: None,
+        depends_on: &[],
+    },
+];
+
 /// The name of a per-wheel variable (`wheel` 1-based).
 pub(crate) fn wheel_name(wheel: usize, field: &str) -> String {
     format!("wheel[{wheel}].{field}")
@@ -356,6 +388,16 @@ impl Table {
             self.output(output, wheel);
         }
         OutputBlock { first, outputs }
+    }
+
+    /// The car body and bogie outputs (`BODY_OUTPUTS`), their displacements measured from
+    /// `datum` (what follows "(downward)" in their descriptions; empty for the track's datum).
+    pub(crate) fn body_outputs(&mut self, datum: &str) -> OutputBlock<crate::model::BodyOutputs> {
+        let block = self.outputs(BODY_OUTPUTS, None);
+        for variable in &mut self.variables[block.first..] {
+            variable.description = variable.description.replace("{datum}", datum);
+        }
+        block
     }
 
     /// The same block for wheel 1, then for wheel 2.

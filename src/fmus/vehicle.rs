@@ -87,36 +87,6 @@ const WHEEL_OUTPUTS: &[Output<VehicleWheelOutputs>] = &[
     },
 ];
 
-const BODY_OUTPUTS: &[Output<BodyOutputs>] = &[
-    Output {
-        name: "carBody.displacement",
-        description: "Car body displacement w_c (downward), in the vehicle datum",
-        unit: "m",
-        display_unit: Some("mm"),
-        value: |b| b.car_body_displacement,
-        rate: None,
-        depends_on: &[],
-    },
-    Output {
-        name: "bogie.displacement",
-        description: "Bogie displacement w_t (downward), in the vehicle datum",
-        unit: "m",
-        display_unit: Some("mm"),
-        value: |b| b.bogie_displacement,
-        rate: None,
-        depends_on: &[],
-    },
-    Output {
-        name: "bogie.pitch",
-        description: "Bogie pitch angle psi (positive lowers the front)",
-        unit: "rad",
-        display_unit: None,
-        value: |b| b.bogie_pitch,
-        rate: None,
-        depends_on: &[],
-    },
-];
-
 /// Where the inputs and outputs sit in the table (value references).
 #[derive(Clone, Copy)]
 struct Layout {
@@ -152,7 +122,7 @@ fn build() -> (FmuDescription, Layout) {
     let acceleration = table.input(&ACCELERATION, None, defaults.acceleration);
     let slip = table.wheel_inputs(&SLIP_VELOCITY, defaults.slip);
     let wheels = table.wheel_outputs(WHEEL_OUTPUTS);
-    let body = table.outputs(BODY_OUTPUTS, None);
+    let body = table.body_outputs(", in the vehicle datum");
     let description = super::fmu_description(
         "Vehicle",
         "Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact \

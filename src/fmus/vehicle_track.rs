@@ -81,36 +81,6 @@ const WHEEL_OUTPUTS: &[Output<WheelOutputs>] = &[
     },
 ];
 
-const BODY_OUTPUTS: &[Output<BodyOutputs>] = &[
-    Output {
-        name: "carBody.displacement",
-        description: "Car body displacement w_c (downward)",
-        unit: "m",
-        display_unit: Some("mm"),
-        value: |b| b.car_body_displacement,
-        rate: None,
-        depends_on: &[],
-    },
-    Output {
-        name: "bogie.displacement",
-        description: "Bogie displacement w_t (downward)",
-        unit: "m",
-        display_unit: Some("mm"),
-        value: |b| b.bogie_displacement,
-        rate: None,
-        depends_on: &[],
-    },
-    Output {
-        name: "bogie.pitch",
-        description: "Bogie pitch angle psi (positive lowers the front)",
-        unit: "rad",
-        display_unit: None,
-        value: |b| b.bogie_pitch,
-        rate: None,
-        depends_on: &[],
-    },
-];
-
 /// Where the inputs and outputs sit in the table (value references).
 #[derive(Clone, Copy)]
 struct Layout {
@@ -151,7 +121,7 @@ fn build() -> (FmuDescription, Layout) {
     let acceleration = table.input(&ACCELERATION, None, defaults.acceleration);
     let slip = table.wheel_inputs(&SLIP_VELOCITY, defaults.slip);
     let wheels = table.wheel_outputs(WHEEL_OUTPUTS);
-    let body = table.outputs(BODY_OUTPUTS, None);
+    let body = table.body_outputs("");
     let monitor = table.outputs(MONITOR, None);
     // Last, so that adding it moved no value reference of the variables before it.
     table.push(parameters::solver_method_variable());
