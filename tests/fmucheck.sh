@@ -4,19 +4,16 @@
 # checker or logged by the FMU, fails the run.
 #
 #   usage: tests/fmucheck.sh [FMU_DIR]     (default target/fmu)
-#   the checker binary comes from $FMUCHECK (.ci/run builds it from ../shared/tools/fmucheck);
-#   without it this check says that it is skipped and succeeds.
+#   the checker binary is $FMUCHECK, by default the one tests/setup.sh builds into
+#   .cache/fmucheck; without it this check fails.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 fmu_dir="${1:-target/fmu}"
+checker="${FMUCHECK:-.cache/fmucheck/bin/fmuCheck.linux64}"
 
-if [[ -z "${FMUCHECK:-}" ]]; then
-    echo "FMI Compliance Checker: SKIPPED (set FMUCHECK to the path of fmuCheck.linux64 to run it;"
-    echo "  .ci/run builds it with ../shared/tools/fmucheck/build.sh)"
-    exit 0
-fi
-if [[ ! -x "$FMUCHECK" ]]; then
-    echo "FAILED: FMUCHECK=$FMUCHECK is not an executable" >&2
+if [[ ! -x "$checker" ]]; then
+    echo "FAILED: no FMI Compliance Checker at $checker: tests/setup.sh builds it" >&2
+    echo "  (or set FMUCHECK to the path of fmuCheck.linux64)" >&2
     exit 1
 fi
 
@@ -41,7 +38,7 @@ for fmu in "${fmus[@]}"; do
         mkdir -p "$work/tmp-$name"
         # -l 3: report warnings and errors; -s: S1's duration rounded down to 0.25 s.
         set +e
-        "$FMUCHECK" -k cs -h "$step" -s 0.25 -l 3 -o "$work/$name.csv" -t "$work/tmp-$name" \
+        "$checker" -k cs -h "$step" -s 0.25 -l 3 -o "$work/$name.csv" -t "$work/tmp-$name" \
             "$fmu" >"$log" 2>&1
         rc=$?
         set -e

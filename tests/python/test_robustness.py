@@ -400,7 +400,7 @@ def test_platform_and_version(vt):
 def test_only_fmi2_symbols_are_exported(vt):
     nm = shutil.which("nm")
     if nm is None:
-        pytest.skip("nm (binutils) is not installed")
+        pytest.fail("nm (binutils) is not installed: tests/setup.sh installs it", pytrace=False)
     out = subprocess.run([nm, "-D", "--defined-only", str(vt.library_path)], capture_output=True, text=True, check=True)
     symbols = {line.split()[-1] for line in out.stdout.splitlines() if line.split()[1] in "TtDdBbRrVvWw"}
     assert set(F.SIGNATURES) <= symbols
@@ -1124,7 +1124,7 @@ def test_valgrind_finds_no_leak_and_no_invalid_access():
     # tests/leaks/run.sh: 50 cycles of a C driver under memcheck (about 3 s).
     for tool in ("valgrind", "gcc", "unzip"):
         if shutil.which(tool) is None:
-            pytest.skip(f"{tool} is not installed")
+            pytest.fail(f"{tool} is not installed: tests/setup.sh installs it", pytrace=False)
     result = subprocess.run(
         [str(REPO_ROOT / "tests" / "leaks" / "run.sh"), "50"],
         capture_output=True,
