@@ -256,9 +256,8 @@ pub unsafe fn instantiate(
         // SAFETY: NULL or valid during this call; the members are copied (§2.1.5).
         let functions = unsafe { functions.as_ref() }?;
         let (callback, environment) = (functions.logger, functions.component_environment);
-        // The logger gets the host's instance name back byte for byte (also when it is not
-        // UTF-8: hosts tell their instances' messages apart by it); the lossy text is for
-        // checks.
+        // The logger gets the host's instance name back byte for byte, also when it is not
+        // UTF-8: hosts tell their instances' messages apart by it.
         // SAFETY: NULL or a NUL-terminated string (FMI 2.0 §2.1.2).
         let c_name: CString = unsafe { instance_name.as_ref() }
             .map(|_| unsafe { CStr::from_ptr(instance_name) }.to_owned())
