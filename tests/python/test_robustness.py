@@ -203,7 +203,7 @@ def test_platform_and_version(vt):
 def test_only_fmi2_symbols_are_exported(vt):
     nm = shutil.which("nm")
     if nm is None:
-        pytest.fail("nm (binutils) is not installed", pytrace=False)
+        pytest.fail("nm (binutils) is not installed: tests/setup.sh installs it", pytrace=False)
     out = subprocess.run(
         [nm, "-D", "--defined-only", str(vt.library_path)],
         capture_output=True,
