@@ -26,8 +26,8 @@ const GROUPS: [(Causality, &str, &str); 4] = [
     (
         Causality::Input,
         "Inputs",
-        "Set between communication steps, with first and second derivatives if the master \
-         likes (`fmi2SetRealInputDerivatives`).",
+        "Set between communication steps, optionally with first and second derivatives \
+         (`fmi2SetRealInputDerivatives`).",
     ),
     (
         Causality::Output,
