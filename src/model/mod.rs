@@ -15,6 +15,7 @@ pub mod integrator;
 pub mod motion;
 pub mod outputs;
 pub mod params;
+pub mod polygon;
 pub mod scenarios;
 mod shift;
 pub mod split;
