@@ -16,6 +16,7 @@ pub mod motion;
 pub mod outputs;
 pub mod params;
 pub mod polygon;
+pub mod rail_profile;
 pub mod scenarios;
 mod shift;
 pub mod split;
