@@ -33,7 +33,8 @@ pub const MAX_CACHED_SAMPLES: usize = 1 << 20;
 /// The wavelengths a band may span (m): below a centimetre the contact patch filters a profile
 /// anyway (and the grid would get very fine); above 10 km a wave is a gradient, not a profile.
 pub const WAVELENGTH_LIMITS: (f64, f64) = (0.01, 10_000.0);
-/// |x| beyond which η is NaN (m): the grid phases `Ω_c x` lose digits beyond it.
+/// |x| beyond which η is NaN (m): the grid phases `Ω_c x` lose digits beyond it (at 10⁸ m
+/// their rounding is 10⁻⁷ rad on FRA's band, 10⁻⁵ rad for a 1 cm shortest wavelength).
 pub const MAX_POSITION: f64 = 1e8;
 /// Sinusoids are summed in this many interleaved partial sums (vector lanes), in a fixed order.
 const LANES: usize = 4;
