@@ -6,6 +6,7 @@
 
 pub mod braking;
 pub mod coupling;
+pub mod cross;
 #[allow(unsafe_code)] // the C boundary: loads the FMU binary and calls it
 pub mod importer;
 pub mod main_job;

@@ -8,9 +8,40 @@ use fmu_build::master::{self, RunSettings, Scheme};
 use fmu_build::{braking, main_job, package, ssp};
 use railvti::model::Scenario;
 
+/// The command line without `--platforms LIST` (which may stand anywhere after the command).
+fn args() -> impl Iterator<Item = String> {
+    let mut skip_next = false;
+    std::env::args().filter(move |arg| {
+        let skip = skip_next || arg.starts_with("--platforms");
+        skip_next = arg == "--platforms";
+        !skip
+    })
+}
+
+/// `--platforms linux64,win64` (or `--platforms=…`): the platforms `package` builds; by
+/// default the host's and, on Linux, win64.
+fn platforms() -> Result<Vec<package::Platform>, String> {
+    let mut list = None;
+    let mut all = std::env::args();
+    while let Some(arg) = all.next() {
+        if arg == "--platforms" {
+            list = Some(
+                all.next()
+                    .ok_or("--platforms needs a list, e.g. linux64,win64")?,
+            );
+        } else if let Some(value) = arg.strip_prefix("--platforms=") {
+            list = Some(value.to_owned());
+        }
+    }
+    match list {
+        Some(list) => package::Platform::parse_list(&list),
+        None => Ok(package::default_platforms()),
+    }
+}
+
 /// The optional `[scenario]` argument at `position` (S1–S4).
 fn scenario_arg(position: usize, default: Scenario) -> Result<Scenario, String> {
-    match std::env::args().nth(position) {
+    match args().nth(position) {
         Some(name) => Scenario::from_name(&name).ok_or(format!("unknown scenario {name}")),
         None => Ok(default),
     }
@@ -18,7 +49,7 @@ fn scenario_arg(position: usize, default: Scenario) -> Result<Scenario, String> 
 
 /// The optional `[step_s]` argument at `position`: a positive communication step in seconds.
 fn step_arg(position: usize) -> Result<f64, String> {
-    match std::env::args().nth(position) {
+    match args().nth(position) {
         Some(text) => text
             .parse::<f64>()
             .ok()
@@ -55,7 +86,7 @@ fn braking_job(root: &std::path::Path, split: bool) -> Result<(), String> {
 }
 
 fn is_s5() -> bool {
-    std::env::args()
+    args()
         .nth(2)
         .is_some_and(|name| name.eq_ignore_ascii_case("S5"))
 }
@@ -89,7 +120,7 @@ fn split_job(root: &std::path::Path) -> Result<(), String> {
     }
     let scenario = scenario_arg(2, Scenario::S1)?;
     let step = step_arg(3)?;
-    let scheme = match std::env::args().nth(4) {
+    let scheme = match args().nth(4) {
         Some(name) => parse_scheme(&name)?,
         None => Scheme::Recommended,
     };
@@ -129,7 +160,7 @@ fn parse_scheme(name: &str) -> Result<Scheme, String> {
 /// `convergence [scenario] [scheme]`: every scheme (or one) and step against VehicleTrack.fmu.
 fn convergence_job(root: &std::path::Path) -> Result<(), String> {
     let scenario = scenario_arg(2, Scenario::S4)?;
-    let schemes = match std::env::args().nth(3) {
+    let schemes = match args().nth(3) {
         Some(name) => vec![parse_scheme(&name)?],
         None => Scheme::ALL.to_vec(),
     };
@@ -152,9 +183,11 @@ fn convergence_job(root: &std::path::Path) -> Result<(), String> {
 const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4|S5] [step_s]
                  | split [S1|S2|S3|S4|S5] [step_s] [recommended|gauss-seidel|jacobi|iterative
                                            |iterative-three-point]
-                 | convergence [S4] [scheme] | ssp>
+                 | convergence [S4] [scheme] | ssp>  [--platforms linux64,win64]
   xml      write modelDescription/<ModelIdentifier>.xml for every FMU
-  package  build the release binary and write target/fmu/<ModelIdentifier>.fmu
+  package  build the release binaries and write target/fmu/<ModelIdentifier>.fmu
+           (every command that packages: --platforms linux64,win64 by default on Linux,
+           win64 cross-built; --platforms linux64 for a quick local build)
   run      package, then run a MODEL.md scenario (default S1, step 78 us) through
            target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv;
            S5 (braking over a flat) couples a brake model and prints the stopping
@@ -169,19 +202,22 @@ const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4|S5] [ste
   ssp      package, then write target/fmu/VehicleTrack-split.ssp";
 
 fn main() -> ExitCode {
-    let command = std::env::args().nth(1).unwrap_or_default();
+    let command = args().nth(1).unwrap_or_default();
     let root = package::workspace_root();
     let adapters = railvti::fmus::adapters();
+    let build_fmus = |out: &std::path::Path| {
+        platforms().and_then(|platforms| package::package_for(adapters, out, &platforms))
+    };
     let result = match command.as_str() {
         "xml" => package::write_model_descriptions(adapters, &root.join("modelDescription")),
-        "package" => package::package(adapters, &root.join("target").join("fmu")),
-        "run" => package::package(adapters, &root.join("target").join("fmu"))
+        "package" => build_fmus(&root.join("target").join("fmu")),
+        "run" => build_fmus(&root.join("target").join("fmu"))
             .and_then(|paths| main_job(&root).map(|()| paths)),
-        "split" => package::package(adapters, &root.join("target").join("fmu"))
+        "split" => build_fmus(&root.join("target").join("fmu"))
             .and_then(|paths| split_job(&root).map(|()| paths)),
-        "convergence" => package::package(adapters, &root.join("target").join("fmu"))
+        "convergence" => build_fmus(&root.join("target").join("fmu"))
             .and_then(|paths| convergence_job(&root).map(|()| paths)),
-        "ssp" => package::package(adapters, &root.join("target").join("fmu")).and_then(|_| {
+        "ssp" => build_fmus(&root.join("target").join("fmu")).and_then(|_| {
             let fmu_dir = root.join("target").join("fmu");
             ssp::write_ssp(&fmu_dir, &fmu_dir.join("VehicleTrack-split.ssp")).map(|p| vec![p])
         }),

@@ -1,7 +1,8 @@
-//! Generating `modelDescription.xml`, building the binary and writing the `.fmu` archives
-//! (FMI 2.0 §2.3: `modelDescription.xml` at the root, the binary of the host's platform, e.g.
+//! Generating `modelDescription.xml`, building the binaries and writing the `.fmu` archives
+//! (FMI 2.0 §2.3: `modelDescription.xml` at the root, one binary per platform, e.g.
 //! `binaries/linux64/<id>.so`, `win64/<id>.dll`, `darwin64/<id>.dylib`,
-//! `documentation/index.html`, `resources/`; deflate, forward slashes).
+//! `documentation/index.html`, `resources/`; deflate, forward slashes). On Linux every FMU
+//! carries linux64 and win64 (cross-built, see `cross`); `--platforms` chooses.
 
 use std::fmt::Write as _;
 use std::fs;
@@ -14,8 +15,8 @@ use railvti::fmi::{FmuAdapter, FmuDescription, VariableKind};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipArchive, ZipWriter};
 
-/// The FMI 2.0 platform of the host this runs on (§2.3: `binaries/<platform>/<id>.<ext>`)
-/// and the name cargo gives the cdylib there. Only linux64 is built and tested here.
+/// An FMI 2.0 platform (§2.3: `binaries/<platform>/<id>.<ext>`) and how cargo builds the
+/// cdylib for it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Platform {
     /// `linux64`, `win64`, `darwin64` (or the 32-bit names).
@@ -24,7 +25,36 @@ pub struct Platform {
     pub extension: &'static str,
     /// The cdylib as cargo writes it: `librailvti.so`, `railvti.dll`, `librailvti.dylib`.
     pub library: &'static str,
+    /// The Rust target that builds it when it is not the host.
+    pub target: &'static str,
 }
+
+/// Linux on x86-64 (built and tested natively here).
+pub const LINUX64: Platform = Platform {
+    folder: "linux64",
+    extension: "so",
+    library: "librailvti.so",
+    target: "x86_64-unknown-linux-gnu",
+};
+
+/// Windows on x86-64, the MinGW-w64 ABI (cross-built from Linux, tested under Wine).
+pub const WIN64: Platform = Platform {
+    folder: "win64",
+    extension: "dll",
+    library: "railvti.dll",
+    target: "x86_64-pc-windows-gnu",
+};
+
+/// macOS on x86-64 (built natively on a Mac only).
+pub const DARWIN64: Platform = Platform {
+    folder: "darwin64",
+    extension: "dylib",
+    library: "librailvti.dylib",
+    target: "x86_64-apple-darwin",
+};
+
+/// Every platform `--platforms` names.
+pub const PLATFORMS: [Platform; 3] = [LINUX64, WIN64, DARWIN64];
 
 impl Platform {
     /// The archive path of the binary of `model_identifier`.
@@ -34,6 +64,28 @@ impl Platform {
             self.folder, self.extension
         )
     }
+
+    /// `linux64`, `win64` or `darwin64`.
+    pub fn from_name(name: &str) -> Option<Platform> {
+        PLATFORMS.into_iter().find(|p| p.folder == name)
+    }
+
+    /// `linux64,win64` → the platforms, in that order, each once.
+    pub fn parse_list(list: &str) -> Result<Vec<Platform>, String> {
+        let mut platforms: Vec<Platform> = Vec::new();
+        for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+            let platform = Platform::from_name(name).ok_or_else(|| {
+                format!("unknown platform {name} (known: linux64, win64, darwin64)")
+            })?;
+            if !platforms.contains(&platform) {
+                platforms.push(platform);
+            }
+        }
+        if platforms.is_empty() {
+            return Err("--platforms names no platform".to_owned());
+        }
+        Ok(platforms)
+    }
 }
 
 /// The platform this program runs on.
@@ -42,21 +94,29 @@ pub fn host_platform() -> Platform {
     if cfg!(target_os = "windows") {
         Platform {
             folder: if bits64 { "win64" } else { "win32" },
-            extension: "dll",
-            library: "railvti.dll",
+            ..WIN64
         }
     } else if cfg!(target_os = "macos") {
         Platform {
             folder: if bits64 { "darwin64" } else { "darwin32" },
-            extension: "dylib",
-            library: "librailvti.dylib",
+            ..DARWIN64
         }
     } else {
         Platform {
             folder: if bits64 { "linux64" } else { "linux32" },
-            extension: "so",
-            library: "librailvti.so",
+            ..LINUX64
         }
+    }
+}
+
+/// What `fmu-build package` builds by default: the host's binary and, on Linux, the win64
+/// cross-build beside it (macOS and Windows hosts build their own platform only).
+pub fn default_platforms() -> Vec<Platform> {
+    let host = host_platform();
+    if host == LINUX64 {
+        vec![LINUX64, WIN64]
+    } else {
+        vec![host]
     }
 }
 
@@ -257,15 +317,33 @@ const LICENSES: [(&str, &str); 2] = [
 const RESOURCES_README: &str =
     "This directory is the FMU's resources folder (FMI 2.0 section 2.3); the model needs no files.\n";
 
-/// Writes `<out_dir>/<ModelIdentifier>.fmu` with `library` as its binary.
+/// Writes `<out_dir>/<ModelIdentifier>.fmu` with `library` as the host platform's binary.
 pub fn write_fmu(
     description: &FmuDescription,
     library: &Path,
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
+    write_fmu_for(
+        description,
+        &[(host_platform(), library.to_path_buf())],
+        out_dir,
+    )
+}
+
+/// Writes `<out_dir>/<ModelIdentifier>.fmu` with one binary per platform
+/// (`binaries/<platform>/<ModelIdentifier>.<ext>`, FMI 2.0 §2.3).
+pub fn write_fmu_for(
+    description: &FmuDescription,
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     check_description(description)?;
-    let platform = host_platform();
-    let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+    if binaries.is_empty() {
+        return Err(format!(
+            "{}: an FMU needs the binary of at least one platform",
+            description.model_identifier
+        ));
+    }
     fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", description.model_identifier));
     let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -274,13 +352,16 @@ pub fn write_fmu(
     let options = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
-        (
-            "modelDescription.xml".to_owned(),
-            description.model_description_xml().into_bytes(),
-            0o644,
-        ),
-        (platform.binary(description.model_identifier), binary, 0o755),
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![(
+        "modelDescription.xml".to_owned(),
+        description.model_description_xml().into_bytes(),
+        0o644,
+    )];
+    for (platform, library) in binaries {
+        let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+        entries.push((platform.binary(description.model_identifier), binary, 0o755));
+    }
+    entries.extend([
         (
             "documentation/index.html".to_owned(),
             documentation_html(description).into_bytes(),
@@ -291,21 +372,22 @@ pub fn write_fmu(
             RESOURCES_README.as_bytes().to_vec(),
             0o644,
         ),
-    ];
+    ]);
     entries.extend(
         LICENSES
             .iter()
             .map(|(name, text)| ((*name).to_owned(), text.as_bytes().to_vec(), 0o644)),
     );
     let zip_error = |e: zip::result::ZipError| format!("{}: {e}", path.display());
-    let platform_directory = format!("binaries/{}/", platform.folder);
-    for directory in [
-        "binaries/",
-        platform_directory.as_str(),
-        "documentation/",
-        "documentation/licenses/",
-        "resources/",
-    ] {
+    let mut directories = vec!["binaries/".to_owned()];
+    directories.extend(
+        binaries
+            .iter()
+            .map(|(platform, _)| format!("binaries/{}/", platform.folder)),
+    );
+    directories
+        .extend(["documentation/", "documentation/licenses/", "resources/"].map(str::to_owned));
+    for directory in directories {
         archive
             .add_directory(directory, options.unix_permissions(0o755))
             .map_err(zip_error)?;
@@ -322,8 +404,15 @@ pub fn write_fmu(
     Ok(path)
 }
 
-/// Reads an archive's `modelDescription.xml` and returns fmi-rs's validation problems.
+/// Reads an archive's `modelDescription.xml` and returns fmi-rs's validation problems, and
+/// checks its binaries: at least one, and in every `binaries/<platform>/` folder the archive
+/// has, the `<ModelIdentifier>.<ext>` of that platform.
 pub fn validate_fmu(path: &Path) -> Result<Vec<String>, String> {
+    validate_fmu_for(path, &[])
+}
+
+/// `validate_fmu`, and the binary of each of `platforms` is present.
+pub fn validate_fmu_for(path: &Path, platforms: &[Platform]) -> Result<Vec<String>, String> {
     let file = fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut archive = ZipArchive::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut xml = String::new();
@@ -335,23 +424,80 @@ pub fn validate_fmu(path: &Path) -> Result<Vec<String>, String> {
     let mut problems = validate_xml(&xml);
     if let Ok(parsed) = fmi_rs::model_description::fmi2::ModelDescription::from_string(&xml) {
         if let Some(cs) = &parsed.coSimulation {
-            let binary = host_platform().binary(&cs.modelIdentifier);
-            if archive.by_name(&binary).is_err() {
-                problems.push(format!("{binary} is missing"));
+            let names: Vec<String> = archive
+                .file_names()
+                .map(|name| name.map(|name| name.into_owned()))
+                .collect::<Result<_, _>>()
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            // The platform folders the archive declares by having them.
+            let mut declared: Vec<Platform> = PLATFORMS
+                .into_iter()
+                .filter(|p| {
+                    let folder = format!("binaries/{}/", p.folder);
+                    names.iter().any(|name| name.starts_with(&folder))
+                })
+                .collect();
+            for platform in platforms {
+                if !declared.contains(platform) {
+                    declared.push(*platform);
+                }
+            }
+            if declared.is_empty() {
+                problems.push("no binary for any platform (binaries/<platform>/)".to_owned());
+            }
+            for platform in declared {
+                let binary = platform.binary(&cs.modelIdentifier);
+                if !names.contains(&binary) {
+                    problems.push(format!("{binary} is missing"));
+                }
             }
         }
     }
     Ok(problems)
 }
 
-/// `fmu-build package`: release build, then one validated archive per adapter in `out_dir`.
+/// The release cdylib of `platform`: the host's own build, or a cross-build (see `cross`).
+pub fn build_release_for(platform: Platform) -> Result<PathBuf, String> {
+    if platform == host_platform() {
+        build_library(true, &[], None)
+    } else if platform == WIN64 {
+        crate::cross::build_win64(&workspace_root())
+    } else {
+        Err(format!(
+            "{} binaries are built natively on their own platform only (`fmu-build package` \
+             there); here: --platforms {}",
+            platform.folder,
+            default_platforms()
+                .iter()
+                .map(|p| p.folder)
+                .collect::<Vec<_>>()
+                .join(",")
+        ))
+    }
+}
+
+/// `fmu-build package`: release builds for the default platforms (`default_platforms`),
+/// then one validated archive per adapter in `out_dir`.
 pub fn package(adapters: &[&dyn FmuAdapter], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    let library = build_library(true, &[], None)?;
+    package_for(adapters, out_dir, &default_platforms())
+}
+
+/// `fmu-build package --platforms …`: one release build per platform, then one validated
+/// archive per adapter holding every platform's binary.
+pub fn package_for(
+    adapters: &[&dyn FmuAdapter],
+    out_dir: &Path,
+    platforms: &[Platform],
+) -> Result<Vec<PathBuf>, String> {
+    let mut binaries = Vec::new();
+    for platform in platforms {
+        binaries.push((*platform, build_release_for(*platform)?));
+    }
     let mut archives = Vec::new();
     let mut failures = Vec::new();
     for adapter in adapters {
-        let path = write_fmu(adapter.description(), &library, out_dir)?;
-        let problems = validate_fmu(&path)?;
+        let path = write_fmu_for(adapter.description(), &binaries, out_dir)?;
+        let problems = validate_fmu_for(&path, platforms)?;
         if problems.is_empty() {
             archives.push(path);
         } else {
@@ -367,7 +513,7 @@ pub fn package(adapters: &[&dyn FmuAdapter], out_dir: &Path) -> Result<Vec<PathB
 
 #[cfg(test)]
 mod tests {
-    use super::host_platform;
+    use super::*;
 
     #[test]
     fn the_host_platform_names_the_binary_as_fmi_2_0_section_2_3_does() {
@@ -383,5 +529,63 @@ mod tests {
         #[cfg(all(target_os = "macos", target_pointer_width = "64"))]
         assert_eq!(binary, "binaries/darwin64/Track.dylib");
         assert!(binary.starts_with("binaries/") && binary.ends_with(platform.extension));
+    }
+
+    #[test]
+    fn platform_lists_parse_in_order_without_repeats() {
+        assert_eq!(Platform::parse_list("linux64"), Ok(vec![LINUX64]));
+        assert_eq!(
+            Platform::parse_list("win64, linux64,win64"),
+            Ok(vec![WIN64, LINUX64])
+        );
+        assert!(Platform::parse_list("win32").is_err());
+        assert!(Platform::parse_list(",").is_err());
+        assert_eq!(WIN64.binary("Vehicle"), "binaries/win64/Vehicle.dll");
+        #[cfg(all(target_os = "linux", target_pointer_width = "64"))]
+        assert_eq!(default_platforms(), vec![LINUX64, WIN64]);
+    }
+
+    /// Every platform's binary goes into the archive, and validation asks for each platform
+    /// the archive declares or the caller names.
+    #[test]
+    fn archives_carry_and_validation_checks_every_platform_binary() {
+        let adapter = railvti::fmus::adapters()[0];
+        let identifier = adapter.description().model_identifier;
+        let dir = workspace_root()
+            .join("target")
+            .join("platform-test")
+            .join(format!("{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let (so, dll) = (dir.join("a.so"), dir.join("a.dll"));
+        fs::write(&so, b"linux").unwrap();
+        fs::write(&dll, b"windows").unwrap();
+        let both = write_fmu_for(
+            adapter.description(),
+            &[(LINUX64, so.clone()), (WIN64, dll)],
+            &dir,
+        )
+        .unwrap();
+        let mut archive = ZipArchive::new(fs::File::open(&both).unwrap()).unwrap();
+        let mut bytes = Vec::new();
+        archive
+            .by_name(&WIN64.binary(identifier))
+            .unwrap()
+            .read_to_end(&mut bytes)
+            .unwrap();
+        assert_eq!(bytes, b"windows");
+        assert_eq!(validate_fmu_for(&both, &[LINUX64, WIN64]), Ok(vec![]));
+        assert_eq!(
+            validate_fmu_for(&both, &[DARWIN64]),
+            Ok(vec![format!("{} is missing", DARWIN64.binary(identifier))])
+        );
+        // A linux64-only archive fails when win64 is asked for.
+        let linux_only = write_fmu_for(adapter.description(), &[(LINUX64, so)], &dir).unwrap();
+        assert_eq!(validate_fmu(&linux_only), Ok(vec![]));
+        assert_eq!(
+            validate_fmu_for(&linux_only, &[WIN64]),
+            Ok(vec![format!("{} is missing", WIN64.binary(identifier))])
+        );
+        assert!(write_fmu_for(adapter.description(), &[], &dir).is_err());
+        fs::remove_dir_all(&dir).unwrap();
     }
 }
