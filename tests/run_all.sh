@@ -24,6 +24,7 @@ part_done() {
     printf -- '---- %s: ok (%d s)\n' "$1" "$((SECONDS - $2))"
 }
 
+bash tests/win64/tools.sh # the win64 cross toolchain and Wine (apt-get, where missing)
 heading "1/5 Build and package the FMUs and the SSP (cargo run --release -p fmu-build -- ssp)"
 t=$SECONDS
 # `ssp` packages the three FMUs first, then writes target/fmu/VehicleTrack-split.ssp.
@@ -69,5 +70,6 @@ heading "5/5 FMI Compliance Checker (tests/fmucheck.sh, FMUCHECK=${FMUCHECK:-uns
 t=$SECONDS
 bash tests/fmucheck.sh target/fmu
 part_done "fmuCheck" "$t"
+bash tests/win64/run.sh target/fmu # the win64 binaries under Wine, against linux64
 
 heading "All tests passed ($((SECONDS - suite_start)) s)"
