@@ -170,11 +170,19 @@ fn symbol<T: Copy>(library: &Library, name: &str) -> Result<T, String> {
         .map_err(|e| format!("{name}: {e}"))
 }
 
-/// `file://` URI of a directory, percent-escaping what is not unreserved or a slash.
+/// `file://` URI of a directory, percent-escaping what is not unreserved, a slash or a colon.
 fn file_uri(path: &Path) -> String {
+    // Windows paths in the URI's form (RFC 8089 E.2): `C:\dir` → `/C:/dir`, and a UNC path
+    // `\\server\share` → `////server/share`.
+    let text = path.to_string_lossy();
+    let text = if cfg!(windows) {
+        format!("/{}", text.replace('\\', "/"))
+    } else {
+        text.into_owned()
+    };
     let mut uri = String::from("file://");
-    for byte in path.to_string_lossy().bytes() {
-        if byte.is_ascii_alphanumeric() || b"/-._~".contains(&byte) {
+    for byte in text.bytes() {
+        if byte.is_ascii_alphanumeric() || b"/-._~:".contains(&byte) {
             uri.push(byte as char);
         } else {
             uri.push_str(&format!("%{byte:02X}"));
