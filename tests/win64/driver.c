@@ -68,7 +68,12 @@ typedef int fmi2Boolean;
 typedef char fmi2Byte;
 typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
 typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
-typedef enum { fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated } fmi2StatusKind;
+typedef enum {
+    fmi2DoStepStatus,
+    fmi2PendingStatus,
+    fmi2LastSuccessfulTime,
+    fmi2Terminated
+} fmi2StatusKind;
 
 typedef struct {
     void (*logger)(void *, const char *, fmi2Status, const char *, const char *, ...);
@@ -969,7 +974,8 @@ int main(int argc, char **argv) {
     if (!strcmp(argv[1], "lifecycle") && argc >= 4)
         return lifecycle(argv[3], argc > 4 ? strtod(argv[4], NULL) : 78e-6);
     if (!strcmp(argv[1], "robust")) {
-        for (int i = 0; i < nfmus; i++) robust_fmu(&fmus[i], nfmus > 1 ? &fmus[(i + 1) % nfmus] : NULL);
+        for (int i = 0; i < nfmus; i++)
+            robust_fmu(&fmus[i], nfmus > 1 ? &fmus[(i + 1) % nfmus] : NULL);
         printf("%s robustness: %d failure(s)\n", PLATFORM, failures);
         return failures ? 1 : 0;
     }
