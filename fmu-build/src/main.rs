@@ -18,9 +18,9 @@ fn args() -> impl Iterator<Item = String> {
     })
 }
 
-/// `--platforms linux64,win64` (or `--platforms=…`): the platforms `package` builds; by
-/// default the host's and, on Linux, win64.
-fn platforms() -> Result<Vec<package::Platform>, String> {
+/// `--platforms linux64,win64` (or `--platforms=…`): the platforms `package` builds; None
+/// for the default (the host's and, on Linux, win64 where its toolchain is installed).
+fn platforms() -> Result<Option<Vec<package::Platform>>, String> {
     let mut list = None;
     let mut all = std::env::args();
     while let Some(arg) = all.next() {
@@ -33,10 +33,8 @@ fn platforms() -> Result<Vec<package::Platform>, String> {
             list = Some(value.to_owned());
         }
     }
-    match list {
-        Some(list) => package::Platform::parse_list(&list),
-        None => Ok(package::default_platforms()),
-    }
+    list.map(|list| package::Platform::parse_list(&list))
+        .transpose()
 }
 
 /// The optional `[scenario]` argument at `position` (S1–S4).
@@ -186,8 +184,9 @@ const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4|S5] [ste
                  | convergence [S4] [scheme] | ssp>  [--platforms linux64,win64]
   xml      write modelDescription/<ModelIdentifier>.xml for every FMU
   package  build the release binaries and write target/fmu/<ModelIdentifier>.fmu
-           (every command that packages: --platforms linux64,win64 by default on Linux,
-           win64 cross-built; --platforms linux64 for a quick local build)
+           (every command that packages: on Linux linux64 and, where its cross toolchain
+           is installed, win64; --platforms linux64 for a quick local build,
+           --platforms linux64,win64 to insist on both)
   run      package, then run a MODEL.md scenario (default S1, step 78 us) through
            target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv;
            S5 (braking over a flat) couples a brake model and prints the stopping
@@ -206,7 +205,10 @@ fn main() -> ExitCode {
     let root = package::workspace_root();
     let adapters = railvti::fmus::adapters();
     let build_fmus = |out: &std::path::Path| {
-        platforms().and_then(|platforms| package::package_for(adapters, out, &platforms))
+        platforms().and_then(|platforms| match platforms {
+            Some(platforms) => package::package_for(adapters, out, &platforms),
+            None => package::package(adapters, out),
+        })
     };
     let result = match command.as_str() {
         "xml" => package::write_model_descriptions(adapters, &root.join("modelDescription")),

@@ -477,9 +477,18 @@ pub fn build_release_for(platform: Platform) -> Result<PathBuf, String> {
 }
 
 /// `fmu-build package`: release builds for the default platforms (`default_platforms`),
-/// then one validated archive per adapter in `out_dir`.
+/// then one validated archive per adapter in `out_dir`. Where the win64 cross toolchain is
+/// missing, it says so (naming the Debian packages) and packages the host's binary alone, so
+/// that `run` works on a machine with only a Rust toolchain; `--platforms win64` insists.
 pub fn package(adapters: &[&dyn FmuAdapter], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    package_for(adapters, out_dir, &default_platforms())
+    let mut platforms = default_platforms();
+    if platforms.contains(&WIN64) && host_platform() != WIN64 {
+        if let Err(message) = crate::cross::find_toolchain() {
+            eprintln!("{message}\nwin64: packaging without the win64 binary");
+            platforms.retain(|platform| *platform != WIN64);
+        }
+    }
+    package_for(adapters, out_dir, &platforms)
 }
 
 /// `fmu-build package --platforms …`: one release build per platform, then one validated
