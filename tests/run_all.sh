@@ -58,6 +58,7 @@ python_tests() {
 }
 
 part "tools and the FMI Compliance Checker" bash tests/setup.sh
+part "the win64 cross toolchain and Wine" bash tests/win64/tools.sh
 # `ssp` packages the three FMUs first, then writes target/fmu/VehicleTrack-split.ssp.
 part "package the FMUs and the SSP" cargo run --release -p fmu-build -- ssp
 part "Rust tests" cargo test --workspace --release
@@ -65,6 +66,8 @@ part "Python environment" python_environment
 part "Python lint (ruff)" "$venv_python" -m ruff check python tests examples
 part "Python tests through fmpy" python_tests
 part "FMI Compliance Checker" bash tests/fmucheck.sh target/fmu
+
+part "win64 binaries under Wine, against linux64" bash tests/win64/run.sh target/fmu
 
 current="summary"
 printf '\n==== All tests passed (%d s) ====\n' "$((SECONDS - suite_start))"
