@@ -168,10 +168,10 @@ tr -d '\r' <"$work/robust.out"
 # FMUCHECK_SOURCES says.
 checker_sources="${FMUCHECK_SOURCES:-../shared/tools/fmucheck}"
 if [[ ! -f "$checker_sources/build-win64.sh" ]]; then
-    echo "FMI Compliance Checker for win64: SKIPPED (no $checker_sources/build-win64.sh;" \
-        "set FMUCHECK_SOURCES to the folder of the checker's sources)"
-    printf -- '---- win64 under Wine: ok without the checker (%d s)\n' "$((SECONDS - start))"
-    exit 0
+    # No test is skipped for want of a tool: the suite fails naming what is missing.
+    echo "FAILED: no sources of the FMI Compliance Checker: $checker_sources/build-win64.sh" \
+        "does not exist (set FMUCHECK_SOURCES to the folder of the checker's sources)" >&2
+    exit 1
 fi
 checker="$(bash "$checker_sources/build-win64.sh" .cache/fmucheck-win64 | tail -n 1)"
 cp "$work/bin/bcryptprimitives.dll" "$(dirname "$checker")/"
