@@ -4,8 +4,8 @@
 //! co-simulation layer; `fmus` holds the thin adapters that expose the model as FMUs.
 //!
 //! Unsafe code is denied everywhere but at the C boundary (`fmi::exports`, the C logger call
-//! in `fmi::logging`, `export_fmus!`) and the AVX2 build of the RK4 step (`model::integrator`),
-//! each marked where it is allowed.
+//! in `fmi::logging`, `export_fmus!`), the model's one CPU dispatch (`model::simd`) and the
+//! exponential step's kernels, each marked where it is allowed.
 #![deny(unsafe_code)]
 
 pub mod fmi;

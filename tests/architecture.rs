@@ -137,8 +137,8 @@ fn all_sources(directory: &Path) -> Vec<PathBuf> {
 }
 
 /// `#![deny(unsafe_code)]` at both crate roots (the compiler enforces it), and the places
-/// that allow it again are exactly the C boundary and the AVX2 builds (the steps, the divergence
-/// check, the window shift; and the exponential step's products, unchecked within lengths
+/// that allow it again are exactly the C boundary, the one CPU dispatch of the model (`simd`)
+/// and the exponential step's kernels (AVX2 intrinsics, and products unchecked within lengths
 /// checked once per product).
 #[test]
 fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
@@ -154,10 +154,8 @@ fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
         "src/lib.rs",               // the FMI tests, which call the C functions
         "src/fmi/exports.rs",       // the exported C functions and export_fmus!
         "src/fmi/logging.rs",       // the call of the host's C logger
-        "src/model/integrator.rs",  // the AVX2 build of the RK4 step
-        "src/model/exponential.rs", // the AVX2 build of the exponential step, its unchecked products
-        "src/model/guards.rs",      // the AVX2 build of the divergence check
-        "src/model/shift.rs",       // the AVX2 build of the window shift
+        "src/model/simd.rs",        // the AVX2 builds of the model's kernels
+        "src/model/exponential.rs", // the exponential step's AVX2 kernels, its unchecked products
         "fmu-build/src/lib.rs",     // the importer module
     ];
     let mut found = Vec::new();

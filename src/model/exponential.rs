@@ -61,6 +61,7 @@ use std::sync::Arc;
 use nalgebra::DMatrix;
 
 use super::integrator::OdeSystem;
+use super::simd::{self, CodePath, Kernel};
 use super::track::{dot, ChainRotation, Chains, PortableRotation, Track, TrackBlock};
 
 /// The non-linear part of the model around the track: the two contact forces, and the rates of
@@ -314,31 +315,10 @@ pub struct ExponentialStepper {
     /// Explicit-state stages: rates 1–5 and the stage state.
     explicit_rates: [Vec<f64>; 5],
     explicit_stage: Vec<f64>,
-    /// The widest vector code path this CPU runs.
+    /// The code path the step is built for: AVX2 and FMA where the CPU has both. Its block
+    /// products are fused multiply–adds (`f64::mul_add`), done in hardware there and in
+    /// software on the baseline path, with the same bits.
     path: CodePath,
-}
-
-/// The builds of the step: the same code compiled for baseline x86-64 or for AVX2 with FMA.
-/// The block products are fused multiply–adds (`f64::mul_add`, one rounding, exactly defined
-/// by IEEE 754): AVX2 does them in hardware, the baseline build in software, so both give the
-/// same bits and only the speed differs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum CodePath {
-    Baseline,
-    #[cfg(target_arch = "x86_64")]
-    Avx2Fma,
-}
-
-impl CodePath {
-    fn fastest() -> CodePath {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                return CodePath::Avx2Fma;
-            }
-        }
-        CodePath::Baseline
-    }
 }
 
 impl ExponentialStepper {
@@ -421,7 +401,7 @@ impl ExponentialStepper {
             modal_shapes: vec![vec![0.0; track.mode_count()]; SHAPE_SLOTS],
             explicit_rates: std::array::from_fn(|_| vec![0.0; explicit_len]),
             explicit_stage: vec![0.0; explicit_len],
-            path: CodePath::fastest(),
+            path: CodePath::detected(),
         };
         stepper.propagators(step)?;
         Ok(stepper)
@@ -429,7 +409,7 @@ impl ExponentialStepper {
 
     /// The same integrator on the baseline code path only (to check that both paths agree).
     pub fn baseline(mut self) -> Self {
-        self.path = CodePath::Baseline;
+        self.path = CodePath::baseline();
         self
     }
 
@@ -521,13 +501,18 @@ impl ExponentialStepper {
         next: f64,
         state: &mut [f64],
     ) {
-        match self.path {
-            // SAFETY: the path is chosen only where `is_x86_feature_detected!` found AVX2 and FMA.
-            #[cfg(target_arch = "x86_64")]
-            #[allow(unsafe_code)] // SIMD: the AVX2 build of the same step
-            CodePath::Avx2Fma => unsafe { step_avx2(self, system, propagators, time, next, state) },
-            CodePath::Baseline => exponential_step(self, system, propagators, time, next, state),
-        }
+        let path = self.path;
+        simd::avx2_fma(
+            path,
+            ExponentialStep {
+                stepper: self,
+                system,
+                propagators,
+                time,
+                next,
+                state,
+            },
+        );
     }
 
     /// The mode shapes of both wheels at `t`, `t + h/2`, `t + h` (`next`) in the group layouts;
@@ -670,15 +655,11 @@ struct Avx2Rotation {
 }
 
 impl Avx2Rotation {
-    /// The rotation on the AVX2 code path, `None` on any other (the path is chosen only where
-    /// AVX2 and FMA were detected, `CodePath::fastest`).
+    /// The rotation on the AVX2 code path, `None` on any other.
     #[inline(always)]
     fn on(path: CodePath) -> Option<Avx2Rotation> {
-        match path {
-            #[cfg(target_arch = "x86_64")]
-            CodePath::Avx2Fma => Some(Avx2Rotation { _detected: () }),
-            CodePath::Baseline => None,
-        }
+        path.has_avx2_fma()
+            .then_some(Avx2Rotation { _detected: () })
     }
 }
 
@@ -745,19 +726,31 @@ unsafe fn rotate_chain_pair_avx2(
     [(unload(s0), unload(c0)), (unload(s1), unload(c1))]
 }
 
-/// The step compiled for AVX2 and FMA (the same bits as the baseline, `CodePath`).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2 and FMA
-unsafe fn step_avx2<S: ContactForcing>(
-    stepper: &mut ExponentialStepper,
-    system: &mut S,
-    propagators: &Propagators,
+/// One step as a kernel of `simd` (built for AVX2 and FMA where the CPU has both).
+struct ExponentialStep<'a, S> {
+    stepper: &'a mut ExponentialStepper,
+    system: &'a mut S,
+    propagators: &'a Propagators,
     time: f64,
     next: f64,
-    state: &mut [f64],
-) {
-    exponential_step(stepper, system, propagators, time, next, state);
+    state: &'a mut [f64],
+}
+
+impl<S: ContactForcing> Kernel for ExponentialStep<'_, S> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let ExponentialStep {
+            stepper,
+            system,
+            propagators,
+            time,
+            next,
+            state,
+        } = self;
+        exponential_step(stepper, system, propagators, time, next, state);
+    }
 }
 
 /// Blocks per vector of the matrix–vector products: one AVX2 register, so that the columns of
@@ -1512,13 +1505,18 @@ fn rail_under(
             Rails::Second => &w.second_rail,
         };
         let shapes = wheel_shapes(&w.shapes, modal, slot);
-        let under = match path {
-            // SAFETY: the path is chosen only where AVX2 and FMA were detected.
-            #[cfg(target_arch = "x86_64")]
+        #[cfg(target_arch = "x86_64")]
+        let under = if path.has_avx2_fma() {
+            // SAFETY: the path has AVX2 only where the CPU was found to have it.
             #[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
-            CodePath::Avx2Fma => unsafe { dot_pair_avx2(shapes, q) },
-            CodePath::Baseline => shapes.map(|shape| dot(shape, q)),
+            unsafe {
+                dot_pair_avx2(shapes, q)
+            }
+        } else {
+            shapes.map(|shape| dot(shape, q))
         };
+        #[cfg(not(target_arch = "x86_64"))]
+        let under = shapes.map(|shape| dot(shape, q));
         for (sum, under) in total.iter_mut().zip(under) {
             *sum += under;
         }
@@ -2565,7 +2563,7 @@ mod tests {
     /// positions and for mode counts with and without a remainder of four.
     #[test]
     fn avx2_rotation_gives_the_bits_of_the_portable_chains() {
-        let Some(rotation) = Avx2Rotation::on(CodePath::fastest()) else {
+        let Some(rotation) = Avx2Rotation::on(CodePath::detected()) else {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         };
@@ -2598,7 +2596,7 @@ mod tests {
     /// eight and a state longer than the shapes (the stage at t: all rows of the block).
     #[test]
     fn avx2_rail_sums_give_the_bits_of_two_dots() {
-        if CodePath::fastest() == CodePath::Baseline {
+        if !CodePath::detected().has_avx2_fma() {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         }
@@ -2615,7 +2613,7 @@ mod tests {
             #[cfg(target_arch = "x86_64")]
             #[allow(unsafe_code)] // SIMD: AVX2 was detected above
             {
-                // SAFETY: AVX2 was detected (`CodePath::fastest`).
+                // SAFETY: AVX2 was detected (`CodePath::detected`).
                 let pair = unsafe { dot_pair_avx2([&first, &second], &state) };
                 assert_eq!(pair.map(f64::to_bits), expected.map(f64::to_bits), "{len}");
                 if len > 8 {

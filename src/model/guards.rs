@@ -4,7 +4,8 @@
 //! wrong.
 
 use super::error::ModelError;
-use super::integrator::{cpu_has_avx2, InputSignal};
+use super::integrator::InputSignal;
+use super::simd::{self, CodePath, Kernel};
 
 /// Largest displacement of a watched state value taken as physical (m): beyond it the run
 /// has diverged.
@@ -95,8 +96,13 @@ pub fn check_on_track(time: f64, positions: [f64; 2], rail_length: f64) -> Resul
 }
 
 /// Every state value finite and each watched value within `ABSURD_DISPLACEMENT`.
-pub fn check_finite(time: f64, state: &[f64], watched: &[Watched]) -> Result<(), ModelError> {
-    if !all_finite(state) {
+pub fn check_finite(
+    path: CodePath,
+    time: f64,
+    state: &[f64],
+    watched: &[Watched],
+) -> Result<(), ModelError> {
+    if !all_finite(path, state) {
         return Err(ModelError::Diverged {
             time,
             what: "a state became NaN or infinite".into(),
@@ -115,25 +121,23 @@ pub fn check_finite(time: f64, state: &[f64], watched: &[Watched]) -> Result<(),
 }
 
 /// `0·v` is 0 for a finite `v` and NaN otherwise; summed in independent lanes this checks a
-/// whole state at vector speed. It runs after every integration step (`check_finite`), so
-/// where the CPU has AVX2 it runs in AVX2 registers (twice the lanes of baseline x86-64's SSE2;
-/// the answer does not depend on the order of the sums).
-pub fn all_finite(values: &[f64]) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    if cpu_has_avx2() {
-        // SAFETY: AVX2 was detected on this CPU.
-        #[allow(unsafe_code)] // SIMD: the AVX2 build of the same loop
-        return unsafe { all_finite_avx2(values) };
-    }
-    all_finite_by_lanes(values)
+/// whole state at vector speed. It runs after every integration step (`check_finite`), so it is
+/// built for `path` (AVX2 has twice the lanes of baseline x86-64's SSE2; the answer does not
+/// depend on the order of the sums).
+pub fn all_finite(path: CodePath, values: &[f64]) -> bool {
+    simd::avx2(path, AllFinite(values))
 }
 
-/// `all_finite` compiled for AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
-unsafe fn all_finite_avx2(values: &[f64]) -> bool {
-    all_finite_by_lanes(values)
+/// `all_finite` as a kernel of `simd`.
+struct AllFinite<'a>(&'a [f64]);
+
+impl Kernel for AllFinite<'_> {
+    type Output = bool;
+
+    #[inline(always)]
+    fn run(self) -> bool {
+        all_finite_by_lanes(self.0)
+    }
 }
 
 #[inline(always)]
@@ -153,6 +157,7 @@ fn all_finite_by_lanes(values: &[f64]) -> bool {
 /// Splits a saved dynamic state into its `header` scalars and a state vector of `state_len`
 /// values, checking the length and that every value is finite.
 pub fn check_dynamic_state(
+    path: CodePath,
     values: &[f64],
     header: usize,
     state_len: usize,
@@ -164,7 +169,7 @@ pub fn check_dynamic_state(
             values.len()
         )));
     }
-    if !all_finite(values) {
+    if !all_finite(path, values) {
         return Err(ModelError::Input(
             "a saved state holds a NaN or infinite value".into(),
         ));
@@ -203,7 +208,8 @@ mod tests {
             index: 1,
             name: "rail mode q1",
         }];
-        let message = check_finite(0.5, &[0.0, 2.0], &watched)
+        let path = CodePath::detected();
+        let message = check_finite(path, 0.5, &[0.0, 2.0], &watched)
             .map_err(|e| e.to_string())
             .err()
             .unwrap_or_default();
@@ -211,8 +217,8 @@ mod tests {
             message.contains("rail mode q1 reached 2.000 m"),
             "{message}"
         );
-        assert!(check_finite(0.5, &[0.0, 0.5], &watched).is_ok());
-        assert!(check_finite(0.5, &[f64::NAN, 0.5], &watched).is_err());
+        assert!(check_finite(path, 0.5, &[0.0, 0.5], &watched).is_ok());
+        assert!(check_finite(path, 0.5, &[f64::NAN, 0.5], &watched).is_err());
     }
 
     #[test]
@@ -221,9 +227,12 @@ mod tests {
             for at in 0..len {
                 let mut values = vec![1.0; len];
                 values[at] = f64::INFINITY;
-                assert!(!all_finite(&values), "len {len} at {at}");
+                assert!(
+                    !all_finite(CodePath::detected(), &values),
+                    "len {len} at {at}"
+                );
             }
-            assert!(all_finite(&vec![1.0; len]));
+            assert!(all_finite(CodePath::detected(), &vec![1.0; len]));
         }
     }
 
@@ -242,7 +251,9 @@ mod tests {
                 }
                 let expected = values.iter().all(|v| v.is_finite());
                 assert_eq!(all_finite_by_lanes(&values), expected, "len {len}, {bad:?}");
-                assert_eq!(all_finite(&values), expected, "len {len}, {bad:?}");
+                for path in [CodePath::detected(), CodePath::baseline()] {
+                    assert_eq!(all_finite(path, &values), expected, "len {len}, {bad:?}");
+                }
             }
         }
     }

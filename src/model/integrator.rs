@@ -5,6 +5,7 @@
 use super::error::ModelError;
 use super::exponential::{ContactForcing, ExponentialStepper};
 use super::guards::{check_finite, check_span, Watched};
+use super::simd::{self, CodePath, Kernel};
 
 /// A first-order system `ẏ = f(t, y)`. `&mut self` lets a system keep work space and caches.
 pub trait OdeSystem {
@@ -29,59 +30,64 @@ pub struct Rk4 {
     stage_rate: Vec<f64>,
     stage_state: Vec<f64>,
     increment: Vec<f64>,
-    /// Whether this CPU runs the AVX2 build of the step.
-    avx2: bool,
+    /// The code path the step is built for.
+    path: CodePath,
 }
 
 impl Rk4 {
     /// RK4 for a state of `len` values, on the fastest code path this CPU has.
     pub fn new(len: usize) -> Self {
-        Rk4 {
-            avx2: cpu_has_avx2(),
-            ..Rk4::baseline(len)
-        }
+        Rk4::on(CodePath::detected(), len)
     }
 
     /// RK4 on the baseline code path only (to check that every path gives the same bits).
     pub fn baseline(len: usize) -> Self {
+        Rk4::on(CodePath::baseline(), len)
+    }
+
+    fn on(path: CodePath, len: usize) -> Self {
         Rk4 {
             stage_rate: vec![0.0; len],
             stage_state: vec![0.0; len],
             increment: vec![0.0; len],
-            avx2: false,
+            path,
         }
     }
 }
 
 impl Stepper for Rk4 {
     fn step<S: OdeSystem>(&mut self, system: &mut S, time: f64, state: &mut [f64], step: f64) {
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            // SAFETY: `avx2` is set only where `is_x86_feature_detected!("avx2")` said so.
-            #[allow(unsafe_code)] // SIMD: the AVX2 build of the same step
-            unsafe {
-                rk4_step_avx2(self, system, time, state, step)
-            };
-            return;
-        }
-        rk4_step(self, system, time, state, step);
+        let path = self.path;
+        simd::avx2(
+            path,
+            Rk4Step {
+                rk4: self,
+                system,
+                time,
+                state,
+                step,
+            },
+        );
     }
 }
 
-/// The same code compiled for AVX2 (4-wide vectors for the stage updates and the track's
-/// block loops, inlined into it). No fused multiply–add is enabled, so the results are
-/// bit-identical to the baseline build: only the speed differs.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
-unsafe fn rk4_step_avx2<S: OdeSystem>(
-    rk4: &mut Rk4,
-    system: &mut S,
+/// One RK4 step as a kernel of `simd`: the AVX2 build has 4-wide vectors for the stage updates
+/// and the track's block loops inlined into it, and rounds as the baseline build does.
+struct Rk4Step<'a, S> {
+    rk4: &'a mut Rk4,
+    system: &'a mut S,
     time: f64,
-    state: &mut [f64],
+    state: &'a mut [f64],
     step: f64,
-) {
-    rk4_step(rk4, system, time, state, step);
+}
+
+impl<S: OdeSystem> Kernel for Rk4Step<'_, S> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        rk4_step(self.rk4, self.system, self.time, self.state, self.step);
+    }
 }
 
 /// One classical RK4 step.
@@ -89,10 +95,7 @@ unsafe fn rk4_step_avx2<S: OdeSystem>(
 fn rk4_step<S: OdeSystem>(rk4: &mut Rk4, system: &mut S, time: f64, state: &mut [f64], step: f64) {
     if rk4.stage_rate.len() != state.len() {
         // Keep the code path chosen for this stepper; only the storage changes.
-        *rk4 = Rk4 {
-            avx2: rk4.avx2,
-            ..Rk4::baseline(state.len())
-        };
+        *rk4 = Rk4::on(rk4.path, state.len());
     }
     let half = 0.5 * step;
     let Rk4 {
@@ -180,6 +183,8 @@ pub struct Trajectory {
     /// The state at the start of the running call, restored if it fails (kept to reuse its
     /// storage: no allocation per call).
     backup: Vec<f64>,
+    /// The code path of the checks after every step.
+    path: CodePath,
 }
 
 impl Trajectory {
@@ -192,6 +197,7 @@ impl Trajectory {
             state,
             time: 0.0,
             max_step,
+            path: CodePath::detected(),
         }
     }
 
@@ -223,6 +229,11 @@ impl Trajectory {
         self.max_step
     }
 
+    /// The code path of the checks (for a runner's own checks of a state).
+    pub fn path(&self) -> CodePath {
+        self.path
+    }
+
     /// The span from now to `end`, if the integrator can cover it in one call.
     pub fn span_to(&self, end: f64) -> Result<f64, ModelError> {
         check_span(self.time, end, self.max_step)
@@ -237,10 +248,10 @@ impl Trajectory {
         end: f64,
         watched: &[Watched],
     ) -> Result<f64, ModelError> {
-        let max_step = self.max_step;
+        let (max_step, path) = (self.max_step, self.path);
         self.transaction(end, |stepper, _, time, state| {
             integrate(stepper, system, time, state, end, max_step, |t, state| {
-                check_finite(t, state, watched)
+                check_finite(path, t, state, watched)
             })
         })
     }
@@ -253,9 +264,9 @@ impl Trajectory {
         end: f64,
         watched: &[Watched],
     ) -> Result<f64, ModelError> {
-        let max_step = self.max_step;
+        let (max_step, path) = (self.max_step, self.path);
         self.transaction(end, |stepper, exponential, time, state| {
-            let check = |t: f64, state: &[f64]| check_finite(t, state, watched);
+            let check = |t: f64, state: &[f64]| check_finite(path, t, state, watched);
             match exponential {
                 Some(exponential) => {
                     exponential.integrate(system, time, state, end, max_step, check)
@@ -344,14 +355,4 @@ impl InputSignal {
     pub fn is_finite(&self) -> bool {
         self.value.is_finite() && self.first.is_finite() && self.second.is_finite()
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-pub(crate) fn cpu_has_avx2() -> bool {
-    std::is_x86_feature_detected!("avx2")
-}
-
-#[cfg(not(target_arch = "x86_64"))]
-pub(crate) fn cpu_has_avx2() -> bool {
-    false
 }

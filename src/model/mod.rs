@@ -17,6 +17,7 @@ pub mod outputs;
 pub mod params;
 pub mod scenarios;
 mod shift;
+pub(crate) mod simd;
 pub mod split;
 pub mod system;
 #[cfg(test)]

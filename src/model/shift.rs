@@ -11,7 +11,7 @@
 //! are the bits of that loop (kept as `rail_rows_one_by_one` and `sleeper_rows_one_by_one` for
 //! the rows beyond the last whole group of lanes, and as the reference of the tests).
 
-use super::integrator::cpu_has_avx2;
+use super::simd::{self, CodePath, Kernel};
 use std::f64::consts::PI;
 
 /// Rows summed side by side (two AVX2 registers per sum; enough independent sums in flight to
@@ -40,6 +40,8 @@ pub(crate) struct ShiftTables {
     /// Work space: the new rail coordinates and rates, the four new sleeper/ballast vectors.
     rail_work: Vec<f64>,
     sleeper_work: Vec<f64>,
+    /// The code path the shift is built for.
+    path: CodePath,
 }
 
 impl ShiftTables {
@@ -81,6 +83,7 @@ impl ShiftTables {
             half_cot,
             rail_work: vec![0.0; 2 * modes],
             sleeper_work: vec![0.0; 4 * sleepers],
+            path: CodePath::detected(),
         }
     }
 
@@ -94,23 +97,34 @@ impl ShiftTables {
     /// Moves the track state `state` (`2·positions` values, the layout of `Track`) by one bay,
     /// backwards if `backward`.
     pub(crate) fn apply(&mut self, state: &mut [f64], positions: usize, backward: bool) {
-        #[cfg(target_arch = "x86_64")]
-        if cpu_has_avx2() {
-            // SAFETY: AVX2 was detected on this CPU.
-            #[allow(unsafe_code)] // SIMD: the AVX2 build of the same loops
-            return unsafe { apply_avx2(self, state, positions, backward) };
-        }
-        apply_rows(self, state, positions, backward, true);
+        let path = self.path;
+        simd::avx2(
+            path,
+            Shifted {
+                tables: self,
+                state,
+                positions,
+                backward,
+            },
+        );
     }
 }
 
-/// `apply_rows` compiled for AVX2 (no FMA: the products and sums round as in the baseline
-/// build, so both give the same bits).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-#[allow(unsafe_code)] // SIMD: callable only where the CPU has AVX2
-unsafe fn apply_avx2(tables: &mut ShiftTables, state: &mut [f64], positions: usize, back: bool) {
-    apply_rows(tables, state, positions, back, true);
+/// The shift as a kernel of `simd`.
+struct Shifted<'a> {
+    tables: &'a mut ShiftTables,
+    state: &'a mut [f64],
+    positions: usize,
+    backward: bool,
+}
+
+impl Kernel for Shifted<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        apply_rows(self.tables, self.state, self.positions, self.backward, true);
+    }
 }
 
 /// The shift: the whole groups of `LANES` rows side by side if `side_by_side`, the other rows

@@ -233,7 +233,12 @@ impl VehicleSubsystem {
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 8, self.trajectory.state().len())?;
+        let state = check_dynamic_state(
+            self.trajectory.path(),
+            values,
+            8,
+            self.trajectory.state().len(),
+        )?;
         self.trajectory.set_time(values[0]);
         self.rolled = values[1];
         self.wheel_rolled = [values[2], values[3]];
@@ -616,7 +621,12 @@ impl TrackSubsystem {
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 10, self.trajectory.state().len())?;
+        let state = check_dynamic_state(
+            self.trajectory.path(),
+            values,
+            10,
+            self.trajectory.state().len(),
+        )?;
         self.equations
             .window
             .restore(values[7], (values[8], values[9]))?;

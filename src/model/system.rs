@@ -304,7 +304,7 @@ impl Monolithic {
     /// Replaces the state (same layout and length as `state()`), e.g. to start off equilibrium.
     pub fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError> {
         let len = self.trajectory.state().len();
-        if state.len() != len || !all_finite(state) {
+        if state.len() != len || !all_finite(self.trajectory.path(), state) {
             return Err(ModelError::Input(format!(
                 "a state must hold {len} finite values, got {}",
                 state.len()
@@ -345,7 +345,12 @@ impl Monolithic {
     /// Restores what `dynamic_state` returned on a model built from the same parameters, so the
     /// run continues bit-identically (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 9, self.trajectory.state().len())?;
+        let state = check_dynamic_state(
+            self.trajectory.path(),
+            values,
+            9,
+            self.trajectory.state().len(),
+        )?;
         self.system.window.set_offset(values[8])?;
         self.trajectory.set_time(values[0]);
         self.system.rolled_start = values[1];
