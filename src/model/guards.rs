@@ -4,7 +4,7 @@
 //! wrong.
 
 use super::error::ModelError;
-use super::integrator::InputSignal;
+use super::signal::InputSignal;
 use super::simd::{self, CodePath, Kernel};
 
 /// Largest displacement of a watched state value taken as physical (m): beyond it the run

@@ -5,12 +5,8 @@
 
 use super::error::ModelError;
 use super::guards::input_variable;
-use super::integrator::InputSignal;
 use super::params::limits;
-
-/// Largest slip velocity taken as physical (m/s): a wheel cannot slide faster than any train
-/// runs.
-pub const MAX_SLIP_VELOCITY: f64 = 200.0;
+use super::signal::InputSignal;
 
 /// The longitudinal inputs of one step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -110,7 +106,8 @@ impl Motion {
             "m/s2",
         )?;
         for (j, slip) in self.slip.iter().enumerate() {
-            bounded(Some(j + 1), "slipVelocity", slip, MAX_SLIP_VELOCITY, "m/s")?;
+            let max = limits::SLIP_VELOCITY;
+            bounded(Some(j + 1), "slipVelocity", slip, max, "m/s")?;
         }
         Ok(())
     }

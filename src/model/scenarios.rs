@@ -115,3 +115,10 @@ impl Scenario {
         }
     }
 }
+
+impl Default for Parameters {
+    /// Table 1 with scenario S1.
+    fn default() -> Self {
+        Scenario::S1.parameters()
+    }
+}

@@ -1,0 +1,108 @@
+//! Model parameters (MODEL.md "Table 1" and "Scenarios") and their validation.
+//!
+//! JSON field names are the structured names of the FMU variables (`vehicle.carBodyMass`, …), so
+//! a validation message that names `vehicle.carBodyMass` points both to the JSON key and to the
+//! FMU parameter.
+
+mod checks;
+mod contact;
+mod flats;
+pub mod limits;
+mod solver;
+mod track;
+mod vehicle;
+
+pub(crate) use checks::positive_at_most;
+pub use checks::ParameterError;
+pub use contact::{validate_hertz_coefficient, ContactParams};
+pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
+pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
+pub use track::{TrackParams, MAX_MODES, MAX_RK4_OMEGA_STEP, MAX_SLEEPERS};
+pub use vehicle::VehicleParams;
+
+use checks::{at_most, finite, reject};
+use serde::{Deserialize, Serialize};
+
+/// Standard gravity (MODEL.md "Conventions").
+pub const GRAVITY: f64 = 9.81;
+
+/// Everything the coupled model needs. Its `Default` is scenario S1 on Table 1
+/// (`Scenario::S1.parameters()`, implemented beside the scenarios).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Parameters {
+    pub vehicle: VehicleParams,
+    pub track: TrackParams,
+    pub contact: ContactParams,
+    /// Flats of the front (index 0) and rear (index 1) wheel.
+    pub wheel_flats: [Vec<Flat>; 2],
+    /// Speed at t = 0 (m/s), used for the quasi-static moving start.
+    pub speed: f64,
+    /// Forward acceleration at t = 0 (m/s², negative when braking): the static equilibrium
+    /// and the moving start hold the load transfer of a constant acceleration.
+    #[serde(default)]
+    pub acceleration: f64,
+    /// Slip velocity `v − ω_j R` of each wheel at t = 0 (m/s): its flat's phase in the moving
+    /// start (MODEL.md "Wheel rotation").
+    #[serde(default)]
+    pub slip: [f64; 2],
+    pub solver: SolverParams,
+}
+
+impl Parameters {
+    /// Rejects any parameter set the model cannot run, naming the parameter.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.vehicle.validate()?;
+        self.track.validate()?;
+        validate_hertz_coefficient(self.contact.hertz_coefficient)?;
+        finite("speed", self.speed)?;
+        validate_acceleration(self.acceleration)?;
+        for (j, slip) in self.slip.iter().enumerate() {
+            finite(&format!("wheel[{}].slipVelocity", j + 1), *slip)?;
+            at_most(
+                &format!("wheel[{}].slipVelocity", j + 1),
+                slip.abs(),
+                limits::SLIP_VELOCITY,
+                "m/s",
+            )?;
+        }
+        self.solver.validate(&self.track)?;
+        let circumference = self.vehicle.wheel_circumference();
+        for (index, flats) in self.wheel_flats.iter().enumerate() {
+            validate_flats(index + 1, flats, circumference)?;
+        }
+        validate_on_track(
+            "vehicle.initialPosition",
+            self.vehicle.initial_position,
+            self.vehicle.wheelbase(),
+            self.track.rail_length(),
+        )
+    }
+}
+
+/// `acceleration`: finite and within what adhesion could ever give, either sign.
+pub fn validate_acceleration(value: f64) -> Result<(), ParameterError> {
+    finite("acceleration", value)?;
+    at_most("acceleration", value.abs(), limits::ACCELERATION, "m/s2")
+}
+
+/// Both wheels strictly between the rail supports: the front wheel at `front` and the rear one
+/// a wheelbase behind it on a rail of length `rail_length`.
+pub fn validate_on_track(
+    name: &str,
+    front: f64,
+    wheelbase: f64,
+    rail_length: f64,
+) -> Result<(), ParameterError> {
+    let rear = front - wheelbase;
+    if rear <= 0.0 || front >= rail_length {
+        return Err(reject(
+            name,
+            format!(
+                "the vehicle is not fully on the track: wheels at x = {rear} m and {front} m, \
+                 the rail runs from 0 to {rail_length} m"
+            ),
+        ));
+    }
+    Ok(())
+}
