@@ -2,8 +2,8 @@
 //! the bogie, its check values, its sign under traction, and the paper's model when both
 //! heights are zero.
 
-use railvti::model::integrator::InputSignal;
 use railvti::model::vehicle::Vehicle;
+use railvti::model::InputSignal;
 use railvti::model::{Monolithic, Motion, Parameters, Scenario};
 
 /// MODEL.md's check case: Table 1, steady braking at 1 m/s², pivot 0.28 m and bogie centre

@@ -4,9 +4,10 @@
 mod common;
 
 use common::{dense_track_rate, peak, run_monolithic, run_split, Coupling, Lcg};
-use railvti::model::integrator::{integrate, InputSignal, OdeSystem, Rk4};
+use railvti::model::numerics::{integrate, OdeSystem, Rk4};
 use railvti::model::params::{Flat, Parameters, TrackParams};
 use railvti::model::track::{PointLoad, Track};
+use railvti::model::{InputSignal, ModelError};
 use railvti::model::{Monolithic, Scenario};
 use std::f64::consts::PI;
 
@@ -258,7 +259,7 @@ fn fast_track_run_equals_dense_run_for_k_twice_n() {
     ]
     .concat();
     let (mut t1, mut t2) = (0.0, 0.0);
-    let ok = |_: f64, _: &[f64]| -> Result<(), ()> { Ok(()) };
+    let ok = |_: f64, _: &[f64]| -> Result<(), ModelError> { Ok(()) };
     integrate(
         &mut Rk4::default(),
         &mut fast,

@@ -6,10 +6,10 @@
 mod common;
 
 use common::Lcg;
-use railvti::model::integrator::InputSignal;
 use railvti::model::params::{Parameters, SolverMethod, TrackParams};
 use railvti::model::track::{PointLoad, Track};
 use railvti::model::vehicle::Vehicle;
+use railvti::model::InputSignal;
 use railvti::model::{Monolithic, Scenario};
 
 /// The paper's step.
@@ -471,13 +471,14 @@ fn any_mode_count_at_any_step() {
 /// baseline code path: the same bits.
 #[test]
 fn code_paths_give_the_same_bits() {
-    use railvti::model::exponential::{ContactForcing, ExponentialStepper};
+    use railvti::model::numerics::exponential::{ContactForcing, ExponentialStepper};
+    use railvti::model::numerics::{integrate, OdeSystem};
     struct Prescribed {
         hertz: f64,
     }
     // The exponential scheme needs only the contact forcing and the hook between steps (a
     // fixed rail here: no coordinate change).
-    impl railvti::model::integrator::OdeSystem for Prescribed {
+    impl OdeSystem for Prescribed {
         fn derivative(&mut self, _: f64, _: &[f64], rate: &mut [f64]) {
             rate.fill(0.0);
         }
@@ -509,16 +510,16 @@ fn code_paths_give_the_same_bits() {
         let mut state = vec![0.0; track.state_len()];
         let mut time = 0.0;
         let mut system = Prescribed { hertz: 87e9 };
-        stepper
-            .integrate(
-                &mut system,
-                &mut time,
-                &mut state,
-                0.05,
-                PAPER_STEP,
-                |_, _| Ok(()),
-            )
-            .expect("runs");
+        integrate(
+            &mut stepper,
+            &mut system,
+            &mut time,
+            &mut state,
+            0.05,
+            PAPER_STEP,
+            |_, _| Ok::<(), railvti::model::ModelError>(()),
+        )
+        .expect("runs");
         assert!(state.iter().any(|v| *v != 0.0));
         results.push(state.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
     }

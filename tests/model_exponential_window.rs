@@ -4,10 +4,10 @@
 //! fixed rail long enough for the whole run, and on a perfect wheel over some hundreds of
 //! metres.
 
-use railvti::model::integrator::InputSignal;
 use railvti::model::params::{Parameters, SolverMethod};
 use railvti::model::vehicle::Vehicle;
 use railvti::model::window::Advanced;
+use railvti::model::InputSignal;
 use railvti::model::{Monolithic, Scenario};
 
 const STEP: f64 = 78e-6;

@@ -1,9 +1,9 @@
 //! Saving and restoring the dynamic state: a model rebuilt from the same parameters and given
 //! a saved state continues bit-identically (the basis of the FMUs' serialized states).
 
-use railvti::model::integrator::InputSignal;
 use railvti::model::split::{TrackSubsystem, VehicleSubsystem};
 use railvti::model::vehicle::Vehicle;
+use railvti::model::InputSignal;
 use railvti::model::{Monolithic, Scenario};
 
 #[test]
@@ -109,7 +109,7 @@ fn subsystems_restore_bit_identically() {
 /// build give the same bits: no fused multiply–add, no reordering, only wider vectors.
 #[test]
 fn every_code_path_gives_the_same_bits() {
-    use railvti::model::integrator::{integrate, OdeSystem, Rk4};
+    use railvti::model::numerics::{integrate, OdeSystem, Rk4};
     use railvti::model::params::TrackParams;
     use railvti::model::track::{PointLoad, Track};
 
@@ -141,7 +141,7 @@ fn every_code_path_gives_the_same_bits() {
         let mut system = LoadedTrack(Track::new(&params));
         let mut state = system.0.static_state(&[(3.0, 1.0e5), (1.75, 0.9e5)]);
         let mut time = 0.0;
-        let ok = |_: f64, _: &[f64]| -> Result<(), ()> { Ok(()) };
+        let ok = |_: f64, _: &[f64]| -> Result<(), railvti::model::ModelError> { Ok(()) };
         integrate(
             &mut stepper,
             &mut system,

@@ -168,9 +168,9 @@ fn a_rail_wave_far_from_the_ends_is_carried_over_unchanged() {
 // ---------------------------------------------------------------------------------------------
 // The window in the monolithic model
 
-use railvti::model::integrator::InputSignal;
 use railvti::model::vehicle::Vehicle;
 use railvti::model::window::Advanced;
+use railvti::model::InputSignal;
 use railvti::model::{Monolithic, Parameters, Scenario};
 
 const STEP: f64 = 78e-6;

@@ -8,11 +8,10 @@
 pub mod contact;
 pub mod defects;
 pub mod error;
-pub mod exponential;
 pub mod guards;
 pub(crate) mod initial;
-pub mod integrator;
 pub mod motion;
+pub mod numerics;
 pub mod outputs;
 pub mod params;
 pub mod scenarios;
@@ -24,6 +23,7 @@ pub mod system;
 #[cfg(test)]
 mod test_values;
 pub mod track;
+pub mod trajectory;
 pub mod vehicle;
 pub mod window;
 
@@ -35,3 +35,10 @@ pub use scenarios::Scenario;
 pub use signal::InputSignal;
 pub use system::Monolithic;
 pub use track::{SleeperProbe, SleeperResponse};
+
+/// The paths of the time integration under its earlier name, for code written against them
+/// (`numerics` is where the integration lives).
+pub mod integrator {
+    pub use super::numerics::{integrate, OdeSystem, Rk4, Stepper, Steps};
+    pub use super::signal::InputSignal;
+}

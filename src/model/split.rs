@@ -12,16 +12,17 @@
 use super::contact::{hertz_compression, hertz_force, hertz_stiffness, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::exponential::ContactForcing;
 use super::guards::{check_dynamic_state, check_on_track, check_speed, check_wheel_input, Watched};
 use super::initial::moving_start;
-use super::integrator::{OdeSystem, Trajectory};
 use super::motion::Motion;
+use super::numerics::exponential::ContactForcing;
+use super::numerics::{OdeSystem, Rk4, TrackScheme};
 use super::outputs::{BodyOutputs, ContactOutputs, VehicleWheelOutputs};
 use super::params::{ContactParams, Flat, SolverParams, TrackParams, VehicleParams};
 use super::signal::InputSignal;
-use super::system::{body_outputs, exponential_stepper, WATCHED_WHEELS};
+use super::system::{body_outputs, WATCHED_WHEELS};
 use super::track::{SleeperProbe, SleeperResponse, Track};
+use super::trajectory::Trajectory;
 use super::vehicle::{Vehicle, RATES, VEHICLE_STATES, WHEEL};
 use super::window::{Advanced, TrackWindow};
 
@@ -60,7 +61,7 @@ pub struct VehicleSubsystem {
     equations: VehicleEquations,
     profiles: [WheelProfile; 2],
     initial_position: f64,
-    trajectory: Trajectory,
+    trajectory: Trajectory<Rk4>,
     /// Distance travelled `∫ v dt` (the wheel positions).
     rolled: f64,
     /// Each wheel's rolled distance `s_j = ∫ (v − slip_j) dt` (its defect profile).
@@ -146,7 +147,7 @@ impl VehicleSubsystem {
                 WheelProfile::new(&flats[1], params.wheel_radius),
             ],
             initial_position: params.initial_position,
-            trajectory: Trajectory::new(state, max_step),
+            trajectory: Trajectory::new(state, max_step, Rk4::new(VEHICLE_STATES)),
             rolled: 0.0,
             wheel_rolled: [0.0; 2],
             motion,
@@ -411,7 +412,7 @@ impl ContactForcing for TrackEquations {
 #[derive(Debug, Clone)]
 pub struct TrackSubsystem {
     equations: TrackEquations,
-    trajectory: Trajectory,
+    trajectory: Trajectory<TrackScheme>,
     /// Inputs at the current instant.
     tread_now: [f64; 2],
     positions_now: [f64; 2],
@@ -470,7 +471,7 @@ impl TrackSubsystem {
                 None => tread_now[j] = absolute,
             }
         }
-        let exponential = exponential_stepper(solver.method, &track, 0, max_step)?;
+        let scheme = TrackScheme::new(solver.method, &track, 0, max_step)?;
         Ok(TrackSubsystem {
             equations: TrackEquations {
                 contacts: WheelRailContacts::new(contact.hertz_coefficient, track.mode_count()),
@@ -487,7 +488,7 @@ impl TrackSubsystem {
                 step_start: 0.0,
                 window,
             },
-            trajectory: Trajectory::new(state, max_step).with_exponential(exponential),
+            trajectory: Trajectory::new(state, max_step, scheme),
             tread_now,
             positions_now: positions,
         })
@@ -582,7 +583,7 @@ impl TrackSubsystem {
         self.equations.step_start = start;
         let tau = match self
             .trajectory
-            .advance_track(&mut self.equations, target, &WATCHED_RAIL)
+            .advance(&mut self.equations, target, &WATCHED_RAIL)
         {
             Ok(tau) => tau,
             Err(error) => {

@@ -9,15 +9,16 @@
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::exponential::{ContactForcing, ExponentialStepper};
 use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
 use super::initial::moving_start;
-use super::integrator::{OdeSystem, Trajectory};
 use super::motion::Motion;
+use super::numerics::exponential::ContactForcing;
+use super::numerics::{OdeSystem, TrackScheme};
 use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
-use super::params::{ParameterError, Parameters, SolverMethod};
+use super::params::Parameters;
 use super::signal::InputSignal;
 use super::track::{SleeperProbe, SleeperResponse, Track};
+use super::trajectory::Trajectory;
 use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, VEHICLE_STATES, WHEEL};
 use super::window::{Advanced, TrackWindow};
 
@@ -182,32 +183,11 @@ impl ContactForcing for CoupledSystem {
     }
 }
 
-/// The exponential integrator for `track` when `method` asks for it, with `explicit_len`
-/// states (the vehicle's) before the track in the state vector.
-pub(crate) fn exponential_stepper(
-    method: SolverMethod,
-    track: &Track,
-    explicit_len: usize,
-    max_step: f64,
-) -> Result<Option<Box<ExponentialStepper>>, ModelError> {
-    match method {
-        SolverMethod::Rk4 => Ok(None),
-        SolverMethod::Exponential => ExponentialStepper::new(track, explicit_len, max_step)
-            .map(|stepper| Some(Box::new(stepper)))
-            .map_err(|message| {
-                ModelError::Parameter(ParameterError {
-                    parameter: "solver.method".into(),
-                    message,
-                })
-            }),
-    }
-}
-
 /// The monolithic model with its state and clock.
 #[derive(Debug, Clone)]
 pub struct Monolithic {
     system: CoupledSystem,
-    trajectory: Trajectory,
+    trajectory: Trajectory<TrackScheme>,
     /// Speed, acceleration and slip velocities at the current instant (held).
     motion_now: Motion,
 }
@@ -228,7 +208,7 @@ impl Monolithic {
         motion_now.check(0.0)?;
         let track = Track::new(&params.track);
         let modes = track.mode_count();
-        let exponential = exponential_stepper(
+        let scheme = TrackScheme::new(
             params.solver.method,
             &track,
             VEHICLE_STATES,
@@ -270,8 +250,7 @@ impl Monolithic {
         );
         Ok(Monolithic {
             system,
-            trajectory: Trajectory::new(state, params.solver.max_step)
-                .with_exponential(exponential),
+            trajectory: Trajectory::new(state, params.solver.max_step, scheme),
             motion_now,
         })
     }
@@ -404,7 +383,7 @@ impl Monolithic {
         self.system.motion = motion;
         let result = self
             .trajectory
-            .advance_track(&mut self.system, target, &WATCHED_WHEELS);
+            .advance(&mut self.system, target, &WATCHED_WHEELS);
         match result {
             Ok(covered) => {
                 let time = self.trajectory.time();

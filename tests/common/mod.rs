@@ -2,11 +2,11 @@
 //! oracle for the fast block-diagonal path) and a split co-simulation loop on the library.
 #![allow(dead_code)]
 
-use railvti::model::integrator::InputSignal;
 use railvti::model::params::{Parameters, TrackParams};
 use railvti::model::split::{TrackSubsystem, VehicleSubsystem};
 use railvti::model::track::PhysicalTrackState;
 use railvti::model::vehicle::Vehicle;
+use railvti::model::InputSignal;
 use railvti::model::{ModelError, Monolithic};
 use std::f64::consts::PI;
 

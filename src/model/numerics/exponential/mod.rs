@@ -60,9 +60,9 @@ use std::sync::Arc;
 
 use nalgebra::DMatrix;
 
-use super::integrator::OdeSystem;
-use super::simd::{self, CodePath, Kernel};
-use super::track::{dot, ChainRotation, Chains, PortableRotation, Track, TrackBlock};
+use crate::model::numerics::stepping::{equal_step_count, OdeSystem, Stepper, Steps};
+use crate::model::simd::{self, CodePath, Kernel};
+use crate::model::track::{dot, ChainRotation, Chains, PortableRotation, Track, TrackBlock};
 
 /// The non-linear part of the model around the track: the two contact forces, and the rates of
 /// the states integrated explicitly (the vehicle's, none for the track alone).
@@ -108,9 +108,6 @@ const CACHED_STEPS: usize = 4;
 
 /// Mode shapes held per step: two wheels at three instants.
 const SHAPE_SLOTS: usize = 6;
-
-/// Relative slack of a remaining interval (as `integrator::integrate`).
-const TIME_SLACK: f64 = 1e-9;
 
 /// Blocks of one shape.
 #[derive(Debug, Clone)]
@@ -436,64 +433,17 @@ impl ExponentialStepper {
         Ok(computed)
     }
 
-    /// Advances `state` (explicit states, then the track) from `*time` to exactly `end` in
-    /// equal steps of at most `max_step`, calling `check` after every step; stops at the first
-    /// error, and letting the system change its coordinates between steps (the travelling
-    /// window's shift, `OdeSystem::between_steps`). Equal steps keep the number of step sizes
-    /// (and propagators) small.
-    pub fn integrate<S: ContactForcing + OdeSystem>(
-        &mut self,
-        system: &mut S,
-        time: &mut f64,
-        state: &mut [f64],
-        end: f64,
-        max_step: f64,
-        mut check: impl FnMut(f64, &[f64]) -> Result<(), super::ModelError>,
-    ) -> Result<(), super::ModelError> {
-        let start = *time;
-        let span = end - start;
-        if span <= TIME_SLACK * max_step {
-            *time = end;
-            return Ok(());
+    /// The propagators for a step of `step` (canonically rounded): those `Stepper::steps`
+    /// made ready, else from the cache or computed now.
+    fn propagators_for(&mut self, step: f64) -> Result<Arc<Propagators>, String> {
+        let canonical = canonical_step(step);
+        match self.cache.first() {
+            Some(ready) if ready.step.to_bits() == canonical.to_bits() => Ok(ready.clone()),
+            _ => self.propagators(step),
         }
-        let count = (span / max_step * (1.0 - TIME_SLACK)).ceil().max(1.0);
-        let propagators = self
-            .propagators(span / count)
-            .map_err(|what| super::ModelError::Diverged { time: start, what })?;
-        // The step the propagators are for (`canonical_step`): the clocks of the steps are
-        // `start + index·step` and the last one is `end`.
-        let step = propagators.step;
-        // `count` is at most MAX_STEPS_PER_CALL (checked by the caller's span check).
-        let steps = count as u64;
-        for index in 0..steps {
-            let t = *time;
-            let next = if index + 1 == steps {
-                end
-            } else {
-                start + (index + 1) as f64 * step
-            };
-            self.step(system, &propagators, t, next, state);
-            *time = next;
-            check(*time, state)?;
-            // The track blocks are the same in every window (a uniform line), so the
-            // propagators stay valid; the state is gathered afresh at every step and the mode
-            // shapes are cached by window coordinate.
-            system.between_steps(*time, state);
-        }
-        // The shapes at the end, where the system's outputs read the rail (unless the window
-        // moved after the last step).
-        let positions = system.load_positions(*time);
-        for (wheel, x) in positions.into_iter().enumerate() {
-            if let Some(slot) =
-                (0..3).find(|&s| self.shape_positions[wheel][s].to_bits() == x.to_bits())
-            {
-                system.keep_mode_shape(wheel, x, &self.modal_shapes[3 * wheel + slot]);
-            }
-        }
-        Ok(())
     }
 
-    fn step<S: ContactForcing>(
+    fn step_with<S: ContactForcing>(
         &mut self,
         system: &mut S,
         propagators: &Propagators,
@@ -608,6 +558,52 @@ impl ExponentialStepper {
                 .zip(&group.rail_runs)
             {
                 run.gather(&mut row[..group.blocks], modes, modal);
+            }
+        }
+    }
+}
+
+/// The exponential scheme steps the explicit states and the track of a system that gives it
+/// the contact forcing, in equal steps (the propagators depend on the step size, so a span
+/// meets as few step sizes as it can).
+impl<S: ContactForcing + OdeSystem> Stepper<S> for ExponentialStepper {
+    fn step(&mut self, system: &mut S, time: f64, state: &mut [f64], step: f64) {
+        self.step_between(system, time, time + step, state, step);
+    }
+
+    /// A step whose propagators cannot be made (not finite: `steps` refuses such a span
+    /// before any step) leaves a NaN state, which the check after the step reports.
+    fn step_between(&mut self, system: &mut S, time: f64, end: f64, state: &mut [f64], step: f64) {
+        match self.propagators_for(step) {
+            Ok(propagators) => self.step_with(system, &propagators, time, end, state),
+            Err(_) => state.fill(f64::NAN),
+        }
+    }
+
+    /// Equal steps, and their propagators made ready.
+    fn steps(&mut self, span: f64, max_step: f64) -> Result<Steps, String> {
+        let count = equal_step_count(span, max_step);
+        let propagators = self.propagators(span / count)?;
+        // The step the propagators are for (`canonical_step`): the clocks of the steps are
+        // `start + index·step` and the last one is the end. The track blocks are the same in
+        // every window (a uniform line), so the propagators stay valid when the window moves;
+        // the state is gathered afresh at every step and the mode shapes are cached by window
+        // coordinate. `count` is at most MAX_STEPS_PER_CALL (checked by the caller's span check).
+        Ok(Steps::Equal {
+            count: count as u64,
+            step: propagators.step,
+        })
+    }
+
+    /// The shapes at the end, where the system's outputs read the rail (unless the window
+    /// moved after the last step).
+    fn after_span(&mut self, system: &mut S, time: f64) {
+        let positions = system.load_positions(time);
+        for (wheel, x) in positions.into_iter().enumerate() {
+            if let Some(slot) =
+                (0..3).find(|&s| self.shape_positions[wheel][s].to_bits() == x.to_bits())
+            {
+                system.keep_mode_shape(wheel, x, &self.modal_shapes[3 * wheel + slot]);
             }
         }
     }
@@ -2194,7 +2190,7 @@ mod tests {
     /// shapes at the three instants close to each other, as in a step (the load combinations
     /// are differences), and its mode count.
     fn stepper_with_near_shapes() -> (ExponentialStepper, Arc<Propagators>, usize) {
-        let mut track_params = crate::model::Scenario::S1.parameters().track;
+        let mut track_params = crate::model::scenarios::Scenario::S1.parameters().track;
         track_params.sleeper_count = 7;
         track_params.mode_count = 29;
         let track = Track::new(&track_params);
@@ -2541,7 +2537,7 @@ mod tests {
     /// the S4 pin at K = N (`tests/model_exponential.rs`, pinned with the gathered step).
     #[test]
     fn the_step_works_in_place_only_in_the_track_layout() {
-        let params = crate::model::Scenario::S1.parameters();
+        let params = crate::model::scenarios::Scenario::S1.parameters();
         for (sleepers, modes, in_place) in [
             (100, 100, true),
             (8, 8, true),
@@ -2567,7 +2563,7 @@ mod tests {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         };
-        let params = crate::model::Scenario::S1.parameters();
+        let params = crate::model::scenarios::Scenario::S1.parameters();
         for modes in [1, 3, 4, 7, 100, 398, 400, 801] {
             let mut track_params = params.track.clone();
             track_params.mode_count = modes;
