@@ -151,12 +151,12 @@ fn unsafe_code_is_denied_but_at_the_c_boundary_and_simd() {
         );
     }
     let allowed = [
-        "src/lib.rs",                            // the FMI tests, which call the C functions
-        "src/fmi/exports.rs",                    // the exported C functions and export_fmus!
-        "src/fmi/logging.rs",                    // the call of the host's C logger
-        "src/model/simd.rs",                     // the AVX2 builds of the model's kernels
-        "src/model/numerics/exponential/mod.rs", // the exponential step's kernels
-        "fmu-build/src/lib.rs",                  // the importer module
+        "src/lib.rs",                                // the FMI tests, which call the C functions
+        "src/fmi/exports.rs",                        // the exported C functions and export_fmus!
+        "src/fmi/logging.rs",                        // the call of the host's C logger
+        "src/model/simd.rs",                         // the AVX2 builds of the model's kernels
+        "src/model/numerics/exponential/kernels.rs", // the exponential step's kernels
+        "fmu-build/src/lib.rs",                      // the importer module
     ];
     let mut found = Vec::new();
     for directory in ["src", "fmu-build/src"] {
