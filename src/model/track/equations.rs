@@ -1,36 +1,19 @@
-//! The ballasted track: an Euler–Bernoulli rail in `K` sine modes on `N` discrete rail pads,
-//! sleepers, ballast blocks with shear coupling and subgrade (MODEL.md "Track").
-//!
-//! # Coordinates
-//! The rail is held in its modal coordinates `q_k` (MODEL.md). The sleeper and ballast
-//! displacements are held in the discrete-sine (DST-I) basis of the sleepers,
-//! `w_s,i = Σ_m S_im a_m`, `w_b,i = Σ_m S_im b_m` with `S_im = sin(mπi/(N+1))`
-//! (MODEL.md "Structure worth knowing"). In that basis
-//! - the rail displacement at the sleepers is `Σ_m S_im Q_m`, where `Q_m = Σ_k σ_k q_k` over
-//!   the rail modes `k` that alias onto sleeper mode `m` (`k ≡ ±m mod 2(N+1)`, sign `σ_k`);
-//! - the pad forces are `F_p,i = Σ_m S_im f_m` with `f_m = K_p(Q_m − a_m) + C_p(Q̇_m − ȧ_m)`;
-//! - `Σ_i F_p,i sin(kπx_i/l) = σ_k (N+1)/2 · f_m(k)` because `Σ_i S_im S_in = (N+1)/2 δ_mn`;
-//! - the shear operator is diagonal: `S_i = Σ_m S_im λ_m (K_w b_m + C_w ḃ_m)`,
-//!   `λ_m = 2 − 2cos(mπ/(N+1))`.
-//!
-//! So the linear track splits into independent blocks (sleeper mode `m`, ballast mode `m` and
-//! the rail modes aliasing onto `m`), coupled only by the moving contact forces, and one
-//! right-hand side costs O(N + K) instead of the O(N·K) of the plain sums. This is the same
-//! model as MODEL.md's equations for every `K ≥ 1` and `N ≥ 1`, not an approximation.
-//!
-//! State layout (`2(K + 2N)` values): `q (K), a (N), b (N)`, then their rates in the same order.
+//! The track's equations of motion in the block-diagonal basis (module docs of `track`):
+//! the right-hand side under moving point loads, the static deflection, the rail's mode shapes
+//! at a point, and the window shift's change of state.
 
-use super::params::TrackParams;
-use super::shift::ShiftTables;
+use super::modes::{dot, rotate_chains, ChainRotation, PortableRotation};
+use crate::model::params::TrackParams;
+use crate::model::shift::ShiftTables;
 use std::f64::consts::PI;
 
 /// Where rail mode `k` lands on the sleepers: `sin(kπx_i/l) = sign · S_i,m` for all `i`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Alias {
+pub(super) struct Alias {
     /// 0-based sleeper mode, or `None` when `k` is a multiple of `N + 1` (a mode with nodes at
     /// every sleeper, which the pads do not feel).
-    sleeper_mode: Option<usize>,
-    sign: f64,
+    pub(super) sleeper_mode: Option<usize>,
+    pub(super) sign: f64,
 }
 
 /// A contact force acting on the rail at a point whose mode shape `sin(kπx/l)` is `shape`.
@@ -38,40 +21,6 @@ struct Alias {
 pub struct PointLoad<'a> {
     pub force: f64,
     pub shape: &'a [f64],
-}
-
-/// Response at one sleeper (MODEL.md eq. 7 and eq. 10).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct SleeperResponse {
-    /// Rail pad force `F_p,i` (N, compression positive).
-    pub pad_force: f64,
-    /// Ballast force `F_sb,i = F_b,i + S_i` (MODEL.md eq. 10).
-    pub ballast_force: f64,
-    /// Rail displacement above the sleeper `w_r(x_i)` (m).
-    pub rail_displacement: f64,
-    /// `w_s,i` (m).
-    pub sleeper_displacement: f64,
-    /// `w_b,i` (m).
-    pub ballast_displacement: f64,
-}
-
-/// What is needed to evaluate one sleeper's response quickly at every output instant.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SleeperProbe {
-    /// Sleeper of the line (any integer: sleeper `i` sits at `x = i·l_s`).
-    pub line_sleeper: i64,
-    /// The window offset `o` this probe was made for.
-    pub offset: i64,
-    /// 1-based index in the window, `None` while the window does not hold the sleeper (it is
-    /// then at rest and its response is 0).
-    pub sleeper: Option<usize>,
-    /// `sin(kπx_i/l)`, k = 1..K.
-    rail_shape: Vec<f64>,
-    /// `S_im = sin(mπi/(N+1))`, m = 1..N.
-    sleeper_row: Vec<f64>,
-    /// `S_im·λ_m`, m = 1..N, with `λ_m` the eigenvalues of the ballast shear operator: its row
-    /// at sleeper i in the DST-I basis, so that `S_i` (MODEL.md, paper eq. 10) is two sums.
-    shear_row: Vec<f64>,
 }
 
 /// Track displacements and rates in physical coordinates (sleepers and ballast per sleeper).
@@ -88,28 +37,28 @@ pub struct PhysicalTrackState {
 /// The track's equations of motion in the block-diagonal basis (see the module docs).
 #[derive(Debug, Clone)]
 pub struct Track {
-    params: TrackParams,
-    modes: usize,
-    sleepers: usize,
-    rail_length: f64,
+    pub(super) params: TrackParams,
+    pub(super) modes: usize,
+    pub(super) sleepers: usize,
+    pub(super) rail_length: f64,
     /// `(EI/m_r)(kπ/l)⁴`.
-    rail_stiffness_per_mass: Vec<f64>,
-    alias: Vec<Alias>,
+    pub(super) rail_stiffness_per_mass: Vec<f64>,
+    pub(super) alias: Vec<Alias>,
     /// `K ≤ N`: mode `k` is sleeper mode `k` with sign +1 and the pad coupling is diagonal.
-    aliasing_is_identity: bool,
+    pub(super) aliasing_is_identity: bool,
     /// `λ_m`, eigenvalues of the ballast shear operator.
-    shear_eigenvalue: Vec<f64>,
+    pub(super) shear_eigenvalue: Vec<f64>,
     /// `K_f + λ_m K_w` and `C_f + λ_m C_w`: what holds ballast mode `m` down.
-    ballast_support_stiffness: Vec<f64>,
-    ballast_support_damping: Vec<f64>,
+    pub(super) ballast_support_stiffness: Vec<f64>,
+    pub(super) ballast_support_damping: Vec<f64>,
     /// `2/(m_r l)`, the modal force factor of MODEL.md's rail equation.
-    modal_force_factor: f64,
+    pub(super) modal_force_factor: f64,
     // Work space of `derivative`, kept to avoid allocation on the hot path.
-    rail_at_sleepers: Vec<f64>,
-    rail_rate_at_sleepers: Vec<f64>,
-    pad_force_modal: Vec<f64>,
+    pub(super) rail_at_sleepers: Vec<f64>,
+    pub(super) rail_rate_at_sleepers: Vec<f64>,
+    pub(super) pad_force_modal: Vec<f64>,
     /// Tables of the window shift (MODEL.md "Running any distance"), see `shift_window`.
-    shift: ShiftTables,
+    pub(super) shift: ShiftTables,
 }
 
 /// Which way the window moves by one bay.
@@ -200,7 +149,7 @@ impl Track {
         2 * (self.modes + 2 * self.sleepers)
     }
 
-    fn positions_len(&self) -> usize {
+    pub(super) fn positions_len(&self) -> usize {
         self.modes + 2 * self.sleepers
     }
 
@@ -448,79 +397,6 @@ impl Track {
         state
     }
 
-    /// A probe for sleeper `sleeper` (1-based, `1 ≤ sleeper ≤ N`) of the window at `o = 0`.
-    pub fn sleeper_probe(&self, sleeper: usize) -> Option<SleeperProbe> {
-        if sleeper == 0 || sleeper > self.sleepers {
-            return None;
-        }
-        Some(self.line_probe(sleeper as i64, 0, Some(sleeper)))
-    }
-
-    /// A probe for sleeper `line_sleeper` of the line, which is window sleeper `local` (or
-    /// outside the window: `None`) while the window offset is `offset`.
-    pub fn line_probe(&self, line_sleeper: i64, offset: i64, local: Option<usize>) -> SleeperProbe {
-        let local = local.filter(|&i| (1..=self.sleepers).contains(&i));
-        let n1 = self.sleepers as f64 + 1.0;
-        let (rail_shape, sleeper_row) = match local {
-            Some(i) => (
-                self.mode_shape_at(i as f64 * self.params.sleeper_spacing),
-                (1..=self.sleepers)
-                    .map(|m| (PI * (m * i) as f64 / n1).sin())
-                    .collect(),
-            ),
-            None => (Vec::new(), Vec::new()),
-        };
-        let shear_row = sleeper_row
-            .iter()
-            .zip(&self.shear_eigenvalue)
-            .map(|(row, eigenvalue)| row * eigenvalue)
-            .collect();
-        SleeperProbe {
-            line_sleeper,
-            offset,
-            sleeper: local,
-            rail_shape,
-            sleeper_row,
-            shear_row,
-        }
-    }
-
-    /// Pad force, ballast force (eq. 10) and displacements at the probed sleeper (all 0 for a
-    /// sleeper outside the window, which is at rest).
-    pub fn sleeper_response(&self, state: &[f64], probe: &SleeperProbe) -> SleeperResponse {
-        if probe.sleeper.is_none() {
-            return SleeperResponse::default();
-        }
-        let (k_modes, n) = (self.modes, self.sleepers);
-        let p = &self.params;
-        let rates = self.positions_len();
-        let row = &probe.sleeper_row;
-        let rail = dot(&state[..k_modes], &probe.rail_shape);
-        let rail_rate = dot(&state[rates..rates + k_modes], &probe.rail_shape);
-        let a = &state[k_modes..k_modes + n];
-        let b = &state[k_modes + n..rates];
-        let a_rate = &state[rates + k_modes..rates + k_modes + n];
-        let b_rate = &state[rates + k_modes + n..];
-        let sleeper = dot(a, row);
-        let sleeper_rate = dot(a_rate, row);
-        let ballast = dot(b, row);
-        let ballast_rate = dot(b_rate, row);
-        // S_i = Σ_m S_im λ_m (K_w b_m + C_w ḃ_m): two sums over the shear row (one serial
-        // chain of N additions before, a quarter of these outputs' instructions).
-        let shear = p.ballast_shear_stiffness * dot(b, &probe.shear_row)
-            + p.ballast_shear_damping * dot(b_rate, &probe.shear_row);
-        let ballast_spring = p.ballast_stiffness * (sleeper - ballast)
-            + p.ballast_damping * (sleeper_rate - ballast_rate);
-        SleeperResponse {
-            pad_force: p.pad_stiffness * (rail - sleeper)
-                + p.pad_damping * (rail_rate - sleeper_rate),
-            ballast_force: ballast_spring + shear,
-            rail_displacement: rail,
-            sleeper_displacement: sleeper,
-            ballast_displacement: ballast,
-        }
-    }
-
     /// Moves the window by one bay (MODEL.md "Running any distance"): an exact change of the
     /// state between integration steps, not of the equations.
     ///
@@ -567,216 +443,9 @@ impl Track {
     }
 }
 
-/// One independent linear block of the track in the block basis (see the module docs): the
-/// rail modes that alias onto one sleeper mode, that sleeper mode and its ballast mode, or a
-/// rail mode the pads do not feel on its own. Its equations are
-/// `mass·ẍ + damping·ẋ + stiffness·x = load_factor·g`, where `x` are the block's degrees of
-/// freedom (its rail modes in the order of `rail_modes`, then the sleeper mode, then the ballast
-/// mode) and `g` holds, for each rail mode `k` of the block, the generalized load of the point
-/// loads `Σ_j P_j sin(kπx_j/l)` (the modal input vector of a point load is its mode shape).
-#[derive(Debug, Clone, PartialEq)]
-pub struct TrackBlock {
-    /// 0-based rail modes `k − 1` of the block.
-    pub rail_modes: Vec<usize>,
-    /// 0-based sleeper mode `m − 1` (its sleeper and ballast coordinates `a_m`, `b_m`), or
-    /// `None` for a rail mode with a node at every sleeper.
-    pub sleeper_mode: Option<usize>,
-    /// Where each degree of freedom sits in the position half of the track state (its rate
-    /// sits `Track::positions_len()` further on).
-    pub state_index: Vec<usize>,
-    /// Row-major `dof × dof` matrices, `dof = rail_modes.len() + 2` (or `+ 0` without a
-    /// sleeper mode).
-    pub mass: Vec<f64>,
-    pub damping: Vec<f64>,
-    pub stiffness: Vec<f64>,
-    /// `2/(m_r l)`: the force on a rail-mode equation per unit generalized load.
-    pub load_factor: f64,
-}
-
-impl TrackBlock {
-    pub fn dof(&self) -> usize {
-        self.state_index.len()
-    }
-}
-
 impl Track {
     /// Number of displacement values in the state (`K + 2N`); the rates follow them.
     pub fn positions_count(&self) -> usize {
         self.positions_len()
     }
-
-    /// The track's independent linear blocks (MODEL.md "Structure worth knowing"): one per
-    /// sleeper mode, with the rail modes that alias onto it, then one per rail mode that no
-    /// sleeper mode sees. Together they hold every state value once, and
-    /// `derivative` is exactly these blocks' equations plus the point loads.
-    pub fn blocks(&self) -> Vec<TrackBlock> {
-        let (k_modes, n) = (self.modes, self.sleepers);
-        let p = &self.params;
-        let factor = self.modal_force_factor;
-        // The pad force of block m enters rail mode k as −factor·(N+1)/2·σ_k·f_m.
-        let pad_gain = factor * 0.5 * (n as f64 + 1.0);
-        let mut members: Vec<Vec<usize>> = vec![Vec::new(); n];
-        let mut blocks = Vec::new();
-        for (k, alias) in self.alias.iter().enumerate() {
-            match alias.sleeper_mode {
-                Some(m) => members[m].push(k),
-                None => blocks.push(TrackBlock {
-                    rail_modes: vec![k],
-                    sleeper_mode: None,
-                    state_index: vec![k],
-                    mass: vec![1.0],
-                    damping: vec![0.0],
-                    stiffness: vec![self.rail_stiffness_per_mass[k]],
-                    load_factor: factor,
-                }),
-            }
-        }
-        let mut sleeper_blocks = Vec::with_capacity(n);
-        for (m, rails) in members.into_iter().enumerate() {
-            let r = rails.len();
-            let dof = r + 2;
-            let (sleeper, ballast) = (r, r + 1);
-            let mut mass = vec![0.0; dof * dof];
-            let mut damping = vec![0.0; dof * dof];
-            let mut stiffness = vec![0.0; dof * dof];
-            let at = |row: usize, col: usize| row * dof + col;
-            for (i, &k) in rails.iter().enumerate() {
-                let sign_i = self.alias[k].sign;
-                mass[at(i, i)] = 1.0;
-                stiffness[at(i, i)] += self.rail_stiffness_per_mass[k];
-                // f_m = K_p(Σ σ_l q_l − a) + C_p(Σ σ_l q̇_l − ȧ)
-                for (l, &k_l) in rails.iter().enumerate() {
-                    let sign_l = self.alias[k_l].sign;
-                    stiffness[at(i, l)] += pad_gain * sign_i * sign_l * p.pad_stiffness;
-                    damping[at(i, l)] += pad_gain * sign_i * sign_l * p.pad_damping;
-                    // The sleeper feels the pad force f_m.
-                    if i == 0 {
-                        stiffness[at(sleeper, l)] -= sign_l * p.pad_stiffness;
-                        damping[at(sleeper, l)] -= sign_l * p.pad_damping;
-                    }
-                }
-                stiffness[at(i, sleeper)] -= pad_gain * sign_i * p.pad_stiffness;
-                damping[at(i, sleeper)] -= pad_gain * sign_i * p.pad_damping;
-            }
-            // M_s ä = f_m − F_b,   M_b b̈ = F_b − (K_f + λ_m K_w) b − (C_f + λ_m C_w) ḃ
-            mass[at(sleeper, sleeper)] = p.sleeper_mass;
-            mass[at(ballast, ballast)] = p.ballast_mass;
-            stiffness[at(sleeper, sleeper)] += p.pad_stiffness + p.ballast_stiffness;
-            damping[at(sleeper, sleeper)] += p.pad_damping + p.ballast_damping;
-            stiffness[at(sleeper, ballast)] -= p.ballast_stiffness;
-            damping[at(sleeper, ballast)] -= p.ballast_damping;
-            stiffness[at(ballast, sleeper)] -= p.ballast_stiffness;
-            damping[at(ballast, sleeper)] -= p.ballast_damping;
-            stiffness[at(ballast, ballast)] +=
-                p.ballast_stiffness + self.ballast_support_stiffness[m];
-            damping[at(ballast, ballast)] += p.ballast_damping + self.ballast_support_damping[m];
-            let mut state_index = rails.clone();
-            state_index.push(k_modes + m);
-            state_index.push(k_modes + n + m);
-            sleeper_blocks.push(TrackBlock {
-                rail_modes: rails,
-                sleeper_mode: Some(m),
-                state_index,
-                mass,
-                damping,
-                stiffness,
-                load_factor: factor,
-            });
-        }
-        sleeper_blocks.extend(blocks);
-        sleeper_blocks
-    }
-}
-
-/// Four rotation chains (`Track::mode_shapes`) one step on: `sin((k+4)θ) = sin(kθ)cos 4θ +
-/// cos(kθ)sin 4θ`, `cos((k+4)θ) = cos(kθ)cos 4θ − sin(kθ)sin 4θ`.
-#[inline(always)]
-fn rotate_chains(
-    sin: [f64; 4],
-    cos: [f64; 4],
-    step_sin: f64,
-    step_cos: f64,
-) -> ([f64; 4], [f64; 4]) {
-    let mut next_sin = [0.0; 4];
-    let mut next_cos = [0.0; 4];
-    for lane in 0..4 {
-        next_sin[lane] = sin[lane] * step_cos + cos[lane] * step_sin;
-        next_cos[lane] = cos[lane] * step_cos - sin[lane] * step_sin;
-    }
-    (next_sin, next_cos)
-}
-
-/// Sets of four rotation chains `(sin, cos)` (`Track::mode_shapes`).
-pub(crate) type Chains = ([f64; 4], [f64; 4]);
-
-/// How `Track::mode_shapes` runs two sets of rotation chains through their chunks: each
-/// chunk takes the sines of its set, then the set steps on by `rotate_chains` (the step's
-/// sine and cosine are lane 3 of the set it starts from). Every implementation does the same
-/// multiplications and additions in the same order, so gives the same bits.
-pub(crate) trait ChainRotation {
-    /// Returns the chains after the last chunk.
-    fn rotate_pair(
-        &self,
-        chains: [Chains; 2],
-        first: &mut [[f64; 4]],
-        second: &mut [[f64; 4]],
-    ) -> [Chains; 2];
-}
-
-/// `ChainRotation` in portable code.
-pub(crate) struct PortableRotation;
-
-impl ChainRotation for PortableRotation {
-    #[inline(always)]
-    fn rotate_pair(
-        &self,
-        chains: [Chains; 2],
-        first: &mut [[f64; 4]],
-        second: &mut [[f64; 4]],
-    ) -> [Chains; 2] {
-        rotate_chain_pair(chains, first, second)
-    }
-}
-
-/// Two sets of rotation chains written into `first` and `second` side by side (independent,
-/// so they pipeline); returns the chains after the last chunk.
-#[inline(always)]
-fn rotate_chain_pair(
-    chains: [([f64; 4], [f64; 4]); 2],
-    first: &mut [[f64; 4]],
-    second: &mut [[f64; 4]],
-) -> [([f64; 4], [f64; 4]); 2] {
-    let [(mut s0, mut c0), (mut s1, mut c1)] = chains;
-    let (step_sin_0, step_cos_0) = (s0[3], c0[3]);
-    let (step_sin_1, step_cos_1) = (s1[3], c1[3]);
-    for (t0, t1) in first.iter_mut().zip(second.iter_mut()) {
-        *t0 = s0;
-        *t1 = s1;
-        (s0, c0) = rotate_chains(s0, c0, step_sin_0, step_cos_0);
-        (s1, c1) = rotate_chains(s1, c1, step_sin_1, step_cos_1);
-    }
-    [(s0, c0), (s1, c1)]
-}
-
-/// `Σ a_i b_i` with independent partial sums, so it vectorises.
-#[inline(always)]
-pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    const LANES: usize = 8;
-    let len = a.len().min(b.len());
-    let (a, b) = (&a[..len], &b[..len]);
-    let mut partial = [0.0; LANES];
-    let mut a_chunks = a.chunks_exact(LANES);
-    let mut b_chunks = b.chunks_exact(LANES);
-    for (x, y) in (&mut a_chunks).zip(&mut b_chunks) {
-        for lane in 0..LANES {
-            partial[lane] += x[lane] * y[lane];
-        }
-    }
-    let tail: f64 = a_chunks
-        .remainder()
-        .iter()
-        .zip(b_chunks.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    partial.iter().sum::<f64>() + tail
 }
