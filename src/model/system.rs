@@ -9,35 +9,23 @@
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
+use super::guards::{all_finite, check_dynamic_state, check_speed};
 use super::initial::moving_start;
 use super::motion::Motion;
 use super::numerics::exponential::ContactForcing;
 use super::numerics::{OdeSystem, TrackScheme};
-use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
+use super::outputs::{Outputs, WheelOutputs};
 use super::params::Parameters;
 use super::signal::InputSignal;
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::trajectory::Trajectory;
-use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, VEHICLE_STATES, WHEEL};
+use super::vehicle::{body_outputs, Vehicle, VEHICLE_STATES, WATCHED_WHEELS, WHEEL};
 use super::window::{Advanced, TrackWindow};
 
 pub use super::guards::{ABSURD_DISPLACEMENT, MAX_STEPS_PER_CALL};
 
 pub(crate) const VEHICLE: usize = 0;
 pub(crate) const TRACK: usize = VEHICLE + VEHICLE_STATES;
-
-/// The values watched for divergence: the two wheel displacements.
-pub(crate) const WATCHED_WHEELS: [Watched; 2] = [
-    Watched {
-        index: VEHICLE + WHEEL[0],
-        name: "the front wheel's displacement",
-    },
-    Watched {
-        index: VEHICLE + WHEEL[1],
-        name: "the rear wheel's displacement",
-    },
-];
 
 /// The coupled right-hand side.
 #[derive(Debug, Clone)]
@@ -470,13 +458,5 @@ impl Monolithic {
             let fresh = self.system.window.probe(track, probe.line_sleeper);
             track.sleeper_response(state, &fresh)
         }
-    }
-}
-
-pub(crate) fn body_outputs(vehicle_state: &[f64]) -> BodyOutputs {
-    BodyOutputs {
-        car_body_displacement: vehicle_state[CAR_BODY],
-        bogie_displacement: vehicle_state[BOGIE],
-        bogie_pitch: vehicle_state[PITCH],
     }
 }

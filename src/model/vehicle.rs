@@ -3,6 +3,8 @@
 //! State layout (10 values): displacements `w_c, w_t, ψ, w_w1, w_w2`, then their rates.
 //! Displacements are positive downward; suspension forces positive in compression.
 
+use super::guards::Watched;
+use super::outputs::BodyOutputs;
 use super::params::{VehicleParams, GRAVITY};
 
 pub const VEHICLE_STATES: usize = 10;
@@ -13,6 +15,19 @@ pub const PITCH: usize = 2;
 pub const WHEEL: [usize; 2] = [3, 4];
 /// Offset of the rates in the state.
 pub const RATES: usize = 5;
+
+/// The values watched for divergence: the two wheel displacements, in a state whose first
+/// values are the vehicle's (the monolithic model's and the vehicle subsystem's).
+pub(crate) const WATCHED_WHEELS: [Watched; 2] = [
+    Watched {
+        index: WHEEL[0],
+        name: "the front wheel's displacement",
+    },
+    Watched {
+        index: WHEEL[1],
+        name: "the rear wheel's displacement",
+    },
+];
 
 /// Suspension forces of one state (MODEL.md: `F_2`, `F_1`, `F_r`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -141,5 +156,14 @@ impl Vehicle {
         state[WHEEL[0]] = wheel_centres[0];
         state[WHEEL[1]] = wheel_centres[1];
         state
+    }
+}
+
+/// The car body and bogie quantities of a vehicle state.
+pub(crate) fn body_outputs(vehicle_state: &[f64]) -> BodyOutputs {
+    BodyOutputs {
+        car_body_displacement: vehicle_state[CAR_BODY],
+        bogie_displacement: vehicle_state[BOGIE],
+        bogie_pitch: vehicle_state[PITCH],
     }
 }
