@@ -1,9 +1,28 @@
-//! The physics of `MODEL.md`: parameters, vehicle, track, contact, wheel defects, the coupled
-//! system, its split into two subsystems, the static initial state and the integrator.
+//! The physics of `MODEL.md`: parameters, vehicle, track, contact, wheel defects, the
+//! travelling window, the time integration, and the runners that own a state and step it: the
+//! coupled system and its split into two subsystems. It knows nothing of FMI.
 //!
-//! Data flows one way: `params` → the subsystem equations (`vehicle`, `track`, `contact`,
-//! `defects`) → a runner (`system::Monolithic`, or `split::{VehicleSubsystem, TrackSubsystem}`)
-//! that owns the state and steps it with `integrator` → `outputs`.
+//! # Layers
+//! Data flows one way: parameters and inputs → the equations of the physics → a scheme that
+//! steps them → a runner that owns the state and reports its outputs. The modules stand in
+//! layers along that flow; each uses only modules of its own layer or of the layers below it,
+//! no modules use each other in a circle, and none names this module's re-exports, which are
+//! for the code outside (`tests/architecture.rs` checks all three against this list):
+//!
+//! 0. `params`, `error`, `signal`, `simd`, `outputs`, `test_values`: the parameters with
+//!    their defaults, limits and errors, the model's errors, the input signals of a step, the
+//!    one CPU dispatch (the code path detected once and handed down to every vectorised
+//!    routine), the records the model reports, reproducible test inputs.
+//! 1. `guards`, `motion`, `scenarios`: the checks of spans, inputs and states, the motion
+//!    inputs of a step (speed, acceleration, slip), the scenarios of MODEL.md.
+//! 2. `vehicle`, `contact`, `defects`, `track`, `shift`, `window`, `initial`: the physics —
+//!    the quarter car, the Hertz contact, the wheel flats, the track in its block basis, the
+//!    change of basis of a window shift, the travelling window, the quasi-static moving start.
+//! 3. `numerics`: the stepping interface every scheme implements (`Stepper` over an
+//!    `OdeSystem`), the one loop over a span, RK4 and the exponential scheme.
+//! 4. `trajectory`: a state, its clock and its scheme, stepped as a transaction.
+//! 5. `system`, `split`: the runners — the coupled model (`system::Monolithic`) and the two
+//!    subsystems (`split::{VehicleSubsystem, TrackSubsystem}`).
 
 pub mod contact;
 pub mod defects;
