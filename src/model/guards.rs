@@ -11,8 +11,8 @@ use super::simd::{self, CodePath, Kernel};
 /// has diverged.
 pub const ABSURD_DISPLACEMENT: f64 = 1.0;
 
-/// Most RK4 steps one call may take: 10⁷ steps (about 20 s of computing, 780 s simulated at
-/// 78 µs). A longer call is refused at once instead of hanging its host.
+/// Most RK4 steps one call may take: 10⁷ steps (780 s simulated at 78 µs). A longer call is
+/// refused at once instead of hanging its host.
 pub const MAX_STEPS_PER_CALL: f64 = 1e7;
 
 /// A state value watched for divergence, with the name a message gives it.

@@ -3,13 +3,12 @@
 //! never stored, so memory stays O(K + N) however far the window moves.
 //!
 //! A shift costs O(K² + N²), every bay the bogie runs (some 400 communication steps of 78 µs at
-//! 70 km/h). With the rows summed one at a time it was 5–6 % of a long run at K = N and 7–9 % at
-//! K = 4N–8N (profiles of 4 s runs): each row is one chain of dependent additions, and the
-//! branches of the closed forms kept the compiler from vectorising. The lanes below take about
-//! a fifth of that time (1.5 % of the run at K = 4N). Here `LANES` consecutive rows are summed side by side, each lane
-//! over the columns in column order with the operations of the one-row loop, so the results
-//! are the bits of that loop (kept as `rail_rows_one_by_one` and `sleeper_rows_one_by_one` for
-//! the rows beyond the last whole group of lanes, and as the reference of the tests).
+//! 70 km/h). Summed one row at a time, each row is one chain of dependent additions, and the
+//! branches of the closed forms keep the compiler from vectorising it. So `LANES` consecutive
+//! rows are summed side by side, each lane over the columns in column order with the
+//! operations of the one-row loop, and the results are the bits of that loop (kept as
+//! `rail_rows_one_by_one` and `sleeper_rows_one_by_one` for the rows beyond the last whole
+//! group of lanes, and as the reference of the tests).
 
 use super::simd::{self, CodePath, Kernel};
 use std::f64::consts::PI;

@@ -199,9 +199,8 @@ impl Track {
         }
         let modes = self.modes;
         let mut shapes = shapes.map(|shape| shape[..modes].as_chunks_mut::<LANES>());
-        // Two sets of chains at a time, each set in locals and every chunk without a bounds
-        // check: 1.4 k fewer instructions per exponential step at K = 4N than four sets
-        // indexed in an array (the same arithmetic, so the same bits).
+        // Two sets of chains at a time, each set in locals (registers) and every chunk without
+        // a bounds check (the same arithmetic, so the same bits).
         let mut m = 0;
         while m < M {
             if m + 1 < M {

@@ -96,8 +96,8 @@ impl Track {
         let sleeper_rate = dot(a_rate, row);
         let ballast = dot(b, row);
         let ballast_rate = dot(b_rate, row);
-        // S_i = Σ_m S_im λ_m (K_w b_m + C_w ḃ_m): two sums over the shear row (one serial
-        // chain of N additions before, a quarter of these outputs' instructions).
+        // S_i = Σ_m S_im λ_m (K_w b_m + C_w ḃ_m) (MODEL.md, paper eq. 10): two sums over the
+        // shear row, each in independent partial sums (`dot`).
         let shear = p.ballast_shear_stiffness * dot(b, &probe.shear_row)
             + p.ballast_shear_damping * dot(b_rate, &probe.shear_row);
         let ballast_spring = p.ballast_stiffness * (sleeper - ballast)

@@ -1,5 +1,7 @@
-//! The block products with checked indexing: for any shape (the kernels' fallback) and as
-//! the reference the unchecked kernels are tested against (the same sums in the same order).
+//! The checked side of the block products: the lengths the unchecked kernels need
+//! (`operands_fit`), and the products with checked indexing, for any shape (the kernels'
+//! fallback) and as the reference the kernels are tested against (the same sums in the same
+//! order).
 
 use super::layout::LANES;
 
@@ -118,4 +120,36 @@ pub(super) fn update_general(
             out[at_rate..at_rate + LANES].copy_from_slice(&rate);
         }
     }
+}
+
+/// Whether the operands of a block product (`multiply_terms`, `update`) hold what its loops
+/// read and write: `out` (and a `From` base) `out_rows × stride` values, each input
+/// `cols × stride`, each matrix `rows × cols × stride`, `stride` a multiple of `LANES`.
+#[inline(always)]
+pub(super) fn operands_fit(
+    out: &[f64],
+    out_rows: usize,
+    matrices: &[&[f64]],
+    xs: &[&[f64]],
+    (rows, cols): (usize, usize),
+    stride: usize,
+    init: Init,
+) -> bool {
+    let (Some(vector), Some(input), Some(matrix)) = (
+        out_rows.checked_mul(stride),
+        cols.checked_mul(stride),
+        rows.checked_mul(cols)
+            .and_then(|entries| entries.checked_mul(stride)),
+    ) else {
+        return false;
+    };
+    let base_fits = match init {
+        Init::From(base) => base.len() >= vector,
+        Init::Zero | Init::Accumulate => true,
+    };
+    stride.is_multiple_of(LANES)
+        && out.len() >= vector
+        && base_fits
+        && xs.iter().all(|x| x.len() >= input)
+        && matrices.iter().all(|m| m.len() >= matrix)
 }

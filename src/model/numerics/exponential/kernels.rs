@@ -2,7 +2,7 @@
 //! once per product, and the AVX2 sums of the rail under both wheels and of the mode shapes'
 //! rotation chains. Every `unsafe` of the exponential scheme is here.
 
-use super::checked::{multiply_general, update_general, Init, UpdateOperands};
+use super::checked::{multiply_general, operands_fit, update_general, Init, UpdateOperands};
 use super::layout::{early_rows, fused_update, LANES};
 use crate::model::simd::CodePath;
 use crate::model::track::{dot, ChainRotation, Chains, PortableRotation, Track};
@@ -31,8 +31,8 @@ pub(super) fn multiply(
 ///
 /// The usual block shapes run with the column count known at compile time (the columns of a
 /// group of blocks then stay in registers) and without a bounds check per row (`operands_fit`
-/// checks every length once; a check per row cost a fifth of the step at K = N). Any other
-/// shape, or operands that do not fit (never, by construction), take the checked general loop.
+/// checks every length once). Any other shape, or operands that do not fit (never, by
+/// construction), take the checked general loop.
 #[inline(always)]
 pub(super) fn multiply_terms<const T: usize>(
     out: &mut [f64],
@@ -69,38 +69,6 @@ pub(super) fn multiply_terms<const T: usize>(
             _ => multiply_general(out, matrices, xs, rows, cols, stride, init),
         }
     }
-}
-
-/// Whether the operands of a block product (`multiply_terms`, `update`) hold what its loops
-/// read and write: `out` (and a `From` base) `out_rows × stride` values, each input
-/// `cols × stride`, each matrix `rows × cols × stride`, `stride` a multiple of `LANES`.
-#[inline(always)]
-pub(super) fn operands_fit(
-    out: &[f64],
-    out_rows: usize,
-    matrices: &[&[f64]],
-    xs: &[&[f64]],
-    (rows, cols): (usize, usize),
-    stride: usize,
-    init: Init,
-) -> bool {
-    let (Some(vector), Some(input), Some(matrix)) = (
-        out_rows.checked_mul(stride),
-        cols.checked_mul(stride),
-        rows.checked_mul(cols)
-            .and_then(|entries| entries.checked_mul(stride)),
-    ) else {
-        return false;
-    };
-    let base_fits = match init {
-        Init::From(base) => base.len() >= vector,
-        Init::Zero | Init::Accumulate => true,
-    };
-    stride.is_multiple_of(LANES)
-        && out.len() >= vector
-        && base_fits
-        && xs.iter().all(|x| x.len() >= input)
-        && matrices.iter().all(|m| m.len() >= matrix)
 }
 
 /// `multiply_terms` for `COLS` columns per term.
@@ -386,8 +354,7 @@ unsafe fn add_terms<const COLS: usize>(
 /// rows of `e^{hL} z` and the others are summed here, in one pass per group of `LANES` blocks
 /// that reads their state, sums each row of `e^{hL} z` and adds the update to it. The state is
 /// read once and the other rows of `e^{hL} z` are never stored, so that at K = N more of the
-/// step's vectors stay in the first-level cache beside its matrices (cachegrind: a quarter
-/// fewer write misses, a tenth fewer instructions per step). The bits of `multiply` then
+/// step's vectors stay in the first-level cache beside its matrices. The bits of `multiply` then
 /// `update`: the same sums in the same order. Other shapes, whose early product gave all of
 /// `e^{hL} z` (the step adds their update to it where it is), and operands that do not fit
 /// (never, by construction) take the two checked passes.

@@ -8,7 +8,7 @@ use crate::model::simd::CodePath;
 use crate::model::track::{Track, TrackBlock};
 
 /// Blocks per vector of the matrix–vector products: one AVX2 register, so that the columns of
-/// a 12-state block (K = 4N) stay in its sixteen registers (eight spilled them: 7 % slower).
+/// a 12-state block (K = 4N) stay in its sixteen registers.
 pub(super) const LANES: usize = 4;
 
 /// Mode shapes held per step: two wheels at three instants.

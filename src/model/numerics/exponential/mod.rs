@@ -6,10 +6,9 @@
 //! The track obeys `ż = L z + B g(t)` with `L` block diagonal (`Track::blocks`, MODEL.md
 //! "Structure worth knowing") and `g` the generalized loads of the two contact forces, the only
 //! non-linear term. The step is the five-stage exponential Runge–Kutta scheme of Hochbruck and
-//! Ostermann (SIAM J. Numer. Anal. 43, 2005, eq. 5.19), of order 4 also when `hL` is large
-//! (the Cox–Matthews ETDRK4 scheme drops to order 2–3 there: 6× per halving on S4 with
-//! K = 4N; Krogstad's four-stage scheme falls 9–11×, README). With `φ_{k,i} = φ_k(c_i hL)`,
-//! `c = (0, ½, ½, 1, ½)`:
+//! Ostermann (SIAM J. Numer. Anal. 43, 2005, eq. 5.19), of order 4 also when `hL` is large,
+//! where the Cox–Matthews ETDRK4 scheme and Krogstad's four-stage scheme lose order. With
+//! `φ_{k,i} = φ_k(c_i hL)`, `c = (0, ½, ½, 1, ½)`:
 //!
 //! ```text
 //! U_i = e^{c_i hL} z + h Σ_j a_ij B g(U_j, t + c_j h),      z⁺ = e^{hL} z + h Σ_i b_i B g_i
@@ -30,9 +29,9 @@
 //! only the rail rows of `e^{hL/2} z` and of `e^{hL} z`; the whole block is propagated once per
 //! step (its other rows, in blocks of one or two rail modes, by the update, in the pass that
 //! writes the new state: `propagate_update`). Stages 3 and 5 are summed from stage 2
-//! (`a31 = a21 − φ_{2,3}`, `a51 = a21 − ¼φ_{2,5} − a52`, `a54 = ¼φ_{2,5} − a52`), so that five r × r matrices hold all the stage coefficients'
-//! rail rows and a stage reads at most two of them: at K ≥ 4N the stage products are bound by
-//! reading their matrices. The update is summed in φ-form, `z⁺ = e^{hL} z + h(φ1 w1 + φ2 w2 +
+//! (`a31 = a21 − φ_{2,3}`, `a51 = a21 − ¼φ_{2,5} − a52`, `a54 = ¼φ_{2,5} − a52`), so that
+//! five r × r matrices hold all the stage coefficients' rail rows and a stage reads at most two
+//! of them: at K ≥ 4N the stage products are bound by reading their matrices. The update is summed in φ-form, `z⁺ = e^{hL} z + h(φ1 w1 + φ2 w2 +
 //! φ3 w3)B` with `w1 = g1`, `w2 = 4(g5 − g1) + (g1 − g4)`, `w3 = 4((g1 − g5) + (g4 − g5))`:
 //! the loads act on the rates only, so the rate rows of `φ_{k+1}(hL)·hB` are the displacement
 //! rows of `φ_k(hL)·hB` over h, and four half-height matrices hold its inputs (`update`).
