@@ -9,33 +9,23 @@
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::exponential::{ContactForcing, ExponentialStepper};
-use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
+use super::guards::{all_finite, check_dynamic_state, check_speed};
 use super::initial::moving_start;
-use super::integrator::{InputSignal, OdeSystem, Trajectory};
 use super::motion::Motion;
-use super::outputs::{BodyOutputs, Outputs, WheelOutputs};
-use super::params::{ParameterError, Parameters, SolverMethod};
+use super::numerics::exponential::ContactForcing;
+use super::numerics::{OdeSystem, TrackScheme};
+use super::outputs::{Outputs, WheelOutputs};
+use super::params::Parameters;
+use super::signal::InputSignal;
 use super::track::{SleeperProbe, SleeperResponse, Track};
-use super::vehicle::{Vehicle, BOGIE, CAR_BODY, PITCH, VEHICLE_STATES, WHEEL};
+use super::trajectory::Trajectory;
+use super::vehicle::{body_outputs, Vehicle, VEHICLE_STATES, WATCHED_WHEELS, WHEEL};
 use super::window::{Advanced, TrackWindow};
 
 pub use super::guards::{ABSURD_DISPLACEMENT, MAX_STEPS_PER_CALL};
 
 pub(crate) const VEHICLE: usize = 0;
 pub(crate) const TRACK: usize = VEHICLE + VEHICLE_STATES;
-
-/// The values watched for divergence: the two wheel displacements.
-pub(crate) const WATCHED_WHEELS: [Watched; 2] = [
-    Watched {
-        index: VEHICLE + WHEEL[0],
-        name: "the front wheel's displacement",
-    },
-    Watched {
-        index: VEHICLE + WHEEL[1],
-        name: "the rear wheel's displacement",
-    },
-];
 
 /// The coupled right-hand side.
 #[derive(Debug, Clone)]
@@ -181,32 +171,11 @@ impl ContactForcing for CoupledSystem {
     }
 }
 
-/// The exponential integrator for `track` when `method` asks for it, with `explicit_len`
-/// states (the vehicle's) before the track in the state vector.
-pub(crate) fn exponential_stepper(
-    method: SolverMethod,
-    track: &Track,
-    explicit_len: usize,
-    max_step: f64,
-) -> Result<Option<Box<ExponentialStepper>>, ModelError> {
-    match method {
-        SolverMethod::Rk4 => Ok(None),
-        SolverMethod::Exponential => ExponentialStepper::new(track, explicit_len, max_step)
-            .map(|stepper| Some(Box::new(stepper)))
-            .map_err(|message| {
-                ModelError::Parameter(ParameterError {
-                    parameter: "solver.method".into(),
-                    message,
-                })
-            }),
-    }
-}
-
 /// The monolithic model with its state and clock.
 #[derive(Debug, Clone)]
 pub struct Monolithic {
     system: CoupledSystem,
-    trajectory: Trajectory,
+    trajectory: Trajectory<TrackScheme>,
     /// Speed, acceleration and slip velocities at the current instant (held).
     motion_now: Motion,
 }
@@ -227,7 +196,7 @@ impl Monolithic {
         motion_now.check(0.0)?;
         let track = Track::new(&params.track);
         let modes = track.mode_count();
-        let exponential = exponential_stepper(
+        let scheme = TrackScheme::new(
             params.solver.method,
             &track,
             VEHICLE_STATES,
@@ -269,8 +238,7 @@ impl Monolithic {
         );
         Ok(Monolithic {
             system,
-            trajectory: Trajectory::new(state, params.solver.max_step)
-                .with_exponential(exponential),
+            trajectory: Trajectory::new(state, params.solver.max_step, scheme),
             motion_now,
         })
     }
@@ -304,7 +272,7 @@ impl Monolithic {
     /// Replaces the state (same layout and length as `state()`), e.g. to start off equilibrium.
     pub fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError> {
         let len = self.trajectory.state().len();
-        if state.len() != len || !all_finite(state) {
+        if state.len() != len || !all_finite(self.trajectory.path(), state) {
             return Err(ModelError::Input(format!(
                 "a state must hold {len} finite values, got {}",
                 state.len()
@@ -345,7 +313,12 @@ impl Monolithic {
     /// Restores what `dynamic_state` returned on a model built from the same parameters, so the
     /// run continues bit-identically (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let state = check_dynamic_state(values, 9, self.trajectory.state().len())?;
+        let state = check_dynamic_state(
+            self.trajectory.path(),
+            values,
+            9,
+            self.trajectory.state().len(),
+        )?;
         self.system.window.set_offset(values[8])?;
         self.trajectory.set_time(values[0]);
         self.system.rolled_start = values[1];
@@ -398,7 +371,7 @@ impl Monolithic {
         self.system.motion = motion;
         let result = self
             .trajectory
-            .advance_track(&mut self.system, target, &WATCHED_WHEELS);
+            .advance(&mut self.system, target, &WATCHED_WHEELS);
         match result {
             Ok(covered) => {
                 let time = self.trajectory.time();
@@ -485,13 +458,5 @@ impl Monolithic {
             let fresh = self.system.window.probe(track, probe.line_sleeper);
             track.sleeper_response(state, &fresh)
         }
-    }
-}
-
-pub(crate) fn body_outputs(vehicle_state: &[f64]) -> BodyOutputs {
-    BodyOutputs {
-        car_body_displacement: vehicle_state[CAR_BODY],
-        bogie_displacement: vehicle_state[BOGIE],
-        bogie_pitch: vehicle_state[PITCH],
     }
 }
