@@ -26,12 +26,13 @@ use super::types::{
     fmi2String, fmi2ValueReference,
 };
 
-use super::instance::{Boolean, Instance, Integer, Real, Text, VariableType};
+use super::instance::Instance;
 use super::logging::{send, CallbackFunctions, LogCategory, Logger};
 use super::machine::{Call, State, StatusKind};
 use super::registry::Registry;
 use super::state::FmuState;
 use super::state::Snapshot;
+use super::value_types::{Boolean, Integer, Real, Text, VariableType};
 
 /// `fmi2CoSimulation` in `fmi2Type`; taken as a plain C int so that any value is legal.
 const FMI2_CO_SIMULATION: i32 = 1;

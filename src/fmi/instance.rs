@@ -3,13 +3,11 @@
 //! `exports`.
 //!
 //! This file holds the instance, its variable checks, its life cycle (§2.1.6) and its FMU
-//! states (§2.1.8); `access` gets and sets values (§2.1.7), `cosimulation` steps it and
+//! states (§2.1.8); `access` gets and sets values (§2.1.7, over the types of `value_types`), `cosimulation` steps it and
 //! answers for its derivatives and status (§2.1.9, §4.2).
 
 mod access;
 mod cosimulation;
-
-pub use access::{Boolean, Integer, Real, Text, VariableType};
 
 use std::path::Path;
 

@@ -15,6 +15,7 @@ pub mod registry;
 pub mod state;
 pub mod types;
 pub mod uri;
+pub mod value_types;
 pub mod values;
 pub mod variables;
 pub mod xml;

@@ -15,9 +15,10 @@
 //!    routine), the records the model reports, reproducible test inputs.
 //! 1. `guards`, `motion`, `scenarios`: the checks of spans, inputs and states, the motion
 //!    inputs of a step (speed, acceleration, slip), the scenarios of MODEL.md.
-//! 2. `vehicle`, `contact`, `defects`, `track`, `shift`, `window`, `initial`: the physics —
-//!    the quarter car, the Hertz contact, the wheel flats, the track in its block basis, the
-//!    change of basis of a window shift, the travelling window, the quasi-static moving start.
+//! 2. `vehicle`, `contact`, `defects`, `polygon`, `rail_profile`, `track`, `shift`, `window`, `initial`:
+//!    the physics — the quarter car, the Hertz contact, the wheel flats, out-of-round wheels,
+//!    the rail-top profile, the track in its block basis, the change of basis of a window
+//!    shift, the travelling window, the quasi-static moving start.
 //! 3. `numerics`: the stepping interface every scheme implements (`Stepper` over an
 //!    `OdeSystem`), the one loop over a span, RK4 and the exponential scheme.
 //! 4. `trajectory`: a state, its clock and its scheme, stepped as a transaction.
