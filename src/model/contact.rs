@@ -89,55 +89,90 @@ impl ModeShapeCache {
     }
 }
 
-/// The two wheel–rail contacts acting on the track: the Hertz law at each wheel and the
-/// moving point loads it puts on the rail (MODEL.md "Wheel–rail contact"), shared by the
-/// monolithic model and the track subsystem.
+/// The wheel–rail contacts acting on the track: the Hertz law at each wheel and the moving
+/// point loads it puts on the rail (MODEL.md "Wheel–rail contact"), shared by the monolithic
+/// model and the track subsystem. Wheels are taken in their order; with two wheels the loads
+/// go to the track as two point loads (the paper's quarter car, unchanged bit for bit), with
+/// any other count as their generalized forces summed in wheel order.
 #[derive(Debug, Clone)]
 pub(crate) struct WheelRailContacts {
     pub(crate) hertz_coefficient: f64,
-    shapes: [ModeShapeCache; 2],
+    shapes: Vec<ModeShapeCache>,
+    /// Work space: the cache slot of each wheel, the generalized forces of the loads.
+    slots: Vec<usize>,
+    generalized: Vec<f64>,
 }
 
 impl WheelRailContacts {
-    pub(crate) fn new(hertz_coefficient: f64, modes: usize) -> Self {
+    /// The contacts of `wheels` wheels on a rail of `modes` modes.
+    pub(crate) fn new(hertz_coefficient: f64, modes: usize, wheels: usize) -> Self {
         WheelRailContacts {
             hertz_coefficient,
-            shapes: [ModeShapeCache::new(modes), ModeShapeCache::new(modes)],
+            shapes: (0..wheels).map(|_| ModeShapeCache::new(modes)).collect(),
+            slots: vec![0; wheels],
+            generalized: if wheels == 2 {
+                Vec::new()
+            } else {
+                vec![0.0; modes]
+            },
         }
     }
 
-    /// The contact forces for wheel treads at `tread` (wheel centre minus defect depth) over
-    /// `positions`, and the track's rate of change under them into `track_rate`.
+    /// The contact forces into `forces` for wheel treads at `tread` (wheel centre minus defect
+    /// depth) over `positions` (window coordinates), and the track's rate of change under them
+    /// into `track_rate`.
     #[inline(always)]
     pub(crate) fn track_derivative(
         &mut self,
         track: &mut Track,
         track_state: &[f64],
-        positions: [f64; 2],
-        tread: [f64; 2],
+        positions: &[f64],
+        tread: &[f64],
+        forces: &mut [f64],
         track_rate: &mut [f64],
-    ) -> [f64; 2] {
-        let slots = [
-            self.shapes[0].slot(track, positions[0]),
-            self.shapes[1].slot(track, positions[1]),
-        ];
-        let mut forces = [0.0; 2];
-        for j in 0..2 {
-            let rail = track.rail_displacement(track_state, self.shapes[j].shape(slots[j]));
+    ) {
+        if let ([first, second], [x0, x1]) = (self.shapes.as_mut_slice(), positions) {
+            let slots = [first.slot(track, *x0), second.slot(track, *x1)];
+            let caches = [&*first, &*second];
+            for j in 0..2 {
+                let rail = track.rail_displacement(track_state, caches[j].shape(slots[j]));
+                forces[j] = hertz_force(self.hertz_coefficient, tread[j] - rail);
+            }
+            let loads = [
+                PointLoad {
+                    force: forces[0],
+                    shape: caches[0].shape(slots[0]),
+                },
+                PointLoad {
+                    force: forces[1],
+                    shape: caches[1].shape(slots[1]),
+                },
+            ];
+            track.derivative(track_state, &loads, track_rate);
+            return;
+        }
+        for (j, cache) in self.shapes.iter_mut().enumerate() {
+            self.slots[j] = cache.slot(track, positions[j]);
+        }
+        for (j, cache) in self.shapes.iter().enumerate() {
+            let rail = track.rail_displacement(track_state, cache.shape(self.slots[j]));
             forces[j] = hertz_force(self.hertz_coefficient, tread[j] - rail);
         }
-        let loads = [
-            PointLoad {
-                force: forces[0],
-                shape: self.shapes[0].shape(slots[0]),
-            },
-            PointLoad {
-                force: forces[1],
-                shape: self.shapes[1].shape(slots[1]),
-            },
-        ];
-        track.derivative(track_state, &loads, track_rate);
-        forces
+        // Σ_j P_j sin(kπx_j/l) in wheel order.
+        let generalized = &mut self.generalized;
+        for (j, cache) in self.shapes.iter().enumerate() {
+            let (force, shape) = (forces[j], cache.shape(self.slots[j]));
+            if j == 0 {
+                for (g, s) in generalized.iter_mut().zip(shape) {
+                    *g = force * s;
+                }
+            } else {
+                for (g, s) in generalized.iter_mut().zip(shape) {
+                    *g += force * s;
+                }
+            }
+        }
+        track.derivative_generalized(track_state, generalized, track_rate);
     }
 
     /// Keeps the mode shape `shape` of wheel `wheel` at `x` (computed by `Track::mode_shape`

@@ -15,11 +15,12 @@ pub const ABSURD_DISPLACEMENT: f64 = 1.0;
 /// refused at once instead of hanging its host.
 pub const MAX_STEPS_PER_CALL: f64 = 1e7;
 
-/// A state value watched for divergence, with the name a message gives it.
+/// A state value watched for divergence, with the name a message gives it (a fixed text, or
+/// one made for the wheel of a consist).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Watched {
+pub struct Watched<Name = &'static str> {
     pub index: usize,
-    pub name: &'static str,
+    pub name: Name,
 }
 
 /// The span from `time` to `end`, if it is a forward span the integrator can cover.
@@ -80,8 +81,8 @@ pub fn check_wheel_input(
     )))
 }
 
-/// Both wheels strictly between the rail's simply supported ends at `time`.
-pub fn check_on_track(time: f64, positions: [f64; 2], rail_length: f64) -> Result<(), ModelError> {
+/// Every wheel strictly between the rail's simply supported ends at `time`.
+pub fn check_on_track(time: f64, positions: &[f64], rail_length: f64) -> Result<(), ModelError> {
     for (j, &x) in positions.iter().enumerate() {
         if !(x > 0.0 && x < rail_length) {
             return Err(ModelError::LeftTrack {
@@ -96,11 +97,11 @@ pub fn check_on_track(time: f64, positions: [f64; 2], rail_length: f64) -> Resul
 }
 
 /// Every state value finite and each watched value within `ABSURD_DISPLACEMENT`.
-pub fn check_finite(
+pub fn check_finite<Name: std::fmt::Display>(
     path: CodePath,
     time: f64,
     state: &[f64],
-    watched: &[Watched],
+    watched: &[Watched<Name>],
 ) -> Result<(), ModelError> {
     if !all_finite(path, state) {
         return Err(ModelError::Diverged {

@@ -15,16 +15,17 @@
 //!    routine), the records the model reports, reproducible test inputs.
 //! 1. `guards`, `motion`, `scenarios`: the checks of spans, inputs and states, the motion
 //!    inputs of a step (speed, acceleration, slip), the scenarios of MODEL.md.
-//! 2. `vehicle`, `contact`, `defects`, `polygon`, `rail_profile`, `track`, `shift`, `window`, `initial`:
-//!    the physics — the quarter car, the Hertz contact, the wheel flats, out-of-round wheels,
-//!    the rail-top profile, the track in its block basis, the change of basis of a window
-//!    shift, the travelling window, the quasi-static moving start.
+//! 2. `vehicle`, `wagon`, `consist`, `contact`, `defects`, `polygon`, `rail_profile`, `track`, `shift`, `window`, `initial`:
+//!    the physics — the quarter car, the wagon, a vehicle made of cars, the Hertz contact, the
+//!    wheel flats, out-of-round wheels, the rail-top profile, the track in its block basis, the
+//!    change of basis of a window shift, the travelling window, the quasi-static moving start.
 //! 3. `numerics`: the stepping interface every scheme implements (`Stepper` over an
 //!    `OdeSystem`), the one loop over a span, RK4 and the exponential scheme.
 //! 4. `trajectory`: a state, its clock and its scheme, stepped as a transaction.
 //! 5. `system`, `split`: the runners — the coupled model (`system::Monolithic`) and the two
 //!    subsystems (`split::{VehicleSubsystem, TrackSubsystem}`).
 
+pub mod consist;
 pub mod contact;
 pub mod defects;
 pub mod error;
@@ -47,13 +48,17 @@ mod test_values;
 pub mod track;
 pub mod trajectory;
 pub mod vehicle;
+pub mod wagon;
 pub mod window;
 
 pub use error::ModelError;
-pub use motion::Motion;
-pub use outputs::{BodyOutputs, ContactOutputs, Outputs, VehicleWheelOutputs, WheelOutputs};
-pub use params::{Flat, ParameterError, Parameters};
-pub use scenarios::Scenario;
+pub use motion::{ConsistMotion, Motion};
+pub use outputs::{
+    BodyOutputs, BogieOutputs, CarOutputs, ConsistOutputs, ContactOutputs, Outputs,
+    VehicleConsistOutputs, VehicleWheelOutputs, WheelOutputs,
+};
+pub use params::{Car, Consist, ConsistParameters, Flat, ParameterError, Parameters, WagonBody};
+pub use scenarios::{Scenario, WagonScenario};
 pub use signal::InputSignal;
 pub use system::Monolithic;
 pub use track::{SleeperProbe, SleeperResponse};

@@ -66,3 +66,38 @@ pub struct ContactOutputs {
     /// Rail displacement under the wheel `w_r(x_j)` (m, downward).
     pub rail_displacement: f64,
 }
+
+/// One car body's quantities (a quarter car's body has no pitch of its own: 0).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CarOutputs {
+    /// `w_c` (m).
+    pub car_body_displacement: f64,
+    /// `β` (rad, positive lowers the front).
+    pub car_body_pitch: f64,
+}
+
+/// One bogie's quantities.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BogieOutputs {
+    /// `w_t,i` (m).
+    pub bogie_displacement: f64,
+    /// `ψ_i` (rad, positive lowers the front).
+    pub bogie_pitch: f64,
+}
+
+/// Every wheel, car body and bogie quantity of a vehicle made of cars at one instant, front to
+/// rear (MODEL.md "Wagons and trains": car 1's wheels first, its leading bogie first).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ConsistOutputs {
+    pub wheels: Vec<WheelOutputs>,
+    pub cars: Vec<CarOutputs>,
+    pub bogies: Vec<BogieOutputs>,
+}
+
+/// The vehicle on its own (`split::VehicleSubsystem`) at one instant, front to rear.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct VehicleConsistOutputs {
+    pub wheels: Vec<VehicleWheelOutputs>,
+    pub cars: Vec<CarOutputs>,
+    pub bogies: Vec<BogieOutputs>,
+}

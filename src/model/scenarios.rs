@@ -1,7 +1,8 @@
 //! The scenarios of MODEL.md ("Scenarios"): parameters and run length.
 
 use super::params::{
-    ContactParams, Flat, Parameters, SolverParams, TrackParams, VehicleParams, GRAVITY,
+    Car, Consist, ConsistParameters, ContactParams, Flat, Parameters, SolverParams, TrackParams,
+    VehicleParams, GRAVITY,
 };
 use serde::{Deserialize, Serialize};
 
@@ -120,5 +121,95 @@ impl Default for Parameters {
     /// Table 1 with scenario S1.
     fn default() -> Self {
         Scenario::S1.parameters()
+    }
+}
+
+/// The wagon check values of MODEL.md ("Wagons and real track", on a fixed rail).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum WagonScenario {
+    /// One wagon, N = K = 150, front wheel at 30 m, 27 km/h, S4's flat on wheel 1, 0.25 s.
+    W1,
+    /// Three wagons, N = K = 200, front wheel at 80 m, 70 km/h, a 0.4 mm × 52 mm flat on
+    /// wheel 7 at s₀ = 1.0 m, 0.3 s.
+    W2,
+}
+
+impl WagonScenario {
+    pub fn name(self) -> &'static str {
+        match self {
+            WagonScenario::W1 => "W1",
+            WagonScenario::W2 => "W2",
+        }
+    }
+
+    /// The parameters of MODEL.md's check value, on the fixed rail it was computed on.
+    pub fn parameters(self) -> ConsistParameters {
+        let mut track = TrackParams {
+            travelling: false,
+            ..TrackParams::default()
+        };
+        match self {
+            WagonScenario::W1 => {
+                track.sleeper_count = 150;
+                track.mode_count = 150;
+                let mut wagon = Car::wagon();
+                let s4 = Scenario::S4.parameters();
+                wagon.wheel_flats = vec![s4.wheel_flats[0].clone()];
+                ConsistParameters {
+                    consist: Consist { cars: vec![wagon] },
+                    initial_position: 30.0,
+                    track,
+                    contact: ContactParams::default(),
+                    speed: 27.0 * KMH,
+                    acceleration: 0.0,
+                    slip: Vec::new(),
+                    solver: SolverParams::default(),
+                }
+            }
+            WagonScenario::W2 => {
+                track.sleeper_count = 200;
+                track.mode_count = 200;
+                let mut consist = Consist::repeated(&Car::wagon(), 3);
+                // Wheel 7: car 2, its third wheel (bogie 2's leading wheel).
+                consist.cars[1].wheel_flats = vec![
+                    vec![],
+                    vec![],
+                    vec![Flat {
+                        depth: 0.4e-3,
+                        length: 0.052,
+                        position: 1.0,
+                    }],
+                ];
+                ConsistParameters {
+                    consist,
+                    initial_position: 80.0,
+                    track,
+                    contact: ContactParams::default(),
+                    speed: 70.0 * KMH,
+                    acceleration: 0.0,
+                    slip: Vec::new(),
+                    solver: SolverParams::default(),
+                }
+            }
+        }
+    }
+
+    /// Simulated time of the check value (s).
+    pub fn duration(self) -> f64 {
+        match self {
+            WagonScenario::W1 => 0.25,
+            WagonScenario::W2 => 0.3,
+        }
+    }
+}
+
+impl Default for ConsistParameters {
+    /// Check value W1's setup: one wagon of MODEL.md's defaults, its front wheel at 30 m on
+    /// N = K = 150 (here a travelling window, the model's default), 27 km/h, S4's flat on
+    /// wheel 1.
+    fn default() -> Self {
+        let mut params = WagonScenario::W1.parameters();
+        params.track.travelling = true;
+        params
     }
 }

@@ -1,49 +1,57 @@
-//! The monolithic model: vehicle, track and contact in one right-hand side (the reference).
+//! The monolithic model: vehicle, track and contact in one right-hand side (the reference),
+//! for the paper's quarter car and for any vehicle made of cars (MODEL.md "Wagons and trains").
 //!
-//! State layout: the 10 vehicle states, then the track state. The distance travelled and each
-//! wheel's rolled distance `s_j` are not integrated: within a call of `advance` they are the
-//! exact integrals of the speed and slip polynomials (MODEL.md "Wheel rotation"), so every RK4
-//! stage at the same instant sees bit-identical wheel positions (and reuses the mode shapes
-//! computed there).
+//! State layout: the vehicle states (`consist::ConsistVehicle`; the quarter car's 10 values),
+//! then the track state. The distance travelled and each wheel's rolled distance `s_j` are not
+//! integrated: within a call of `advance` they are the exact integrals of the speed and slip
+//! polynomials (MODEL.md "Wheel rotation"), so every RK4 stage at the same instant sees
+//! bit-identical wheel positions (and reuses the mode shapes computed there).
 
+use std::borrow::Cow;
+
+use super::consist::ConsistVehicle;
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
 use super::defects::WheelProfile;
 use super::error::ModelError;
-use super::guards::{all_finite, check_dynamic_state, check_speed};
+use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
 use super::initial::moving_start;
-use super::motion::Motion;
+use super::motion::{ConsistMotion, Motion};
 use super::numerics::exponential::ContactForcing;
 use super::numerics::{OdeSystem, TrackScheme};
-use super::outputs::{Outputs, WheelOutputs};
-use super::params::Parameters;
+use super::outputs::{ConsistOutputs, Outputs, WheelOutputs};
+use super::params::{ConsistParameters, Parameters};
 use super::signal::InputSignal;
 use super::track::{SleeperProbe, SleeperResponse, Track};
 use super::trajectory::Trajectory;
-use super::vehicle::{body_outputs, Vehicle, VEHICLE_STATES, WATCHED_WHEELS, WHEEL};
 use super::window::{Advanced, TrackWindow};
 
 pub use super::guards::{ABSURD_DISPLACEMENT, MAX_STEPS_PER_CALL};
 
-pub(crate) const VEHICLE: usize = 0;
-pub(crate) const TRACK: usize = VEHICLE + VEHICLE_STATES;
-
 /// The coupled right-hand side.
 #[derive(Debug, Clone)]
 struct CoupledSystem {
-    vehicle: Vehicle,
+    vehicle: ConsistVehicle,
+    /// Where the track state starts (after the vehicle's).
+    track_start: usize,
     track: Track,
     contacts: WheelRailContacts,
-    profiles: [WheelProfile; 2],
+    profiles: Vec<WheelProfile>,
     /// The sleepers the track state holds (MODEL.md "Running any distance").
     window: TrackWindow,
     initial_position: f64,
-    wheelbase: f64,
+    /// Each wheel's distance behind the front wheel (the quarter car: 0 and its wheelbase).
+    offsets: Vec<f64>,
     /// Speed, acceleration and slip velocities over the current call of `advance`, its start
     /// time, the distance travelled and each wheel's rolled distance `s_j` then.
-    motion: Motion,
+    motion: ConsistMotion,
     step_start: f64,
     rolled_start: f64,
-    wheel_rolled_start: [f64; 2],
+    wheel_rolled_start: Vec<f64>,
+    /// Work space of the right-hand side: wheel positions (window coordinates), treads and
+    /// contact forces.
+    positions: Vec<f64>,
+    tread: Vec<f64>,
+    forces: Vec<f64>,
 }
 
 impl CoupledSystem {
@@ -52,49 +60,63 @@ impl CoupledSystem {
         self.rolled_start + self.motion.speed.integral(time - self.step_start)
     }
 
-    /// Each wheel's rolled distance `s_j(t) = s_j(t₀) + ∫ (v − slip_j) dt` (MODEL.md "Wheel
+    /// Wheel `j`'s rolled distance `s_j(t) = s_j(t₀) + ∫ (v − slip_j) dt` (MODEL.md "Wheel
     /// rotation"): the argument of its defect profile.
     #[inline(always)]
-    fn wheel_rolled_at(&self, time: f64) -> [f64; 2] {
-        let tau = time - self.step_start;
-        [
-            self.wheel_rolled_start[0] + self.motion.rolled(0, tau),
-            self.wheel_rolled_start[1] + self.motion.rolled(1, tau),
-        ]
+    fn wheel_rolled_at(&self, wheel: usize, time: f64) -> f64 {
+        self.wheel_rolled_start[wheel] + self.motion.rolled(wheel, time - self.step_start)
+    }
+
+    /// Wheel `j`'s position on the line after the front wheel rolled `rolled`.
+    #[inline(always)]
+    fn position(&self, rolled: f64, wheel: usize) -> f64 {
+        let front = self.initial_position + rolled;
+        front - self.offsets[wheel]
     }
 
     /// Wheel positions on the line.
-    fn positions(&self, rolled: f64) -> [f64; 2] {
-        let front = self.initial_position + rolled;
-        [front, front - self.wheelbase]
+    fn positions(&self, rolled: f64) -> Vec<f64> {
+        (0..self.offsets.len())
+            .map(|j| self.position(rolled, j))
+            .collect()
+    }
+
+    /// The mean of the first and the last wheel position on the line: what the window follows.
+    fn centre(&self, rolled: f64) -> f64 {
+        let last = self.offsets.len() - 1;
+        0.5 * (self.position(rolled, 0) + self.position(rolled, last))
     }
 
     /// Wheel positions in the window's coordinate (what the track's equations see).
     #[inline(always)]
-    fn local_positions(&self, rolled: f64) -> [f64; 2] {
-        let [front, rear] = self.positions(rolled);
-        [self.window.local(front), self.window.local(rear)]
+    fn local_positions_into(&self, rolled: f64, positions: &mut [f64]) {
+        for (j, x) in positions.iter_mut().enumerate() {
+            *x = self.window.local(self.position(rolled, j));
+        }
     }
 
-    /// Static state with the front wheel at `front` after rolling `rolled` (MODEL.md "Initial
-    /// state"): the wheel loads follow from the vehicle's statics, the track is linear, and the
-    /// Hertz law is inverted exactly, so the equilibrium holds to round-off.
-    fn static_state(&self, front: f64, rolled: [f64; 2]) -> Vec<f64> {
+    /// Static state with the front wheel at `front` after each wheel rolled `rolled` (MODEL.md
+    /// "Initial state"): the wheel loads follow from the vehicle's statics, the track is
+    /// linear, and the Hertz law is inverted exactly, so the equilibrium holds to round-off.
+    fn static_state(&self, front: f64, rolled: &[f64]) -> Vec<f64> {
         let acceleration = self.motion.acceleration.value;
         let loads = self.vehicle.static_wheel_loads(acceleration);
-        let positions = [front, front - self.wheelbase];
-        let track_state = self
-            .track
-            .static_state(&[(positions[0], loads[0]), (positions[1], loads[1])]);
-        let mut centres = [0.0; 2];
-        for j in 0..2 {
-            let shape = self.track.mode_shape_at(positions[j]);
-            centres[j] = self.track.rail_displacement(&track_state, &shape)
-                + self.profiles[j].depth(rolled[j])
-                + hertz_compression(self.contacts.hertz_coefficient, loads[j]);
-        }
-        let mut state = Vec::with_capacity(TRACK + track_state.len());
-        state.extend_from_slice(&self.vehicle.static_state(centres, acceleration));
+        let positions: Vec<f64> = self.offsets.iter().map(|d| front - d).collect();
+        let point_loads: Vec<(f64, f64)> = positions
+            .iter()
+            .copied()
+            .zip(loads.iter().copied())
+            .collect();
+        let track_state = self.track.static_state(&point_loads);
+        let centres: Vec<f64> = (0..positions.len())
+            .map(|j| {
+                let shape = self.track.mode_shape_at(positions[j]);
+                self.track.rail_displacement(&track_state, &shape)
+                    + self.profiles[j].depth(rolled[j])
+                    + hertz_compression(self.contacts.hertz_coefficient, loads[j])
+            })
+            .collect();
+        let mut state = self.vehicle.static_state(&centres, acceleration);
         state.extend_from_slice(&track_state);
         state
     }
@@ -103,34 +125,35 @@ impl CoupledSystem {
 impl OdeSystem for CoupledSystem {
     #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
-        let positions = self.local_positions(self.rolled_at(time));
-        let rolled = self.wheel_rolled_at(time);
-        let (vehicle_state, track_state) = state.split_at(VEHICLE_STATES);
-        let tread = [
-            vehicle_state[WHEEL[0]] - self.profiles[0].depth(rolled[0]),
-            vehicle_state[WHEEL[1]] - self.profiles[1].depth(rolled[1]),
-        ];
-        let (vehicle_rate, track_rate) = rate.split_at_mut(VEHICLE_STATES);
-        let forces = self.contacts.track_derivative(
+        let mut positions = std::mem::take(&mut self.positions);
+        self.local_positions_into(self.rolled_at(time), &mut positions);
+        let (vehicle_state, track_state) = state.split_at(self.track_start);
+        for j in 0..positions.len() {
+            let rolled = self.wheel_rolled_at(j, time);
+            self.tread[j] =
+                vehicle_state[self.vehicle.wheel_index(j)] - self.profiles[j].depth(rolled);
+        }
+        let (vehicle_rate, track_rate) = rate.split_at_mut(self.track_start);
+        self.contacts.track_derivative(
             &mut self.track,
             track_state,
-            positions,
-            tread,
+            &positions,
+            &self.tread,
+            &mut self.forces,
             track_rate,
         );
-        let moment = self
-            .vehicle
-            .pitch_moment(self.motion.acceleration.at(time - self.step_start));
+        self.positions = positions;
+        let acceleration = self.motion.acceleration.at(time - self.step_start);
         self.vehicle
-            .derivative(vehicle_state, forces, moment, vehicle_rate);
+            .derivative(vehicle_state, &self.forces, acceleration, vehicle_rate);
     }
 
-    /// The window follows the bogie centre (MODEL.md "Running any distance").
+    /// The window follows the mean of the first and last wheel (MODEL.md "Running any
+    /// distance").
     fn between_steps(&mut self, time: f64, state: &mut [f64]) {
-        let [front, rear] = self.positions(self.rolled_at(time));
-        let centre = 0.5 * (front + rear);
+        let centre = self.centre(self.rolled_at(time));
         self.window
-            .follow(&mut self.track, &mut state[TRACK..], centre);
+            .follow(&mut self.track, &mut state[self.track_start..], centre);
     }
 }
 
@@ -141,33 +164,35 @@ impl ContactForcing for CoupledSystem {
         self.contacts.keep_shape(wheel, x, shape);
     }
 
-    #[inline(always)]
-    fn load_positions(&self, time: f64) -> [f64; 2] {
-        self.local_positions(self.rolled_at(time))
+    fn wheel_count(&self) -> usize {
+        self.offsets.len()
     }
 
     #[inline(always)]
-    fn contact_forces(
+    fn wheel_positions(&self, time: f64, positions: &mut [f64]) {
+        self.local_positions_into(self.rolled_at(time), positions);
+    }
+
+    #[inline(always)]
+    fn wheel_contact_forces(
         &mut self,
         time: f64,
         explicit: &[f64],
-        rail: [f64; 2],
+        rail: &[f64],
         explicit_rate: &mut [f64],
-    ) -> [f64; 2] {
-        let rolled = self.wheel_rolled_at(time);
+        forces: &mut [f64],
+    ) {
         let hertz = self.contacts.hertz_coefficient;
-        let forces = [0, 1].map(|j| {
-            hertz_force(
+        for (j, force) in forces.iter_mut().enumerate() {
+            let rolled = self.wheel_rolled_at(j, time);
+            *force = hertz_force(
                 hertz,
-                explicit[WHEEL[j]] - self.profiles[j].depth(rolled[j]) - rail[j],
-            )
-        });
-        let moment = self
-            .vehicle
-            .pitch_moment(self.motion.acceleration.at(time - self.step_start));
+                explicit[self.vehicle.wheel_index(j)] - self.profiles[j].depth(rolled) - rail[j],
+            );
+        }
+        let acceleration = self.motion.acceleration.at(time - self.step_start);
         self.vehicle
-            .derivative(explicit, forces, moment, explicit_rate);
-        forces
+            .derivative(explicit, forces, acceleration, explicit_rate);
     }
 }
 
@@ -177,69 +202,106 @@ pub struct Monolithic {
     system: CoupledSystem,
     trajectory: Trajectory<TrackScheme>,
     /// Speed, acceleration and slip velocities at the current instant (held).
-    motion_now: Motion,
+    motion_now: ConsistMotion,
+    /// The values checked for divergence after every step (every wheel's displacement).
+    watched: Vec<Watched<Cow<'static, str>>>,
 }
 
 impl Monolithic {
     /// Validates `params` and sets up the initial state of MODEL.md: static equilibrium at
-    /// `x_0` with the rates of the quasi-static moving start at `params.speed`.
+    /// `x_0` with the rates of the quasi-static moving start at `params.speed` (the paper's
+    /// quarter car).
     pub fn new(params: &Parameters) -> Result<Self, ModelError> {
         params.validate()?;
-        let motion_now = Motion {
-            speed: InputSignal::held(params.speed),
-            acceleration: InputSignal::held(params.acceleration),
-            slip: [
-                InputSignal::held(params.slip[0]),
-                InputSignal::held(params.slip[1]),
-            ],
-        };
-        motion_now.check(0.0)?;
+        Self::build(&ConsistParameters::from(params))
+    }
+
+    /// Validates `params` and sets up the initial state of MODEL.md for a vehicle made of cars
+    /// (a wagon, a consist of wagons, or the quarter car): static equilibrium with the front
+    /// wheel at `initial_position`, every wheel's load from the vehicle's statics, and the rates
+    /// of the quasi-static moving start at `params.speed`.
+    pub fn with_consist(params: &ConsistParameters) -> Result<Self, ModelError> {
+        params.validate()?;
+        Self::build(params)
+    }
+
+    fn build(params: &ConsistParameters) -> Result<Self, ModelError> {
+        let slips = params.wheel_slips();
+        let motion_now = ConsistMotion::held(params.speed, params.acceleration, &slips);
+        let wheels = slips.len();
+        motion_now.check(0.0, wheels)?;
+        let vehicle = ConsistVehicle::new(&params.consist);
         let track = Track::new(&params.track);
         let modes = track.mode_count();
+        let track_start = vehicle.state_len();
         let scheme = TrackScheme::new(
             params.solver.method,
             &track,
-            VEHICLE_STATES,
+            track_start,
+            wheels,
             params.solver.max_step,
         )?;
+        let cars = params.consist.wheel_cars();
+        let profiles = cars
+            .iter()
+            .map(|&(k, j)| {
+                let car = &params.consist.cars[k];
+                WheelProfile::new(car.flats(j), car.vehicle.wheel_radius)
+            })
+            .collect();
+        let offsets = params.consist.wheel_offsets();
+        // The quarter car's centre at t = 0 is its bogie centre, `x_0 − (l_f + l_r)/2`.
+        let span = offsets[wheels - 1];
+        let initial_centre = params.initial_position - 0.5 * span;
         let system = CoupledSystem {
-            vehicle: Vehicle::new(&params.vehicle),
-            contacts: WheelRailContacts::new(params.contact.hertz_coefficient, modes),
-            profiles: [
-                WheelProfile::new(&params.wheel_flats[0], params.vehicle.wheel_radius),
-                WheelProfile::new(&params.wheel_flats[1], params.vehicle.wheel_radius),
-            ],
-            window: TrackWindow::new(&params.track, params.vehicle.bogie_centre_at_start()),
-            initial_position: params.vehicle.initial_position,
-            wheelbase: params.vehicle.wheelbase(),
-            motion: motion_now,
+            vehicle,
+            track_start,
+            contacts: WheelRailContacts::new(params.contact.hertz_coefficient, modes, wheels),
+            profiles,
+            window: TrackWindow::new(&params.track, initial_centre),
+            initial_position: params.initial_position,
+            offsets,
+            motion: motion_now.clone(),
             step_start: 0.0,
             rolled_start: 0.0,
-            wheel_rolled_start: [0.0; 2],
+            wheel_rolled_start: vec![0.0; wheels],
+            positions: vec![0.0; wheels],
+            tread: vec![0.0; wheels],
+            forces: vec![0.0; wheels],
             track,
         };
         // Each flat turns with its wheel through the shift of the moving start: by exactly the
         // shift when rolling ((v − 0)/v is exactly 1), not at all when locked.
-        let turn = |j: usize| {
-            if params.speed == 0.0 {
-                1.0
-            } else {
-                (params.speed - params.slip[j]) / params.speed
-            }
-        };
-        let turns = [turn(0), turn(1)];
+        let turns: Vec<f64> = slips
+            .iter()
+            .map(|slip| {
+                if params.speed == 0.0 {
+                    1.0
+                } else {
+                    (params.speed - slip) / params.speed
+                }
+            })
+            .collect();
         let x0 = system.initial_position;
+        let mut blocks = system.vehicle.car_starts().to_vec();
+        blocks.push(track_start);
+        let start = system.positions(0.0);
         let state = moving_start(
             params.speed,
-            system.positions(0.0),
+            [start[0], start[wheels - 1]],
             system.track.rail_length(),
-            &[VEHICLE, TRACK],
-            |shift| system.static_state(x0 + shift, [shift * turns[0], shift * turns[1]]),
+            &blocks,
+            |shift| {
+                let rolled: Vec<f64> = turns.iter().map(|turn| shift * turn).collect();
+                system.static_state(x0 + shift, &rolled)
+            },
         );
+        let watched = system.vehicle.watched();
         Ok(Monolithic {
             system,
             trajectory: Trajectory::new(state, params.solver.max_step, scheme),
             motion_now,
+            watched,
         })
     }
 
@@ -255,14 +317,35 @@ impl Monolithic {
         &self.system.track
     }
 
+    /// The vehicle's equations and state layout.
+    pub fn vehicle(&self) -> &ConsistVehicle {
+        &self.system.vehicle
+    }
+
+    /// Number of wheels (2 for the quarter car).
+    pub fn wheel_count(&self) -> usize {
+        self.system.offsets.len()
+    }
+
     /// Current speed (m/s): the speed signal at the end of the last step.
     pub fn speed(&self) -> f64 {
         self.motion_now.speed.value
     }
 
-    /// Each wheel's rolled distance `s_j` (m, MODEL.md "Wheel rotation").
+    /// Speed, acceleration and slip velocities at the current instant.
+    pub fn motion(&self) -> &ConsistMotion {
+        &self.motion_now
+    }
+
+    /// The rolled distances `s_j` (m, MODEL.md "Wheel rotation") of the first two wheels (the
+    /// quarter car's; `consist_wheel_rolled` gives every wheel's).
     pub fn wheel_rolled(&self) -> [f64; 2] {
-        self.system.wheel_rolled_start
+        first_two(&self.system.wheel_rolled_start)
+    }
+
+    /// Every wheel's rolled distance `s_j` (m), front to rear.
+    pub fn consist_wheel_rolled(&self) -> &[f64] {
+        &self.system.wheel_rolled_start
     }
 
     pub fn max_step(&self) -> f64 {
@@ -282,26 +365,29 @@ impl Monolithic {
         Ok(())
     }
 
-    /// Everything that changes during a run: time, distance travelled, rolled distances, speed,
-    /// acceleration, slip velocities, the window offset and the state vector (the parameters and caches are not
-    /// part of it).
+    /// Everything that changes during a run: time, distance travelled, every wheel's rolled
+    /// distance, speed, acceleration, every wheel's slip velocity, the window offset and the
+    /// state vector (the parameters and caches are not part of it). For `n` wheels its header
+    /// holds `2n + 5` values (9 for the quarter car).
     pub fn dynamic_state(&self) -> Vec<f64> {
         let sys = &self.system;
-        let mut values = vec![
-            self.time(),
-            sys.rolled_start,
-            sys.wheel_rolled_start[0],
-            sys.wheel_rolled_start[1],
-        ];
+        let mut values = vec![self.time(), sys.rolled_start];
+        values.extend_from_slice(&sys.wheel_rolled_start);
         values.extend_from_slice(&self.motion_now.values());
         values.push(sys.window.offset() as f64);
         values.extend_from_slice(self.trajectory.state());
         values
     }
 
-    /// Static wheel loads (front, rear) without acceleration: `M_w g` plus each bearing force
-    /// at rest (MODEL.md: `W = ((M_c + M_t)/2 + M_w) g` for `l_f = l_r`).
+    /// Static wheel loads of the first two wheels (the quarter car's front and rear) without
+    /// acceleration: `M_w g` plus each bearing force at rest (MODEL.md: `W = ((M_c + M_t)/2 +
+    /// M_w) g` for `l_f = l_r`). `consist_static_loads` gives every wheel's.
     pub fn static_wheel_loads(&self) -> [f64; 2] {
+        first_two(&self.consist_static_loads())
+    }
+
+    /// Every wheel's static load without acceleration (N), front to rear.
+    pub fn consist_static_loads(&self) -> Vec<f64> {
         self.system.vehicle.static_wheel_loads(0.0)
     }
 
@@ -313,19 +399,24 @@ impl Monolithic {
     /// Restores what `dynamic_state` returned on a model built from the same parameters, so the
     /// run continues bit-identically (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let n = self.wheel_count();
+        let header = 2 * n + 5;
         let state = check_dynamic_state(
             self.trajectory.path(),
             values,
-            9,
+            header,
             self.trajectory.state().len(),
         )?;
-        self.system.window.set_offset(values[8])?;
+        self.system.window.set_offset(values[header - 1])?;
         self.trajectory.set_time(values[0]);
         self.system.rolled_start = values[1];
-        self.system.wheel_rolled_start = [values[2], values[3]];
-        self.motion_now = Motion::held([values[4], values[5], values[6], values[7]]);
+        self.system
+            .wheel_rolled_start
+            .copy_from_slice(&values[2..2 + n]);
+        let motion = &values[2 + n..4 + 2 * n];
+        self.motion_now = ConsistMotion::held(motion[0], motion[1], &motion[2..]);
         self.system.step_start = values[0];
-        self.system.motion = self.motion_now;
+        self.system.motion.assign(&self.motion_now);
         self.trajectory.state_mut().copy_from_slice(state);
         Ok(())
     }
@@ -345,37 +436,58 @@ impl Monolithic {
         self.advance_with(end, Motion::rolling(speed))
     }
 
-    /// Advances to `end` under `motion` (speed, acceleration and slip velocities, polynomials
-    /// in the time since now), in steps of at most `max_step` (RK4 or the exponential scheme,
-    /// `solver.method`), of any sign (standstill and reversing are fine); the travelling
-    /// window follows the vehicle between steps. On a fixed rail (`track.travelling = false`) a wheel that would pass a
-    /// rail support stops the run there: the model advances as far as the rail allows and says
-    /// so (`Advanced::RailEnd`). On error (bad input, divergence) the model is left as it was
-    /// before the call.
+    /// Advances to `end` under `motion` (speed, acceleration and the slip velocities of two
+    /// wheels): `advance_consist` for a vehicle of two wheels; a vehicle of more wheels takes
+    /// only a rolling `Motion` this way (both slips 0: every wheel rolls).
     pub fn advance_with(&mut self, end: f64, motion: Motion) -> Result<Advanced, ModelError> {
+        let wheels = self.wheel_count();
+        let Some(motion) = ConsistMotion::from_motion(&motion, wheels) else {
+            return Err(ModelError::Input(format!(
+                "this vehicle has {wheels} wheels: give a slip velocity for each \
+                 (advance_consist)"
+            )));
+        };
+        self.advance_consist(end, &motion)
+    }
+
+    /// Advances to `end` under `motion` (speed, acceleration and every wheel's slip velocity,
+    /// polynomials in the time since now), in steps of at most `max_step` (RK4 or the
+    /// exponential scheme, `solver.method`), of any sign (standstill and reversing are fine);
+    /// the travelling window follows the vehicle between steps. On a fixed rail
+    /// (`track.travelling = false`) a wheel that would pass a rail support stops the run there:
+    /// the model advances as far as the rail allows and says so (`Advanced::RailEnd`). On error
+    /// (bad input, divergence) the model is left as it was before the call.
+    pub fn advance_consist(
+        &mut self,
+        end: f64,
+        motion: &ConsistMotion,
+    ) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
         let speed = motion.speed;
         check_speed(&speed, span)?;
-        motion.check(span)?;
+        motion.check(span, self.wheel_count())?;
         let (start, rolled_start) = (self.time(), self.system.rolled_start);
         let rail_end = {
             let system = &self.system;
-            system
-                .window
-                .rail_end_within(span, self.trajectory.max_step(), |tau| {
-                    system.positions(rolled_start + speed.integral(tau))
-                })
+            system.window.rail_end_within(
+                span,
+                self.trajectory.max_step(),
+                system.offsets.len(),
+                |tau, wheel| system.position(rolled_start + speed.integral(tau), wheel),
+            )
         };
         let target = rail_end.map_or(end, |stop| start + stop.tau);
         let window = self.system.window.clone();
-        self.system.motion = motion;
+        self.system.motion.assign(motion);
         let result = self
             .trajectory
-            .advance(&mut self.system, target, &WATCHED_WHEELS);
+            .advance(&mut self.system, target, &self.watched);
         match result {
             Ok(covered) => {
                 let time = self.trajectory.time();
-                self.system.wheel_rolled_start = self.system.wheel_rolled_at(time);
+                for j in 0..self.system.wheel_rolled_start.len() {
+                    self.system.wheel_rolled_start[j] = self.system.wheel_rolled_at(j, time);
+                }
                 self.system.rolled_start = self.system.rolled_at(time);
                 self.system.step_start = time;
                 self.motion_now = motion.held_at(covered);
@@ -384,7 +496,7 @@ impl Monolithic {
             Err(_) => self.system.window = window,
         }
         // Between calls the inputs are held at their values now (also after a refused call).
-        self.system.motion = self.motion_now;
+        self.system.motion.assign(&self.motion_now);
         result?;
         Ok(match rail_end {
             Some(stop) => Advanced::RailEnd {
@@ -397,36 +509,67 @@ impl Monolithic {
         })
     }
 
-    /// Every wheel and body quantity at the current instant.
-    pub fn outputs(&self) -> Outputs {
+    /// Wheel `j`'s quantities at the current instant, with the bearing forces `bearing`.
+    fn wheel_outputs(&self, wheel: usize, bearing: &[f64]) -> WheelOutputs {
         let sys = &self.system;
-        let positions = sys.positions(sys.rolled_start);
-        let local = sys.local_positions(sys.rolled_start);
-        let rolled = sys.wheel_rolled_start;
-        let (vehicle_state, track_state) = self.trajectory.state().split_at(VEHICLE_STATES);
-        let bearing = sys.vehicle.suspension_forces(vehicle_state).bearing;
-        let mut wheels = [WheelOutputs::default(); 2];
-        for j in 0..2 {
-            let rail = sys
-                .contacts
-                .rail_displacement(&sys.track, track_state, j, local[j]);
-            let flat_depth = sys.profiles[j].depth(rolled[j]);
-            wheels[j] = WheelOutputs {
-                contact_force: hertz_force(
-                    sys.contacts.hertz_coefficient,
-                    vehicle_state[WHEEL[j]] - rail - flat_depth,
-                ),
-                bearing_force: bearing[j],
-                displacement: vehicle_state[WHEEL[j]],
-                rail_displacement: rail,
-                flat_depth,
-                position: positions[j],
-                rolled_distance: rolled[j],
-            };
+        let (vehicle_state, track_state) = self.trajectory.state().split_at(sys.track_start);
+        let position = sys.position(sys.rolled_start, wheel);
+        let local = sys.window.local(position);
+        let rolled = sys.wheel_rolled_start[wheel];
+        let rail = sys
+            .contacts
+            .rail_displacement(&sys.track, track_state, wheel, local);
+        let flat_depth = sys.profiles[wheel].depth(rolled);
+        let displacement = vehicle_state[sys.vehicle.wheel_index(wheel)];
+        WheelOutputs {
+            contact_force: hertz_force(
+                sys.contacts.hertz_coefficient,
+                displacement - rail - flat_depth,
+            ),
+            bearing_force: bearing[wheel],
+            displacement,
+            rail_displacement: rail,
+            flat_depth,
+            position,
+            rolled_distance: rolled,
         }
+    }
+
+    fn bearing_forces(&self) -> Vec<f64> {
+        let sys = &self.system;
+        let mut bearing = vec![0.0; sys.offsets.len()];
+        sys.vehicle
+            .bearing_forces(&self.trajectory.state()[..sys.track_start], &mut bearing);
+        bearing
+    }
+
+    /// The quantities of the first two wheels and the first car's body and leading bogie at
+    /// the current instant: every wheel and body quantity of the quarter car
+    /// (`consist_outputs` gives every wheel, body and bogie of any vehicle).
+    pub fn outputs(&self) -> Outputs {
+        let bearing = self.bearing_forces();
         Outputs {
-            wheels,
-            body: body_outputs(vehicle_state),
+            wheels: [0, 1].map(|j| self.wheel_outputs(j, &bearing)),
+            body: self
+                .system
+                .vehicle
+                .leading_body(&self.trajectory.state()[..self.system.track_start]),
+        }
+    }
+
+    /// Every wheel, car body and bogie quantity at the current instant, front to rear.
+    pub fn consist_outputs(&self) -> ConsistOutputs {
+        let bearing = self.bearing_forces();
+        let (cars, bogies) = self
+            .system
+            .vehicle
+            .body_outputs(&self.trajectory.state()[..self.system.track_start]);
+        ConsistOutputs {
+            wheels: (0..self.wheel_count())
+                .map(|j| self.wheel_outputs(j, &bearing))
+                .collect(),
+            cars,
+            bogies,
         }
     }
 
@@ -450,7 +593,7 @@ impl Monolithic {
     /// Pad and ballast forces and displacements at the probed sleeper (0 while the window does
     /// not hold it: the track there is at rest).
     pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
-        let state = &self.trajectory.state()[TRACK..];
+        let state = &self.trajectory.state()[self.system.track_start..];
         let track = &self.system.track;
         if probe.offset == self.system.window.offset() {
             track.sleeper_response(state, probe)
@@ -459,4 +602,12 @@ impl Monolithic {
             track.sleeper_response(state, &fresh)
         }
     }
+}
+
+/// The first two values (a vehicle has at least two wheels).
+fn first_two(values: &[f64]) -> [f64; 2] {
+    [
+        values.first().copied().unwrap_or(0.0),
+        values.get(1).copied().unwrap_or(0.0),
+    ]
 }

@@ -71,11 +71,11 @@ impl<T> Trajectory<T> {
     /// Steps `system` from now to exactly `end`, checking after every step that the state is
     /// finite and the `watched` values physical. Returns the span covered; on error the state
     /// and the clock are those of the start of the call.
-    pub fn advance<S: OdeSystem>(
+    pub fn advance<S: OdeSystem, Name: std::fmt::Display>(
         &mut self,
         system: &mut S,
         end: f64,
-        watched: &[Watched],
+        watched: &[Watched<Name>],
     ) -> Result<f64, ModelError>
     where
         T: Stepper<S>,

@@ -49,17 +49,23 @@ impl TrackWindow {
     }
 
     /// The window at its start for wheels at `positions` (on the line): `o = 0` (MODEL.md)
-    /// when that window holds both wheels or the rail is fixed; otherwise, on the line, the
-    /// window centred on the bogie (a track subsystem may be started anywhere).
-    pub fn around(params: &TrackParams, positions: [f64; 2]) -> Self {
-        let centre = 0.5 * (positions[0] + positions[1]);
-        let first = Self::new(params, centre);
-        if !params.travelling || positions.iter().all(|&x| first.holds(x)) {
-            return first;
+    /// when that window holds every wheel or the rail is fixed; otherwise, on the line, the
+    /// window centred on the mean of the first and the last wheel (a track subsystem may be
+    /// started anywhere).
+    pub fn around(params: &TrackParams, positions: &[f64]) -> Self {
+        let (first, last) = match positions {
+            [] => (0.0, 0.0),
+            [only] => (*only, *only),
+            [first, .., last] => (*first, *last),
+        };
+        let centre = 0.5 * (first + last);
+        let start = Self::new(params, centre);
+        if !params.travelling || positions.iter().all(|&x| start.holds(x)) {
+            return start;
         }
-        let offset = ((centre - 0.5 * first.rail_length) / first.spacing).round();
+        let offset = ((centre - 0.5 * start.rail_length) / start.spacing).round();
         if !offset.is_finite() || offset.abs() > MAX_OFFSET {
-            return first;
+            return start;
         }
         Self::starting_at(params, offset as i64, centre)
     }
@@ -241,27 +247,30 @@ impl TrackWindow {
     }
 
     /// On a fixed rail: the first instant `τ ∈ [0, span]` (from now) at which a wheel reaches
-    /// a rail support, with that wheel and its position, when the wheels at `positions(τ)`
-    /// (on the line) get there within the span. The returned `τ` is the last instant found
-    /// with both wheels strictly on the rail (bisection to round-off), so integrating up to it
-    /// stays in the model's domain. `None` on a travelling window or when the span is clear.
+    /// a rail support, with that wheel and its position, when the `wheels` wheels at
+    /// `position(τ, j)` (wheel `j`, on the line) get there within the span. The returned `τ` is
+    /// the last instant found with every wheel strictly on the rail (bisection to round-off),
+    /// so integrating up to it stays in the model's domain. `None` on a travelling window or
+    /// when the span is clear.
     pub fn rail_end_within(
         &self,
         span: f64,
         max_step: f64,
-        positions: impl Fn(f64) -> [f64; 2],
+        wheels: usize,
+        position: impl Fn(f64, usize) -> f64,
     ) -> Option<RailEnd> {
         if self.travelling {
             return None;
         }
-        let on_rail = |tau: f64| positions(tau).iter().all(|&x| self.holds(x));
+        let on_rail = |tau: f64| (0..wheels).all(|j| self.holds(position(tau, j)));
         let leaving = |tau: f64| {
-            let x = positions(tau);
-            let wheel = usize::from(self.holds(x[0]));
+            let wheel = (0..wheels)
+                .find(|&j| !self.holds(position(tau, j)))
+                .unwrap_or(0);
             RailEnd {
                 tau,
                 wheel: wheel + 1,
-                position: x[wheel],
+                position: position(tau, wheel),
             }
         };
         if !on_rail(0.0) {
@@ -302,7 +311,7 @@ impl TrackWindow {
 }
 
 /// Where a run on a fixed rail ends: after `tau` (s from the start of the step) wheel `wheel`
-/// (1 front, 2 rear) reaches a rail support at `position` (on the line, m).
+/// (1-based: 1 front, 2 rear for the quarter car) reaches a rail support at `position` (on the line, m).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RailEnd {
     pub tau: f64,

@@ -16,24 +16,28 @@ pub enum TrackScheme {
 
 impl TrackScheme {
     /// The scheme of `method` for `track` with `explicit_len` states (the vehicle's) before the
-    /// track in the state vector, stepping at most `max_step`. Refused (naming
-    /// `solver.method`) when the exponential scheme's propagators are not finite.
+    /// track in the state vector and `wheels` contact forces on it, stepping at most
+    /// `max_step`. Refused (naming `solver.method`) when the exponential scheme's propagators
+    /// are not finite.
     pub fn new(
         method: SolverMethod,
         track: &Track,
         explicit_len: usize,
+        wheels: usize,
         max_step: f64,
     ) -> Result<Self, ModelError> {
         match method {
             SolverMethod::Rk4 => Ok(TrackScheme::Rk4(Rk4::new(explicit_len + track.state_len()))),
-            SolverMethod::Exponential => ExponentialStepper::new(track, explicit_len, max_step)
-                .map(|stepper| TrackScheme::Exponential(Box::new(stepper)))
-                .map_err(|message| {
-                    ModelError::Parameter(ParameterError {
-                        parameter: "solver.method".into(),
-                        message,
+            SolverMethod::Exponential => {
+                ExponentialStepper::with_wheels(track, explicit_len, wheels, max_step)
+                    .map(|stepper| TrackScheme::Exponential(Box::new(stepper)))
+                    .map_err(|message| {
+                        ModelError::Parameter(ParameterError {
+                            parameter: "solver.method".into(),
+                            message,
+                        })
                     })
-                }),
+            }
         }
     }
 }

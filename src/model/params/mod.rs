@@ -5,6 +5,7 @@
 //! FMU parameter.
 
 mod checks;
+mod consist;
 mod contact;
 mod flats;
 pub mod limits;
@@ -12,8 +13,9 @@ mod solver;
 mod track;
 mod vehicle;
 
-pub(crate) use checks::positive_at_most;
 pub use checks::ParameterError;
+pub(crate) use checks::{finite as validate_finite, positive_at_most};
+pub use consist::{Car, Consist, ConsistParameters, WagonBody, MAX_CARS, WINDOW_MARGIN};
 pub use contact::{validate_hertz_coefficient, ContactParams};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
 pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};

@@ -1,5 +1,6 @@
-//! The track with the contact springs on its own (Track.fmu): it takes the tread
-//! displacements and the wheel positions, and gives the contact forces.
+//! The track with the contact springs on its own (Track.fmu, and the track side of a wagon's or
+//! a consist's split pair): it takes the tread displacements and the positions of its wheel
+//! ports, and gives the contact forces.
 
 use crate::model::contact::{hertz_compression, hertz_force, hertz_stiffness, WheelRailContacts};
 use crate::model::error::ModelError;
@@ -27,20 +28,26 @@ const WATCHED_RAIL: [Watched; 1] = [Watched {
 struct TrackEquations {
     track: Track,
     contacts: WheelRailContacts,
-    tread: [InputSignal; 2],
-    positions: [InputSignal; 2],
+    tread: Vec<InputSignal>,
+    positions: Vec<InputSignal>,
     /// Added to the tread inputs to make them absolute (see `TrackSubsystem::new`).
-    tread_offset: [f64; 2],
+    tread_offset: Vec<f64>,
     step_start: f64,
     /// The sleepers the track state holds; it follows the wheel positions.
     window: TrackWindow,
+    /// Work space of the right-hand side: port positions (window coordinates), absolute
+    /// treads, contact forces.
+    local: Vec<f64>,
+    absolute_tread: Vec<f64>,
+    forces: Vec<f64>,
 }
 
 impl TrackEquations {
-    /// Wheel positions on the line at `tau` into the step.
-    #[inline(always)]
-    fn positions_at(&self, tau: f64) -> [f64; 2] {
-        [self.positions[0].at(tau), self.positions[1].at(tau)]
+    /// The mean of the first and the last port's position on the line at `tau` into the step:
+    /// what the window follows.
+    fn centre_at(&self, tau: f64) -> f64 {
+        let last = self.positions.len() - 1;
+        0.5 * (self.positions[0].at(tau) + self.positions[last].at(tau))
     }
 }
 
@@ -48,21 +55,24 @@ impl OdeSystem for TrackEquations {
     #[inline(always)]
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
-        let [front, rear] = self.positions_at(tau);
-        let positions = [self.window.local(front), self.window.local(rear)];
-        let tread = [
-            self.tread[0].at(tau) + self.tread_offset[0],
-            self.tread[1].at(tau) + self.tread_offset[1],
-        ];
-        self.contacts
-            .track_derivative(&mut self.track, state, positions, tread, rate);
+        for j in 0..self.positions.len() {
+            self.local[j] = self.window.local(self.positions[j].at(tau));
+            self.absolute_tread[j] = self.tread[j].at(tau) + self.tread_offset[j];
+        }
+        self.contacts.track_derivative(
+            &mut self.track,
+            state,
+            &self.local,
+            &self.absolute_tread,
+            &mut self.forces,
+            rate,
+        );
     }
 
-    /// The window follows the wheels' mean position (MODEL.md "Running any distance").
+    /// The window follows the wheels (MODEL.md "Running any distance").
     fn between_steps(&mut self, time: f64, state: &mut [f64]) {
-        let [front, rear] = self.positions_at(time - self.step_start);
-        self.window
-            .follow(&mut self.track, state, 0.5 * (front + rear));
+        let centre = self.centre_at(time - self.step_start);
+        self.window.follow(&mut self.track, state, centre);
     }
 }
 
@@ -73,39 +83,46 @@ impl ContactForcing for TrackEquations {
         self.contacts.keep_shape(wheel, x, shape);
     }
 
-    #[inline(always)]
-    fn load_positions(&self, time: f64) -> [f64; 2] {
-        let [front, rear] = self.positions_at(time - self.step_start);
-        [self.window.local(front), self.window.local(rear)]
+    fn wheel_count(&self) -> usize {
+        self.positions.len()
     }
 
     #[inline(always)]
-    fn contact_forces(
+    fn wheel_positions(&self, time: f64, positions: &mut [f64]) {
+        let tau = time - self.step_start;
+        for (x, signal) in positions.iter_mut().zip(&self.positions) {
+            *x = self.window.local(signal.at(tau));
+        }
+    }
+
+    #[inline(always)]
+    fn wheel_contact_forces(
         &mut self,
         time: f64,
         _explicit: &[f64],
-        rail: [f64; 2],
+        rail: &[f64],
         _explicit_rate: &mut [f64],
-    ) -> [f64; 2] {
+        forces: &mut [f64],
+    ) {
         let tau = time - self.step_start;
         let hertz = self.contacts.hertz_coefficient;
-        [0, 1].map(|j| {
-            hertz_force(
+        for (j, force) in forces.iter_mut().enumerate() {
+            *force = hertz_force(
                 hertz,
                 self.tread[j].at(tau) + self.tread_offset[j] - rail[j],
-            )
-        })
+            );
+        }
     }
 }
 
-/// The track (with the contact springs) on its own.
+/// The track (with the contact springs) on its own, with any number of wheel ports.
 #[derive(Debug, Clone)]
 pub struct TrackSubsystem {
     equations: TrackEquations,
     trajectory: Trajectory<TrackScheme>,
     /// Inputs at the current instant.
-    tread_now: [f64; 2],
-    positions_now: [f64; 2],
+    tread_now: Vec<f64>,
+    positions_now: Vec<f64>,
 }
 
 impl TrackSubsystem {
@@ -123,10 +140,45 @@ impl TrackSubsystem {
         speed: f64,
         tread_datum: Option<[f64; 2]>,
     ) -> Result<Self, ModelError> {
+        Self::with_ports(
+            track_params,
+            contact,
+            solver,
+            &static_loads,
+            &positions,
+            speed,
+            tread_datum.as_ref().map(|datum| datum.as_slice()),
+        )
+    }
+
+    /// As `new`, with one wheel port per entry of `static_loads` and `positions` (on the line;
+    /// a vehicle's wheels front to rear: the window follows the mean of the first and the last
+    /// port), and `tread_datum` one value per port.
+    pub fn with_ports(
+        track_params: &TrackParams,
+        contact: &ContactParams,
+        solver: &SolverParams,
+        static_loads: &[f64],
+        positions: &[f64],
+        speed: f64,
+        tread_datum: Option<&[f64]>,
+    ) -> Result<Self, ModelError> {
         track_params.validate()?;
         params::validate_hertz_coefficient(contact.hertz_coefficient)?;
         solver.validate(track_params)?;
         let max_step = solver.max_step;
+        let ports = positions.len();
+        if ports == 0
+            || static_loads.len() != ports
+            || tread_datum.is_some_and(|d| d.len() != ports)
+        {
+            return Err(ModelError::Input(format!(
+                "one static load, position and tread datum per wheel port: got {} loads, {ports} \
+                 positions and {} datum values",
+                static_loads.len(),
+                tread_datum.map_or(ports, <[f64]>::len)
+            )));
+        }
         for (j, load) in static_loads.iter().enumerate() {
             params::positive_at_most(
                 &format!("wheel[{}].staticLoad", j + 1),
@@ -140,17 +192,25 @@ impl TrackSubsystem {
         // On the line the window starts where the wheels are (at o = 0 when that holds them);
         // on a fixed rail they must be on it.
         let window = TrackWindow::around(track_params, positions);
-        let local = [window.local(positions[0]), window.local(positions[1])];
-        check_on_track(0.0, local, track.rail_length())?;
-        let state = moving_start(speed, local, track.rail_length(), &[0], |shift| {
-            track.static_state(&[
-                (local[0] + shift, static_loads[0]),
-                (local[1] + shift, static_loads[1]),
-            ])
+        let local: Vec<f64> = positions.iter().map(|&x| window.local(x)).collect();
+        check_on_track(0.0, &local, track.rail_length())?;
+        // The difference step of the moving start keeps clear of the supports for the port
+        // nearest either end.
+        let nearest = [
+            local.iter().copied().fold(f64::MIN, f64::max),
+            local.iter().copied().fold(f64::MAX, f64::min),
+        ];
+        let state = moving_start(speed, nearest, track.rail_length(), &[0], |shift| {
+            let loads: Vec<(f64, f64)> = local
+                .iter()
+                .zip(static_loads)
+                .map(|(&x, &load)| (x + shift, load))
+                .collect();
+            track.static_state(&loads)
         });
-        let mut tread_offset = [0.0; 2];
-        let mut tread_now = [0.0; 2];
-        for j in 0..2 {
+        let mut tread_offset = vec![0.0; ports];
+        let mut tread_now = vec![0.0; ports];
+        for j in 0..ports {
             let absolute = track.rail_displacement(&state, &track.mode_shape_at(local[j]))
                 + hertz_compression(contact.hertz_coefficient, static_loads[j]);
             match tread_datum {
@@ -161,27 +221,33 @@ impl TrackSubsystem {
                 None => tread_now[j] = absolute,
             }
         }
-        let scheme = TrackScheme::new(solver.method, &track, 0, max_step)?;
+        let scheme = TrackScheme::new(solver.method, &track, 0, ports, max_step)?;
         Ok(TrackSubsystem {
             equations: TrackEquations {
-                contacts: WheelRailContacts::new(contact.hertz_coefficient, track.mode_count()),
+                contacts: WheelRailContacts::new(
+                    contact.hertz_coefficient,
+                    track.mode_count(),
+                    ports,
+                ),
                 track,
-                tread: [
-                    InputSignal::held(tread_now[0]),
-                    InputSignal::held(tread_now[1]),
-                ],
-                positions: [
-                    InputSignal::held(positions[0]),
-                    InputSignal::held(positions[1]),
-                ],
+                tread: tread_now.iter().map(|&u| InputSignal::held(u)).collect(),
+                positions: positions.iter().map(|&x| InputSignal::held(x)).collect(),
                 tread_offset,
                 step_start: 0.0,
                 window,
+                local: vec![0.0; ports],
+                absolute_tread: vec![0.0; ports],
+                forces: vec![0.0; ports],
             },
             trajectory: Trajectory::new(state, max_step, scheme),
             tread_now,
-            positions_now: positions,
+            positions_now: positions.to_vec(),
         })
+    }
+
+    /// Number of wheel ports.
+    pub fn port_count(&self) -> usize {
+        self.positions_now.len()
     }
 
     pub fn time(&self) -> f64 {
@@ -196,25 +262,39 @@ impl TrackSubsystem {
         &self.equations.track
     }
 
+    /// Every port's absolute tread displacement of the static equilibrium at the start: what a
+    /// vehicle model coupled in absolute coordinates should start from.
+    pub fn port_static_tread(&self) -> Vec<f64> {
+        self.tread_now
+            .iter()
+            .zip(&self.equations.tread_offset)
+            .map(|(u, offset)| u + offset)
+            .collect()
+    }
+
     /// The absolute tread displacement of the static equilibrium at the start, per wheel, and
     /// its rate in the moving start: what a vehicle model coupled in absolute coordinates
-    /// should start from.
+    /// should start from (the first two ports).
     pub fn static_tread(&self) -> [f64; 2] {
-        [
-            self.tread_now[0] + self.equations.tread_offset[0],
-            self.tread_now[1] + self.equations.tread_offset[1],
-        ]
+        first_two(&self.port_static_tread())
+    }
+
+    /// Every port's rate of the tread displacement that keeps the static contact compression
+    /// at `speed`: `d/dt w_r(x_j(t)) = ∂w_r/∂t + v·∂w_r/∂x`.
+    pub fn port_static_tread_rates(&self, speed: f64) -> Vec<f64> {
+        let slope = self.port_rail_slopes_at(&self.positions_now);
+        self.positions_now
+            .iter()
+            .zip(slope)
+            .map(|(&x, slope)| self.rail_velocity_at(x) + speed * slope)
+            .collect()
     }
 
     /// Rate of the tread displacement that keeps the static contact compression at `speed`:
-    /// `d/dt w_r(x_j(t)) = ∂w_r/∂t + v·∂w_r/∂x` (the wheel rates of a quasi-static start).
+    /// `d/dt w_r(x_j(t)) = ∂w_r/∂t + v·∂w_r/∂x` (the wheel rates of a quasi-static start; the
+    /// first two ports).
     pub fn static_tread_rates(&self, speed: f64) -> [f64; 2] {
-        let slope = self.rail_slopes();
-        let mut rates = [0.0; 2];
-        for j in 0..2 {
-            rates[j] = self.rail_velocity_at(self.positions_now[j]) + speed * slope[j];
-        }
-        rates
+        first_two(&self.port_static_tread_rates(speed))
     }
 
     /// `∂w_r/∂t` at the line position `x` (0 off the window: the track there is at rest).
@@ -232,33 +312,43 @@ impl TrackSubsystem {
         &self.equations.window
     }
 
-    /// Advances to `end` with the tread displacements and wheel positions (on the line) given
-    /// as signals; the travelling window follows the wheels, also when the position inputs
-    /// jumped since the last step. On a fixed rail a wheel that would pass a rail support stops
-    /// the run there (`Advanced::RailEnd`). On error nothing changes.
+    /// Advances to `end` with the tread displacements and wheel positions (on the line, one
+    /// per port) given as signals; the travelling window follows the wheels, also when the
+    /// position inputs jumped since the last step. On a fixed rail a wheel that would pass a
+    /// rail support stops the run there (`Advanced::RailEnd`). On error nothing changes.
     pub fn advance(
         &mut self,
         end: f64,
-        tread: [InputSignal; 2],
-        positions: [InputSignal; 2],
+        tread: impl AsRef<[InputSignal]>,
+        positions: impl AsRef<[InputSignal]>,
     ) -> Result<Advanced, ModelError> {
+        let (tread, positions) = (tread.as_ref(), positions.as_ref());
+        let ports = self.port_count();
         let span = self.trajectory.span_to(end)?;
-        for j in 0..2 {
+        if tread.len() != ports || positions.len() != ports {
+            return Err(ModelError::Input(format!(
+                "one tread displacement and position per wheel port: the track has {ports} \
+                 ports, got {} and {}",
+                tread.len(),
+                positions.len()
+            )));
+        }
+        for j in 0..ports {
             check_wheel_input(j + 1, "treadDisplacement", &tread[j], "m")?;
             check_wheel_input(j + 1, "position", &positions[j], "m")?;
         }
-        let rail_end =
-            self.equations
-                .window
-                .rail_end_within(span, self.trajectory.max_step(), |tau| {
-                    [positions[0].at(tau), positions[1].at(tau)]
-                });
+        let rail_end = self.equations.window.rail_end_within(
+            span,
+            self.trajectory.max_step(),
+            ports,
+            |tau, j| positions[j].at(tau),
+        );
         let start = self.time();
         let target = rail_end.map_or(end, |stop| start + stop.tau);
         // The inputs may have moved the wheels since the last step: the window follows first
         // (kept transactional: the state and the window come back if the step fails).
         let saved_window = self.equations.window.clone();
-        let centre = 0.5 * (positions[0].value + positions[1].value);
+        let centre = 0.5 * (positions[0].value + positions[ports - 1].value);
         let saved_state = if saved_window.would_move(centre) {
             let state = self.trajectory.state().to_vec();
             let eq = &mut self.equations;
@@ -268,8 +358,8 @@ impl TrackSubsystem {
         } else {
             None
         };
-        self.equations.tread = tread;
-        self.equations.positions = positions;
+        self.equations.tread.copy_from_slice(tread);
+        self.equations.positions.copy_from_slice(positions);
         self.equations.step_start = start;
         let tau = match self
             .trajectory
@@ -284,8 +374,10 @@ impl TrackSubsystem {
                 return Err(error);
             }
         };
-        self.tread_now = [tread[0].at(tau), tread[1].at(tau)];
-        self.positions_now = [positions[0].at(tau), positions[1].at(tau)];
+        for j in 0..ports {
+            self.tread_now[j] = tread[j].at(tau);
+            self.positions_now[j] = positions[j].at(tau);
+        }
         Ok(match rail_end {
             Some(stop) => Advanced::RailEnd {
                 time: self.time(),
@@ -298,7 +390,8 @@ impl TrackSubsystem {
     }
 
     /// Everything that changes during a run: time, inputs of the current instant, the tread
-    /// datum offset and the state vector.
+    /// datum offset, the window and the state vector. For `n` ports its header holds `3n + 4`
+    /// values (10 for two).
     pub fn dynamic_state(&self) -> Vec<f64> {
         let mut values = vec![self.time()];
         values.extend_from_slice(&self.tread_now);
@@ -313,119 +406,202 @@ impl TrackSubsystem {
 
     /// Restores what `dynamic_state` returned (nothing changes on error).
     pub fn restore_dynamic_state(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let n = self.port_count();
+        let header = 3 * n + 4;
         let state = check_dynamic_state(
             self.trajectory.path(),
             values,
-            10,
+            header,
             self.trajectory.state().len(),
         )?;
+        let window = &values[3 * n + 1..header];
         self.equations
             .window
-            .restore(values[7], (values[8], values[9]))?;
+            .restore(window[0], (window[1], window[2]))?;
         self.trajectory.set_time(values[0]);
-        self.tread_now = [values[1], values[2]];
-        self.positions_now = [values[3], values[4]];
-        self.equations.tread_offset = [values[5], values[6]];
+        self.tread_now.copy_from_slice(&values[1..1 + n]);
+        self.positions_now
+            .copy_from_slice(&values[1 + n..1 + 2 * n]);
+        self.equations
+            .tread_offset
+            .copy_from_slice(&values[1 + 2 * n..1 + 3 * n]);
         self.equations.step_start = values[0];
         self.trajectory.state_mut().copy_from_slice(state);
         Ok(())
     }
 
-    /// Sets the inputs of the current instant (the contact forces react to them at once).
+    /// Sets the inputs of the current instant (the contact forces react to them at once; the
+    /// first two ports).
     pub fn set_inputs(&mut self, tread: [f64; 2], positions: [f64; 2]) {
-        self.tread_now = tread;
-        self.positions_now = positions;
+        self.set_port_inputs(&tread, &positions);
     }
 
+    /// Sets the inputs of the current instant of as many ports as given (the contact forces
+    /// react to them at once).
+    pub fn set_port_inputs(&mut self, tread: &[f64], positions: &[f64]) {
+        for (now, &u) in self.tread_now.iter_mut().zip(tread) {
+            *now = u;
+        }
+        for (now, &x) in self.positions_now.iter_mut().zip(positions) {
+            *now = x;
+        }
+    }
+
+    /// Every port's position at the current instant.
+    pub fn port_positions(&self) -> &[f64] {
+        &self.positions_now
+    }
+
+    /// The first two ports' positions.
     pub fn positions(&self) -> [f64; 2] {
-        self.positions_now
+        first_two(&self.positions_now)
     }
 
-    /// Rail displacement at the given wheel positions.
-    pub fn rail_displacements_at(&self, positions: [f64; 2]) -> [f64; 2] {
+    /// Rail displacement at the given wheel positions (one per port, or fewer).
+    pub fn port_rail_displacements_at(&self, positions: &[f64]) -> Vec<f64> {
         let eq = &self.equations;
-        [0, 1].map(|j| {
-            if !eq.window.holds(positions[j]) {
-                return 0.0; // off the window the rail is at rest
-            }
-            let local = eq.window.local(positions[j]);
-            eq.contacts
-                .rail_displacement(&eq.track, self.trajectory.state(), j, local)
-        })
+        positions
+            .iter()
+            .enumerate()
+            .map(|(j, &x)| {
+                if !eq.window.holds(x) {
+                    return 0.0; // off the window the rail is at rest
+                }
+                let local = eq.window.local(x);
+                eq.contacts
+                    .rail_displacement(&eq.track, self.trajectory.state(), j, local)
+            })
+            .collect()
     }
 
-    fn compressions(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
-        let rail = self.rail_displacements_at(positions);
-        let offset = self.equations.tread_offset;
-        [
-            tread[0] + offset[0] - rail[0],
-            tread[1] + offset[1] - rail[1],
-        ]
+    /// Rail displacement at the given wheel positions (the first two ports).
+    pub fn rail_displacements_at(&self, positions: [f64; 2]) -> [f64; 2] {
+        first_two(&self.port_rail_displacements_at(&positions))
     }
 
-    /// Contact forces at the current state and inputs.
+    fn compressions(&self, tread: &[f64], positions: &[f64]) -> Vec<f64> {
+        let rail = self.port_rail_displacements_at(positions);
+        let offset = &self.equations.tread_offset;
+        tread
+            .iter()
+            .zip(offset)
+            .zip(rail)
+            .map(|((u, offset), rail)| u + offset - rail)
+            .collect()
+    }
+
+    /// Every port's contact force at the current state and inputs.
+    pub fn port_contact_forces(&self) -> Vec<f64> {
+        self.port_contact_forces_at(&self.tread_now, &self.positions_now)
+    }
+
+    /// Contact forces at the current state and inputs (the first two ports).
     pub fn contact_forces(&self) -> [f64; 2] {
-        self.contact_forces_at(self.tread_now, self.positions_now)
+        first_two(&self.port_contact_forces())
     }
 
-    /// Contact forces at the current state for the given inputs (direct feedthrough).
-    pub fn contact_forces_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
-        let c = self.compressions(tread, positions);
+    /// Contact forces at the current state for the given inputs (direct feedthrough), one per
+    /// port given.
+    pub fn port_contact_forces_at(&self, tread: &[f64], positions: &[f64]) -> Vec<f64> {
         let ch = self.equations.contacts.hertz_coefficient;
-        [hertz_force(ch, c[0]), hertz_force(ch, c[1])]
+        self.compressions(tread, positions)
+            .into_iter()
+            .map(|c| hertz_force(ch, c))
+            .collect()
     }
 
-    /// Contact force and rail displacement under each wheel for the given inputs.
+    /// Contact forces at the current state for the given inputs (direct feedthrough; the first
+    /// two ports).
+    pub fn contact_forces_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
+        first_two(&self.port_contact_forces_at(&tread, &positions))
+    }
+
+    /// Contact force and rail displacement under each port for the given inputs.
+    pub fn port_contact_outputs_at(&self, tread: &[f64], positions: &[f64]) -> Vec<ContactOutputs> {
+        let forces = self.port_contact_forces_at(tread, positions);
+        let rail = self.port_rail_displacements_at(positions);
+        forces
+            .into_iter()
+            .zip(rail)
+            .map(|(contact_force, rail_displacement)| ContactOutputs {
+                contact_force,
+                rail_displacement,
+            })
+            .collect()
+    }
+
+    /// Contact force and rail displacement under each wheel for the given inputs (the first
+    /// two ports).
     pub fn contact_outputs_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [ContactOutputs; 2] {
-        let forces = self.contact_forces_at(tread, positions);
-        let rail = self.rail_displacements_at(positions);
-        [0, 1].map(|j| ContactOutputs {
-            contact_force: forces[j],
-            rail_displacement: rail[j],
-        })
+        let outputs = self.port_contact_outputs_at(&tread, &positions);
+        [0, 1].map(|j| outputs.get(j).copied().unwrap_or_default())
     }
 
     /// `∂P_j/∂u_j`: the contact stiffness (the only direct dependence of a contact force on
-    /// the tread inputs).
+    /// the tread inputs; the first two ports).
     pub fn contact_stiffness(&self) -> [f64; 2] {
-        self.contact_stiffness_at(self.tread_now, self.positions_now)
+        first_two(&self.port_contact_stiffness_at(&self.tread_now, &self.positions_now))
     }
 
-    /// `∂P_j/∂u_j` for the given inputs.
+    /// `∂P_j/∂u_j` for the given inputs (the first two ports).
     pub fn contact_stiffness_at(&self, tread: [f64; 2], positions: [f64; 2]) -> [f64; 2] {
-        let c = self.compressions(tread, positions);
+        first_two(&self.port_contact_stiffness_at(&tread, &positions))
+    }
+
+    /// `∂P_j/∂u_j` of every port given, for the given inputs.
+    pub fn port_contact_stiffness_at(&self, tread: &[f64], positions: &[f64]) -> Vec<f64> {
         let ch = self.equations.contacts.hertz_coefficient;
-        [hertz_stiffness(ch, c[0]), hertz_stiffness(ch, c[1])]
+        self.compressions(tread, positions)
+            .into_iter()
+            .map(|c| hertz_stiffness(ch, c))
+            .collect()
     }
 
-    /// `∂w_r/∂x` under each wheel.
+    /// `∂w_r/∂x` under each wheel (the first two ports).
     pub fn rail_slopes(&self) -> [f64; 2] {
-        self.rail_slopes_at(self.positions_now)
+        first_two(&self.port_rail_slopes_at(&self.positions_now))
     }
 
-    /// `∂w_r/∂x` at the given wheel positions.
+    /// `∂w_r/∂x` at the given wheel positions (the first two ports).
     pub fn rail_slopes_at(&self, positions: [f64; 2]) -> [f64; 2] {
+        first_two(&self.port_rail_slopes_at(&positions))
+    }
+
+    /// `∂w_r/∂x` at the given wheel positions (any number).
+    pub fn port_rail_slopes_at(&self, positions: &[f64]) -> Vec<f64> {
         let (track, window) = (&self.equations.track, &self.equations.window);
         let mut slope_shape = vec![0.0; track.mode_count()];
-        positions.map(|x| {
-            if !window.holds(x) {
-                return 0.0;
-            }
-            track.mode_slope(window.local(x), &mut slope_shape);
-            track.rail_displacement(self.trajectory.state(), &slope_shape)
-        })
+        positions
+            .iter()
+            .map(|&x| {
+                if !window.holds(x) {
+                    return 0.0;
+                }
+                track.mode_slope(window.local(x), &mut slope_shape);
+                track.rail_displacement(self.trajectory.state(), &slope_shape)
+            })
+            .collect()
     }
 
-    /// `dP_j/dt = k_H·(u̇_j − ∂w_r/∂t − v·∂w_r/∂x)` for given tread and wheel velocities.
+    /// `dP_j/dt = k_H·(u̇_j − ∂w_r/∂t − v·∂w_r/∂x)` for given tread velocities (one per port)
+    /// and speed.
+    pub fn port_contact_force_rates(&self, tread_rates: &[f64], speed: f64) -> Vec<f64> {
+        let k = self.port_contact_stiffness_at(&self.tread_now, &self.positions_now);
+        let slope = self.port_rail_slopes_at(&self.positions_now);
+        tread_rates
+            .iter()
+            .enumerate()
+            .map(|(j, &rate)| {
+                let rail_rate = self.rail_velocity_at(self.positions_now[j]);
+                k[j] * (rate - rail_rate - speed * slope[j])
+            })
+            .collect()
+    }
+
+    /// `dP_j/dt = k_H·(u̇_j − ∂w_r/∂t − v·∂w_r/∂x)` for given tread and wheel velocities (the
+    /// first two ports).
     pub fn contact_force_rates(&self, tread_rates: [f64; 2], speed: f64) -> [f64; 2] {
-        let k = self.contact_stiffness();
-        let slope = self.rail_slopes();
-        let mut rates = [0.0; 2];
-        for j in 0..2 {
-            let rail_rate = self.rail_velocity_at(self.positions_now[j]);
-            rates[j] = k[j] * (tread_rates[j] - rail_rate - speed * slope[j]);
-        }
-        rates
+        first_two(&self.port_contact_force_rates(&tread_rates, speed))
     }
 
     /// A probe for sleeper `sleeper` of the line (on a fixed rail only 1..N exist).
@@ -453,4 +629,12 @@ impl TrackSubsystem {
             eq.track.sleeper_response(self.trajectory.state(), &fresh)
         }
     }
+}
+
+/// The first two values (a port list of fewer gives 0 for the missing ones).
+fn first_two(values: &[f64]) -> [f64; 2] {
+    [
+        values.first().copied().unwrap_or(0.0),
+        values.get(1).copied().unwrap_or(0.0),
+    ]
 }

@@ -23,6 +23,13 @@ pub struct PointLoad<'a> {
     pub shape: &'a [f64],
 }
 
+/// The loads of one right-hand side: point loads, or their generalized forces per rail mode.
+#[derive(Clone, Copy)]
+enum Loads<'a> {
+    Points(&'a [PointLoad<'a>]),
+    Generalized(&'a [f64]),
+}
+
 /// Track displacements and rates in physical coordinates (sleepers and ballast per sleeper).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhysicalTrackState {
@@ -262,6 +269,18 @@ impl Track {
     /// modal equation, eq. 7, the sleeper and the ballast equations), in the block basis.
     #[inline(always)]
     pub fn derivative(&mut self, state: &[f64], loads: &[PointLoad], rate: &mut [f64]) {
+        self.derivative_under(state, Loads::Points(loads), rate);
+    }
+
+    /// `derivative` under loads given by their generalized forces `Σ_j P_j sin(kπx_j/l)`,
+    /// k = 1..K (any number of wheels: summed by the caller in wheel order).
+    #[inline(always)]
+    pub fn derivative_generalized(&mut self, state: &[f64], generalized: &[f64], rate: &mut [f64]) {
+        self.derivative_under(state, Loads::Generalized(generalized), rate);
+    }
+
+    #[inline(always)]
+    fn derivative_under(&mut self, state: &[f64], loads: Loads, rate: &mut [f64]) {
         let (k_modes, n) = (self.modes, self.sleepers);
         let p = &self.params;
         let (positions, rates) = state.split_at(self.positions_len());
@@ -327,7 +346,7 @@ impl Track {
         let factor = self.modal_force_factor;
         let modal = q_acc.iter_mut().zip(q).zip(&self.rail_stiffness_per_mass);
         match loads {
-            [front, rear] if self.aliasing_is_identity => {
+            Loads::Points([front, rear]) if self.aliasing_is_identity => {
                 let (front_shape, rear_shape) = (&front.shape[..k_modes], &rear.shape[..k_modes]);
                 for ((((acc, qk), omega_sq), (fs, rs)), pad) in modal
                     .zip(front_shape.iter().zip(rear_shape))
@@ -337,7 +356,24 @@ impl Track {
                     *acc = -omega_sq * qk + factor * (generalized - pad_projection * pad);
                 }
             }
-            _ => {
+            Loads::Generalized(generalized) if self.aliasing_is_identity => {
+                let generalized = &generalized[..k_modes];
+                for (((acc, qk), omega_sq), (generalized, pad)) in
+                    modal.zip(generalized.iter().zip(&self.pad_force_modal))
+                {
+                    *acc = -omega_sq * qk + factor * (generalized - pad_projection * pad);
+                }
+            }
+            Loads::Generalized(generalized) => {
+                for (k, ((acc, qk), omega_sq)) in modal.enumerate() {
+                    let alias = self.alias[k];
+                    let pad = alias
+                        .sleeper_mode
+                        .map_or(0.0, |m| alias.sign * self.pad_force_modal[m]);
+                    *acc = -omega_sq * qk + factor * (generalized[k] - pad_projection * pad);
+                }
+            }
+            Loads::Points(loads) => {
                 for (k, ((acc, qk), omega_sq)) in modal.enumerate() {
                     let generalized: f64 = loads.iter().map(|l| l.force * l.shape[k]).sum();
                     let alias = self.alias[k];

@@ -11,8 +11,8 @@ use crate::model::track::{Track, TrackBlock};
 /// a 12-state block (K = 4N) stay in its sixteen registers.
 pub(super) const LANES: usize = 4;
 
-/// Mode shapes held per step: two wheels at three instants.
-pub(super) const SHAPE_SLOTS: usize = 6;
+/// Mode shapes held per wheel and step: at three instants.
+pub(super) const SHAPE_SLOTS: usize = 3;
 
 /// Blocks of one shape.
 #[derive(Debug, Clone)]
@@ -137,7 +137,7 @@ pub(super) struct GroupWork {
     /// (r × blocks each; `SUM_2_3`, `COMBINATION`, `SECOND_COMBINATION`).
     pub(super) loads: [Vec<f64>; 8],
     /// Mode shapes `[wheel][t, t + h/2, t + h]` in the group's rail layout.
-    pub(super) shapes: [[Vec<f64>; 3]; 2],
+    pub(super) shapes: Vec<[Vec<f64>; SHAPE_SLOTS]>,
 }
 
 /// Indices into `GroupWork::loads` after those of stages 1–5: the sum of stages 2 and 3, and
@@ -176,11 +176,19 @@ pub(super) struct Workspace {
     pub(super) explicit_len: usize,
     /// The track, for its mode shapes (the same values as the right-hand side uses).
     pub(super) track: Track,
-    /// Positions of the shapes held in `work.shapes`.
-    pub(super) shape_positions: [[f64; 3]; 2],
+    /// Positions of the shapes held in `work.shapes`, per wheel.
+    pub(super) shape_positions: Vec<[f64; SHAPE_SLOTS]>,
     /// The same shapes in mode order, `[wheel][slot]` flattened (the system may keep the last
     /// ones, `ContactForcing::keep_mode_shape`).
     pub(super) modal_shapes: Vec<Vec<f64>>,
+    /// Work space per wheel: its positions at the three instants, the rail displacement under
+    /// it and its contact force at a stage, and which shapes a step copies (from an earlier
+    /// slot) or computes.
+    pub(super) positions: [Vec<f64>; SHAPE_SLOTS],
+    pub(super) rail: Vec<f64>,
+    pub(super) forces: Vec<f64>,
+    pub(super) copies: Vec<Option<usize>>,
+    pub(super) computed: Vec<usize>,
     /// Whether the one group's `[row][block]` layout is the track state's own and its rail
     /// layout the mode order (K = N with N a multiple of `LANES`): the step then reads the state
     /// and the mode shapes where they are and writes the new state there, without gathering and
@@ -198,8 +206,19 @@ pub(super) struct Workspace {
 
 impl Workspace {
     /// The blocks of `track` in groups of one shape, for a state of `explicit_len` explicit
-    /// states followed by the track's, on the code path `path`.
+    /// states followed by the track's and two contact forces, on the code path `path`.
+    #[cfg(test)]
     pub(super) fn new(track: &Track, explicit_len: usize, path: CodePath) -> Self {
+        Self::with_wheels(track, explicit_len, 2, path)
+    }
+
+    /// As `new`, for `wheels` contact forces.
+    pub(super) fn with_wheels(
+        track: &Track,
+        explicit_len: usize,
+        wheels: usize,
+        path: CodePath,
+    ) -> Self {
         let mut shapes: Vec<(usize, bool, Vec<TrackBlock>)> = Vec::new();
         for block in track.blocks() {
             let key = (block.rail_modes.len(), block.sleeper_mode.is_some());
@@ -256,7 +275,7 @@ impl Workspace {
                     stage_rail: rail(),
                     second_rail: rail(),
                     loads: std::array::from_fn(|_| rail()),
-                    shapes: [[rail(), rail(), rail()], [rail(), rail(), rail()]],
+                    shapes: (0..wheels).map(|_| [rail(), rail(), rail()]).collect(),
                 }
             })
             .collect();
@@ -270,12 +289,44 @@ impl Workspace {
             work,
             explicit_len,
             track: track.clone(),
-            shape_positions: [[f64::NAN; 3]; 2],
-            modal_shapes: vec![vec![0.0; track.mode_count()]; SHAPE_SLOTS],
+            shape_positions: vec![[f64::NAN; SHAPE_SLOTS]; wheels],
+            modal_shapes: vec![vec![0.0; track.mode_count()]; SHAPE_SLOTS * wheels],
+            positions: std::array::from_fn(|_| vec![0.0; wheels]),
+            rail: vec![0.0; wheels],
+            forces: vec![0.0; wheels],
+            copies: vec![None; SHAPE_SLOTS * wheels],
+            computed: vec![0; SHAPE_SLOTS * wheels],
             explicit_rates: std::array::from_fn(|_| vec![0.0; explicit_len]),
             explicit_stage: vec![0.0; explicit_len],
             path,
         }
+    }
+}
+
+impl Workspace {
+    /// Number of wheels the work space is sized for.
+    pub(super) fn wheel_count(&self) -> usize {
+        self.shape_positions.len()
+    }
+
+    /// Sizes the per-wheel work space for `wheels` wheels (once: a system steps with the wheel
+    /// count it was built with), every shape to be computed afresh.
+    pub(super) fn set_wheel_count(&mut self, wheels: usize) {
+        let modes = self.track.mode_count();
+        for (group, work) in self.groups.iter().zip(&mut self.work) {
+            let rail = || vec![0.0; group.rails * group.stride];
+            work.shapes.resize_with(wheels, || [rail(), rail(), rail()]);
+        }
+        self.shape_positions = vec![[f64::NAN; SHAPE_SLOTS]; wheels];
+        self.modal_shapes
+            .resize_with(SHAPE_SLOTS * wheels, || vec![0.0; modes]);
+        for positions in &mut self.positions {
+            positions.resize(wheels, 0.0);
+        }
+        self.rail.resize(wheels, 0.0);
+        self.forces.resize(wheels, 0.0);
+        self.copies.resize(SHAPE_SLOTS * wheels, None);
+        self.computed.resize(SHAPE_SLOTS * wheels, 0);
     }
 }
 

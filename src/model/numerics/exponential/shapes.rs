@@ -1,4 +1,4 @@
-//! The mode shapes of both wheels at the instants of a step (`t`, `t + h/2`, `t + h`), kept
+//! The mode shapes of every wheel at the instants of a step (`t`, `t + h/2`, `t + h`), kept
 //! from one step to the next and laid out as each group reads them.
 
 use super::forcing::ContactForcing;
@@ -7,7 +7,7 @@ use super::layout::{Workspace, SHAPE_SLOTS};
 use crate::model::simd::CodePath;
 use crate::model::track::Track;
 
-/// The mode shapes of both wheels at `t`, `t + h/2`, `t + h` (`next`) in the group layouts;
+/// The mode shapes of every wheel at `t`, `t + h/2`, `t + h` (`next`) in the group layouts;
 /// the one at `t` is usually the end of the previous step. Inlined into the step, so that
 /// it is compiled for the step's code path (the same bits on each).
 #[inline(always)]
@@ -16,12 +16,17 @@ pub(super) fn update_shapes<S: ContactForcing>(
     system: &S,
     times: [f64; 3],
 ) {
-    let positions = times.map(|t| system.load_positions(t));
+    let wheels = workspace.wheel_count();
+    let mut positions = std::mem::take(&mut workspace.positions);
+    for (slot, &time) in times.iter().enumerate() {
+        system.wheel_positions(time, &mut positions[slot]);
+    }
     // What each (wheel, slot) needs: nothing, a copy of an earlier slot, or computing.
-    let mut copies: [Option<usize>; SHAPE_SLOTS] = [None; SHAPE_SLOTS];
-    let mut computed = [0usize; SHAPE_SLOTS];
+    let mut copies = std::mem::take(&mut workspace.copies);
+    let mut computed = std::mem::take(&mut workspace.computed);
+    copies.fill(None);
     let mut count = 0;
-    for wheel in 0..2 {
+    for wheel in 0..wheels {
         let held = &mut workspace.shape_positions[wheel];
         let x0 = positions[0][wheel];
         if held[0].to_bits() != x0.to_bits() && held[2].to_bits() == x0.to_bits() {
@@ -29,25 +34,27 @@ pub(super) fn update_shapes<S: ContactForcing>(
                 work.shapes[wheel].swap(0, 2);
             }
             held.swap(0, 2);
-            workspace.modal_shapes.swap(3 * wheel, 3 * wheel + 2);
+            workspace
+                .modal_shapes
+                .swap(SHAPE_SLOTS * wheel, SHAPE_SLOTS * wheel + 2);
         }
-        for slot in 0..3 {
+        for slot in 0..SHAPE_SLOTS {
             let x = positions[slot][wheel];
             if held[slot].to_bits() == x.to_bits() {
                 continue;
             }
             match (0..slot).find(|&s| held[s].to_bits() == x.to_bits()) {
-                Some(from) => copies[3 * wheel + slot] = Some(from),
+                Some(from) => copies[SHAPE_SLOTS * wheel + slot] = Some(from),
                 None => {
-                    computed[count] = 3 * wheel + slot;
+                    computed[count] = SHAPE_SLOTS * wheel + slot;
                     count += 1;
                 }
             }
             held[slot] = x;
         }
     }
-    // The shapes to compute, four (both wheels at t + h/2 and t + h: the usual step), two
-    // or one at a time.
+    // The shapes to compute, four (two wheels at t + h/2 and t + h: the usual step), two or
+    // one at a time.
     let mut pending = &computed[..count];
     while !pending.is_empty() {
         let taken = match pending.len() {
@@ -56,12 +63,12 @@ pub(super) fn update_shapes<S: ContactForcing>(
             _ => 4,
         };
         let (now, rest) = pending.split_at(taken);
-        let x = |index: usize| positions[index % 3][index / 3];
+        let x = |index: usize| positions[index % SHAPE_SLOTS][index / SHAPE_SLOTS];
         let path = workspace.path;
         compute_shapes(&workspace.track, path, &mut workspace.modal_shapes, now, x);
         if !workspace.in_place {
             for &index in now {
-                gather_shape(workspace, index / 3, index % 3);
+                gather_shape(workspace, index / SHAPE_SLOTS, index % SHAPE_SLOTS);
             }
         }
         pending = rest;
@@ -69,7 +76,7 @@ pub(super) fn update_shapes<S: ContactForcing>(
     // Copies last, in slot order (a slot copies an earlier one, computed or held).
     for (index, copy) in copies.iter().enumerate() {
         let Some(from) = *copy else { continue };
-        let (wheel, slot) = (index / 3, index % 3);
+        let (wheel, slot) = (index / SHAPE_SLOTS, index % SHAPE_SLOTS);
         if !workspace.in_place {
             for work in &mut workspace.work {
                 let (low, high) = work.shapes[wheel].split_at_mut(slot);
@@ -77,14 +84,17 @@ pub(super) fn update_shapes<S: ContactForcing>(
             }
         }
         let (low, high) = workspace.modal_shapes.split_at_mut(index);
-        high[0].copy_from_slice(&low[3 * wheel + from]);
+        high[0].copy_from_slice(&low[SHAPE_SLOTS * wheel + from]);
     }
+    workspace.positions = positions;
+    workspace.copies = copies;
+    workspace.computed = computed;
 }
 
 /// The shape of `wheel` at `slot` from its mode order into the group layouts.
 #[inline(always)]
 fn gather_shape(workspace: &mut Workspace, wheel: usize, slot: usize) {
-    let modal = &workspace.modal_shapes[3 * wheel + slot];
+    let modal = &workspace.modal_shapes[SHAPE_SLOTS * wheel + slot];
     for (group, work) in workspace.groups.iter().zip(&mut workspace.work) {
         let shape = &mut work.shapes[wheel][slot];
         for ((row, modes), run) in shape

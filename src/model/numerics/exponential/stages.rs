@@ -5,11 +5,13 @@ use super::checked::{Init, UpdateOperands};
 use super::forcing::ContactForcing;
 use super::kernels::{dot_pair, multiply, multiply_terms, propagate_update, update};
 use super::layout::{
-    early_rows, fused_update, Group, GroupWork, Workspace, COMBINATION, SECOND_COMBINATION, SUM_2_3,
+    early_rows, fused_update, Group, GroupWork, Workspace, COMBINATION, SECOND_COMBINATION,
+    SHAPE_SLOTS, SUM_2_3,
 };
 use super::propagators::{Propagators, A21, A41, A42, A52, HALF_PHI2};
 use super::shapes::update_shapes;
 use crate::model::simd::CodePath;
+use crate::model::track::dot;
 
 /// Where a stage's rail rows start from (`stage_rails`).
 #[derive(Clone, Copy)]
@@ -37,22 +39,35 @@ pub(super) enum Rails<'a> {
     Second,
 }
 
-/// The two wheels' mode shapes at `slot` in a group's layout: the group's own `shapes`, or (one
+/// Wheel `wheel`'s mode shape at `slot` in a group's layout: the group's own `shapes`, or (one
 /// group in the mode order, `Workspace::in_place`) the shapes in mode order `modal`.
 #[inline(always)]
-pub(super) fn wheel_shapes<'a>(
-    shapes: &'a [[Vec<f64>; 3]; 2],
+pub(super) fn wheel_shape<'a>(
+    shapes: &'a [[Vec<f64>; SHAPE_SLOTS]],
     modal: Option<&'a [Vec<f64>]>,
+    wheel: usize,
     slot: usize,
-) -> [&'a [f64]; 2] {
+) -> &'a [f64] {
     match modal {
-        Some(modal) => [&modal[slot], &modal[3 + slot]],
-        None => [&shapes[0][slot], &shapes[1][slot]],
+        Some(modal) => &modal[SHAPE_SLOTS * wheel + slot],
+        None => &shapes[wheel][slot],
     }
 }
 
-/// `Σ_groups shape · q` for each wheel: the rail displacement under it (`dot` stops at the
-/// shorter slice, the rail rows); on the AVX2 path both wheels in one pass (`dot_pair`).
+/// Two wheels' mode shapes at `slot` (`wheel_shape`).
+#[inline(always)]
+pub(super) fn wheel_shapes<'a>(
+    shapes: &'a [[Vec<f64>; SHAPE_SLOTS]],
+    modal: Option<&'a [Vec<f64>]>,
+    wheels: [usize; 2],
+    slot: usize,
+) -> [&'a [f64]; 2] {
+    wheels.map(|wheel| wheel_shape(shapes, modal, wheel, slot))
+}
+
+/// `Σ_groups shape · q` for each wheel into `total`: the rail displacement under it (`dot`
+/// stops at the shorter slice, the rail rows); on the AVX2 path two wheels in one pass
+/// (`dot_pair`, the bits of `dot`).
 #[inline(always)]
 pub(super) fn rail_under(
     work: &[GroupWork],
@@ -60,8 +75,10 @@ pub(super) fn rail_under(
     rails: Rails,
     slot: usize,
     path: CodePath,
-) -> [f64; 2] {
-    let mut total = [-0.0; 2];
+    total: &mut [f64],
+) {
+    total.fill(-0.0);
+    let wheels = total.len();
     for w in work {
         let q = match rails {
             Rails::State => &w.state,
@@ -69,13 +86,18 @@ pub(super) fn rail_under(
             Rails::Stage => &w.stage_rail,
             Rails::Second => &w.second_rail,
         };
-        let shapes = wheel_shapes(&w.shapes, modal, slot);
-        let under = dot_pair(path, shapes, q);
-        for (sum, under) in total.iter_mut().zip(under) {
-            *sum += under;
+        let mut wheel = 0;
+        while wheel + 1 < wheels {
+            let shapes = wheel_shapes(&w.shapes, modal, [wheel, wheel + 1], slot);
+            let under = dot_pair(path, shapes, q);
+            total[wheel] += under[0];
+            total[wheel + 1] += under[1];
+            wheel += 2;
+        }
+        if wheel < wheels {
+            total[wheel] += dot(wheel_shape(&w.shapes, modal, wheel, slot), q);
         }
     }
-    total
 }
 
 /// The update's weights `(w1, w2, w3)` of `h·φ_k(hL)·B` (k = 1, 2, 3) from the loads of
@@ -91,8 +113,8 @@ pub(super) fn phi_weights(g1: f64, g4: f64, g5: f64) -> [f64; 3] {
     ]
 }
 
-/// `g_i = P_1·shape_1 + P_2·shape_2` of stage `stage + 1` (shapes at `slot`), and in the same
-/// pass what later stages read of it: after g2 `g2 − g1` (stage 3), after g3 the sum `g2 + g3`
+/// `g_i = Σ_j P_j·shape_j` of stage `stage + 1` (shapes at `slot`, wheels in their order), and
+/// (in the same pass for two wheels) what later stages read of it: after g2 `g2 − g1` (stage 3), after g3 the sum `g2 + g3`
 /// (stages 4 and 5), after g4 `¼(g4 − g1)` and `(g2 + g3) − g1 − g4` (stage 5), after g5 the
 /// update's weights of φ2 and φ3 (`phi_weights`). Each combination is zero for equal loads, so
 /// a constant load stays exact.
@@ -102,12 +124,16 @@ pub(super) fn set_loads(
     modal: Option<&[Vec<f64>]>,
     stage: usize,
     slot: usize,
-    forces: [f64; 2],
+    forces: impl AsRef<[f64]>,
 ) {
-    let load = |s1: &f64, s2: &f64| forces[0] * s1 + forces[1] * s2;
+    let forces = forces.as_ref();
+    let &[f1, f2] = forces else {
+        return set_wheel_loads(work, modal, stage, slot, forces);
+    };
+    let load = |s1: &f64, s2: &f64| f1 * s1 + f2 * s2;
     for w in work {
         let GroupWork { loads, shapes, .. } = w;
-        let shapes = wheel_shapes(shapes, modal, slot);
+        let shapes = wheel_shapes(shapes, modal, [0, 1], slot);
         let new = shapes[0].iter().zip(shapes[1]);
         let [g1, g2, g3, g4, g5, sum, combination, second] = loads;
         match stage {
@@ -155,6 +181,72 @@ pub(super) fn set_loads(
                     *g = load(s1, s2);
                 }
             }
+        }
+    }
+}
+
+/// `set_loads` for any number of wheels but two: the load summed wheel after wheel, then the
+/// combinations later stages read of it.
+#[inline(always)]
+fn set_wheel_loads(
+    work: &mut [GroupWork],
+    modal: Option<&[Vec<f64>]>,
+    stage: usize,
+    slot: usize,
+    forces: &[f64],
+) {
+    for w in work {
+        let GroupWork { loads, shapes, .. } = w;
+        let [g1, g2, g3, g4, g5, sum, combination, second] = loads;
+        let target: &mut Vec<f64> = match stage {
+            1 => g2,
+            2 => g3,
+            3 => g4,
+            4 => g5,
+            _ => g1,
+        };
+        for (wheel, &force) in forces.iter().enumerate() {
+            let shape = wheel_shape(shapes, modal, wheel, slot);
+            if wheel == 0 {
+                for (g, s) in target.iter_mut().zip(shape) {
+                    *g = force * s;
+                }
+            } else {
+                for (g, s) in target.iter_mut().zip(shape) {
+                    *g += force * s;
+                }
+            }
+        }
+        if forces.is_empty() {
+            target.fill(0.0);
+        }
+        match stage {
+            1 => {
+                for ((difference, g2), g1) in combination.iter_mut().zip(&*g2).zip(&*g1) {
+                    *difference = g2 - g1;
+                }
+            }
+            2 => {
+                for ((sum, g3), g2) in sum.iter_mut().zip(&*g3).zip(&*g2) {
+                    *sum = g2 + g3;
+                }
+            }
+            3 => {
+                let derived = combination.iter_mut().zip(second.iter_mut());
+                let sources = g1.iter().zip(sum.iter()).zip(g4.iter());
+                for ((quarter, rest), ((g1, sum), g4)) in derived.zip(sources) {
+                    *quarter = 0.25 * (g4 - g1);
+                    *rest = (sum - g1) - g4;
+                }
+            }
+            4 => {
+                let derived = combination.iter_mut().zip(second.iter_mut());
+                let sources = g1.iter().zip(g4.iter()).zip(g5.iter());
+                for ((w2, w3), ((g1, g4), g5)) in derived.zip(sources) {
+                    [_, *w2, *w3] = phi_weights(*g1, *g4, *g5);
+                }
+            }
+            _ => {}
         }
     }
 }
@@ -236,6 +328,9 @@ pub(super) fn exponential_step<S: ContactForcing>(
 ) {
     // `next` is `time + h` up to round-off (exactly the end of the call on its last step).
     let step = propagators.step;
+    if workspace.wheel_count() != system.wheel_count() {
+        workspace.set_wheel_count(system.wheel_count());
+    }
     let (half, inverse_step) = (0.5 * step, 1.0 / step);
     update_shapes(workspace, system, [time, time + half, next]);
     let path = workspace.path;
@@ -247,6 +342,8 @@ pub(super) fn exponential_step<S: ContactForcing>(
         modal_shapes,
         explicit_rates: rates,
         explicit_stage: stage,
+        rail,
+        forces,
         ..
     } = workspace;
     let groups: &[Group] = groups;
@@ -274,9 +371,9 @@ pub(super) fn exponential_step<S: ContactForcing>(
     } else {
         Rails::State
     };
-    let rail = rail_under(work, modal, start, 0, path);
-    let forces = system.contact_forces(time, explicit, rail, &mut rates[0]);
-    set_loads(work, modal, 0, 0, forces);
+    rail_under(work, modal, start, 0, path, rail);
+    system.wheel_contact_forces(time, explicit, rail, &mut rates[0], forces);
+    set_loads(work, modal, 0, 0, &*forces);
 
     // The early rows of e^{hL} z and the rail rows of e^{hL/2} z, in one product (the other
     // rows of e^{hL} z are summed by the update).
@@ -297,10 +394,10 @@ pub(super) fn exponential_step<S: ContactForcing>(
     // reads at most two r × r matrices, and five hold every stage: the stage products are
     // bound by reading their matrices at K ≥ 4N.
     stage_rails(groups, work, propagators, Start::Half, &[(A21, 0)]);
-    let rail = rail_under(work, modal, Rails::Second, 1, path);
+    rail_under(work, modal, Rails::Second, 1, path, rail);
     explicit_stage(stage, explicit, &rates[..1], &[half]);
-    let forces = system.contact_forces(time + half, stage, rail, &mut rates[1]);
-    set_loads(work, modal, 1, 1, forces);
+    system.wheel_contact_forces(time + half, stage, rail, &mut rates[1], forces);
+    set_loads(work, modal, 1, 1, &*forces);
 
     // Stage 3 at t + h/2.
     stage_rails(
@@ -310,10 +407,10 @@ pub(super) fn exponential_step<S: ContactForcing>(
         Start::Second,
         &[(HALF_PHI2, COMBINATION)],
     );
-    let rail = rail_under(work, modal, Rails::Stage, 1, path);
+    rail_under(work, modal, Rails::Stage, 1, path, rail);
     explicit_stage(stage, explicit, &rates[..2], &[0.0, half]);
-    let forces = system.contact_forces(time + half, stage, rail, &mut rates[2]);
-    set_loads(work, modal, 2, 1, forces);
+    system.wheel_contact_forces(time + half, stage, rail, &mut rates[2], forces);
+    set_loads(work, modal, 2, 1, &*forces);
 
     // Stage 4 at t + h (a43 = a42).
     stage_rails(
@@ -323,10 +420,10 @@ pub(super) fn exponential_step<S: ContactForcing>(
         Start::Full,
         &[(A41, 0), (A42, SUM_2_3)],
     );
-    let rail = rail_under(work, modal, Rails::Stage, 2, path);
+    rail_under(work, modal, Rails::Stage, 2, path, rail);
     explicit_stage(stage, explicit, &rates[..3], &[0.0, half, half]);
-    let forces = system.contact_forces(next, stage, rail, &mut rates[3]);
-    set_loads(work, modal, 3, 2, forces);
+    system.wheel_contact_forces(next, stage, rail, &mut rates[3], forces);
+    set_loads(work, modal, 3, 2, &*forces);
 
     // Stage 5 at t + h/2 (a53 = a52).
     stage_rails(
@@ -336,15 +433,15 @@ pub(super) fn exponential_step<S: ContactForcing>(
         Start::Second,
         &[(HALF_PHI2, COMBINATION), (A52, SECOND_COMBINATION)],
     );
-    let rail = rail_under(work, modal, Rails::Stage, 1, path);
+    rail_under(work, modal, Rails::Stage, 1, path, rail);
     explicit_stage(
         stage,
         explicit,
         &rates[..4],
         &[0.25 * step, 0.125 * step, 0.125 * step, 0.0],
     );
-    let forces = system.contact_forces(time + half, stage, rail, &mut rates[4]);
-    set_loads(work, modal, 4, 1, forces);
+    system.wheel_contact_forces(time + half, stage, rail, &mut rates[4], forces);
+    set_loads(work, modal, 4, 1, &*forces);
 
     // z⁺ = e^{hL} z + h(b1 g1 + b4 g4 + b5 g5) in φ-form, scattered back (or written over the
     // track state itself: the same sums). Narrow blocks (`fused_update`) write it over the

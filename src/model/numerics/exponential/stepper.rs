@@ -1,7 +1,7 @@
 //! The exponential integrator of one track and the explicit states beside it, as a `Stepper`.
 
 use super::forcing::ContactForcing;
-use super::layout::Workspace;
+use super::layout::{Workspace, SHAPE_SLOTS};
 use super::propagators::{PropagatorCache, Propagators};
 use super::stages::exponential_step;
 use crate::model::numerics::stepping::{equal_step_count, OdeSystem, Stepper, Steps};
@@ -20,8 +20,18 @@ impl ExponentialStepper {
     /// and its propagators for `step` computed at once. `Err` if they are not finite (track
     /// parameters beyond any physical meaning).
     pub fn new(track: &Track, explicit_len: usize, step: f64) -> Result<Self, String> {
+        Self::with_wheels(track, explicit_len, 2, step)
+    }
+
+    /// As `new`, for `wheels` contact forces on the track (`ContactForcing::wheel_count`).
+    pub fn with_wheels(
+        track: &Track,
+        explicit_len: usize,
+        wheels: usize,
+        step: f64,
+    ) -> Result<Self, String> {
         let mut stepper = ExponentialStepper {
-            workspace: Workspace::new(track, explicit_len, CodePath::detected()),
+            workspace: Workspace::with_wheels(track, explicit_len, wheels, CodePath::detected()),
             cache: PropagatorCache::default(),
         };
         stepper.cache.get(&stepper.workspace.groups, step)?;
@@ -92,14 +102,19 @@ impl<S: ContactForcing + OdeSystem> Stepper<S> for ExponentialStepper {
     /// The shapes at the end, where the system's outputs read the rail (unless the window
     /// moved after the last step).
     fn after_span(&mut self, system: &mut S, time: f64) {
-        let positions = system.load_positions(time);
-        for (wheel, x) in positions.into_iter().enumerate() {
-            let held = &self.workspace.shape_positions[wheel];
+        let mut positions = std::mem::take(&mut self.workspace.positions[0]);
+        positions.resize(system.wheel_count(), 0.0);
+        system.wheel_positions(time, &mut positions);
+        for (wheel, &x) in positions.iter().enumerate() {
+            let Some(held) = self.workspace.shape_positions.get(wheel) else {
+                continue;
+            };
             if let Some(slot) = (0..3).find(|&s| held[s].to_bits() == x.to_bits()) {
-                let shape = &self.workspace.modal_shapes[3 * wheel + slot];
+                let shape = &self.workspace.modal_shapes[SHAPE_SLOTS * wheel + slot];
                 system.keep_mode_shape(wheel, x, shape);
             }
         }
+        self.workspace.positions[0] = positions;
     }
 }
 
