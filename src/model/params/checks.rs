@@ -92,3 +92,35 @@ pub(crate) fn non_negative(name: &str, value: f64) -> Result<(), ParameterError>
         Err(reject(name, format!("must not be negative, got {value}")))
     }
 }
+
+/// `acceleration`: finite and within what adhesion could ever give, either sign.
+pub fn validate_acceleration(value: f64) -> Result<(), ParameterError> {
+    finite("acceleration", value)?;
+    at_most(
+        "acceleration",
+        value.abs(),
+        super::limits::ACCELERATION,
+        "m/s2",
+    )
+}
+
+/// Both wheels strictly between the rail supports: the front wheel at `front` and the rear one
+/// a wheelbase behind it on a rail of length `rail_length`.
+pub fn validate_on_track(
+    name: &str,
+    front: f64,
+    wheelbase: f64,
+    rail_length: f64,
+) -> Result<(), ParameterError> {
+    let rear = front - wheelbase;
+    if rear <= 0.0 || front >= rail_length {
+        return Err(reject(
+            name,
+            format!(
+                "the vehicle is not fully on the track: wheels at x = {rear} m and {front} m, \
+                 the rail runs from 0 to {rail_length} m"
+            ),
+        ));
+    }
+    Ok(())
+}

@@ -6,11 +6,15 @@
 //! the quarter car: 1 and 2). The front wheel of car k+1 is car k's `car_length` behind that of
 //! car k.
 
-use super::checks::{at_most, finite, non_negative_at_most, positive_at_most, reject};
-use super::{
-    validate_acceleration, validate_flats, validate_hertz_coefficient, validate_on_track,
-    ContactParams, Flat, ParameterError, Parameters, SolverParams, TrackParams, VehicleParams,
+use super::checks::{
+    at_most, finite, non_negative_at_most, positive_at_most, reject, validate_acceleration,
+    validate_on_track, ParameterError,
 };
+use super::contact::{validate_hertz_coefficient, ContactParams};
+use super::flats::{validate_flats, Flat};
+use super::solver::SolverParams;
+use super::track::TrackParams;
+use super::vehicle::VehicleParams;
 use serde::{Deserialize, Serialize};
 
 /// Distance every wheel keeps from the window's rail supports when a window of
@@ -350,22 +354,6 @@ pub struct ConsistParameters {
     #[serde(default)]
     pub slip: Vec<f64>,
     pub solver: SolverParams,
-}
-
-impl From<&Parameters> for ConsistParameters {
-    /// The quarter car of `params` as a consist of one car.
-    fn from(params: &Parameters) -> Self {
-        ConsistParameters {
-            consist: Consist::quarter_car(&params.vehicle, &params.wheel_flats),
-            initial_position: params.vehicle.initial_position,
-            track: params.track.clone(),
-            contact: params.contact.clone(),
-            speed: params.speed,
-            acceleration: params.acceleration,
-            slip: params.slip.to_vec(),
-            solver: params.solver.clone(),
-        }
-    }
 }
 
 impl ConsistParameters {

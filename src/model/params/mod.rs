@@ -13,8 +13,8 @@ mod solver;
 mod track;
 mod vehicle;
 
-pub use checks::ParameterError;
 pub(crate) use checks::{finite as validate_finite, positive_at_most};
+pub use checks::{validate_acceleration, validate_on_track, ParameterError};
 pub use consist::{Car, Consist, ConsistParameters, WagonBody, MAX_CARS, WINDOW_MARGIN};
 pub use contact::{validate_hertz_coefficient, ContactParams};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
@@ -22,7 +22,7 @@ pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
 pub use track::{TrackParams, MAX_MODES, MAX_RK4_OMEGA_STEP, MAX_SLEEPERS};
 pub use vehicle::VehicleParams;
 
-use checks::{at_most, finite, reject};
+use checks::{at_most, finite};
 use serde::{Deserialize, Serialize};
 
 /// Standard gravity (MODEL.md "Conventions").
@@ -82,29 +82,18 @@ impl Parameters {
     }
 }
 
-/// `acceleration`: finite and within what adhesion could ever give, either sign.
-pub fn validate_acceleration(value: f64) -> Result<(), ParameterError> {
-    finite("acceleration", value)?;
-    at_most("acceleration", value.abs(), limits::ACCELERATION, "m/s2")
-}
-
-/// Both wheels strictly between the rail supports: the front wheel at `front` and the rear one
-/// a wheelbase behind it on a rail of length `rail_length`.
-pub fn validate_on_track(
-    name: &str,
-    front: f64,
-    wheelbase: f64,
-    rail_length: f64,
-) -> Result<(), ParameterError> {
-    let rear = front - wheelbase;
-    if rear <= 0.0 || front >= rail_length {
-        return Err(reject(
-            name,
-            format!(
-                "the vehicle is not fully on the track: wheels at x = {rear} m and {front} m, \
-                 the rail runs from 0 to {rail_length} m"
-            ),
-        ));
+impl From<&Parameters> for ConsistParameters {
+    /// The quarter car of `params` as a consist of one car.
+    fn from(params: &Parameters) -> Self {
+        ConsistParameters {
+            consist: Consist::quarter_car(&params.vehicle, &params.wheel_flats),
+            initial_position: params.vehicle.initial_position,
+            track: params.track.clone(),
+            contact: params.contact.clone(),
+            speed: params.speed,
+            acceleration: params.acceleration,
+            slip: params.slip.to_vec(),
+            solver: params.solver.clone(),
+        }
     }
-    Ok(())
 }
