@@ -45,6 +45,19 @@ python_environment() {
         grep -iE '^(fmpy|pytest|numpy|dask|distributed|pyarrow|matplotlib|railvti) '
 }
 
+# cargo fmt and cargo clippy come with rustup's default profile; a toolchain without them
+# fails here, naming what to install, rather than skipping the check.
+rust_style() {
+    for tool in fmt clippy; do
+        cargo "$tool" --version >/dev/null 2>&1 || {
+            echo "cargo $tool is missing: rustup component add ${tool/fmt/rustfmt}" >&2
+            return 1
+        }
+    done
+    cargo fmt --all -- --check
+    cargo clippy --workspace --all-targets --release -- -D warnings
+}
+
 python_tests() {
     local status=0
     # The cache plugin is off so that a run leaves no .pytest_cache in the work tree.
@@ -62,6 +75,7 @@ part "the win64 cross toolchain and Wine" bash tests/win64/tools.sh
 # `ssp` packages the three FMUs first, then writes target/fmu/VehicleTrack-split.ssp.
 part "package the FMUs and the SSP" cargo run --release -p fmu-build -- ssp
 part "Rust tests" cargo test --workspace --release
+part "Rust formatting and lints" rust_style
 part "Python environment" python_environment
 part "Python lint (ruff)" "$venv_python" -m ruff check python tests examples
 part "Python tests through fmpy" python_tests

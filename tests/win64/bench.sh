@@ -22,10 +22,12 @@ mkdir -p "$WINEPREFIX" "$work/bin"
 wineserver -p 30
 python3 -c 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])' \
     "$fmu_dir/VehicleTrack.fmu" "$work/VehicleTrack"
-x86_64-w64-mingw32-gcc -std=c11 -O2 -static -o "$work/bin/driver.exe" tests/win64/driver.c
+x86_64-w64-mingw32-gcc -std=c11 -O2 -static -o "$work/bin/driver.exe" tests/win64/driver.c \
+    tests/win64/robustness.c
 x86_64-w64-mingw32-gcc -O2 -shared -o "$work/bin/bcryptprimitives.dll" tests/win64/processprng.c \
     -ladvapi32
-gcc -std=c11 -D_GNU_SOURCE -O2 -o "$work/bin/driver" tests/win64/driver.c -ldl -lm
+gcc -std=c11 -D_GNU_SOURCE -O2 -o "$work/bin/driver" tests/win64/driver.c tests/win64/robustness.c \
+    -ldl -lm
 for platform in linux64 win64; do
     python3 tests/win64/plan.py "$platform" "$work/$platform.plan" "$work/VehicleTrack"
 done

@@ -2,10 +2,10 @@
 # The win64 binaries of every packaged FMU, run here under Wine:
 #   1. each DLL's export table holds exactly the FMI 2.0 co-simulation functions, and it
 #      imports only Windows' own DLLs (no libgcc, winpthread or libstdc++ DLL to ship);
-#   2. tests/win64/driver.c, built with mingw-w64 for win64 and with gcc for linux64, runs
-#      every FMU (and each .ssp's FMUs coupled) through its whole life cycle, S1 and S4 at once
-#      on two instances each; the win64 and linux64 communication points are compared
-#      (tests/win64/compare.py);
+#   2. tests/win64/driver.c (with robustness.c), built with mingw-w64 for win64 and with gcc
+#      for linux64, runs every FMU (and each .ssp's FMUs coupled) through its whole life
+#      cycle, S1 and S4 at once on two instances each; the win64 and linux64 communication
+#      points are compared (tests/win64/compare.py);
 #   3. the driver's robustness cases (refused arguments, wrong-state calls, fuzzed serialized
 #      states) against every win64 binary;
 #   4. the FMI Compliance Checker built for win64 (../shared/tools/fmucheck/build-win64.sh,
@@ -103,11 +103,11 @@ done
 
 # ---- the drivers and the test-only ProcessPrng stand-in ----------------------------------
 x86_64-w64-mingw32-gcc -std=c11 -O2 -Wall -Wextra -Werror -static -o "$work/bin/driver.exe" \
-    tests/win64/driver.c
+    tests/win64/driver.c tests/win64/robustness.c
 x86_64-w64-mingw32-gcc -O2 -Wall -Wextra -Werror -shared -o "$work/bin/bcryptprimitives.dll" \
     tests/win64/processprng.c -ladvapi32
-gcc -std=c11 -D_GNU_SOURCE -O2 -Wall -Wextra -Werror -o "$work/bin/driver" tests/win64/driver.c \
-    -ldl -lm
+gcc -std=c11 -D_GNU_SOURCE -O2 -Wall -Wextra -Werror -o "$work/bin/driver" \
+    tests/win64/driver.c tests/win64/robustness.c -ldl -lm
 win_driver() { wine "$work/bin/driver.exe" "$@"; }
 
 plan() { # plan <platform> <name> <FMU>...: writes $work/<name>-<platform>.plan
