@@ -76,6 +76,17 @@ impl CoupledSystem {
         [self.window.local(front), self.window.local(rear)]
     }
 
+    /// Whether the track's static deflection under the static wheel loads with the front wheel
+    /// at `front` can be found (support defects make it non-linear).
+    fn check_static(&self, front: f64) -> Result<(), ModelError> {
+        let loads = self
+            .vehicle
+            .static_wheel_loads(self.motion.acceleration.value);
+        let rear = front - self.wheelbase;
+        self.track
+            .check_static(&[(front, loads[0]), (rear, loads[1])])
+    }
+
     /// Static state with the front wheel at `front` after rolling `rolled` (MODEL.md "Initial
     /// state"): the wheel loads follow from the vehicle's statics, the track is linear, and the
     /// Hertz law is inverted exactly, so the equilibrium holds to round-off.
@@ -229,6 +240,7 @@ impl Monolithic {
         };
         let turns = [turn(0), turn(1)];
         let x0 = system.initial_position;
+        system.check_static(x0)?;
         let state = moving_start(
             params.speed,
             system.positions(0.0),
@@ -332,6 +344,8 @@ impl Monolithic {
 
     /// Right-hand side at the current state (accelerations etc.), for checks.
     pub fn derivative(&mut self) -> Vec<f64> {
+        let system = &mut self.system;
+        system.track.place_supports(system.window.offset());
         let state = self.trajectory.state();
         let mut rate = vec![0.0; state.len()];
         self.system
@@ -354,6 +368,9 @@ impl Monolithic {
     /// before the call.
     pub fn advance_with(&mut self, end: f64, motion: Motion) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
+        // The support defects where the window is (also after a restored state).
+        let system = &mut self.system;
+        system.track.place_supports(system.window.offset());
         let speed = motion.speed;
         check_speed(&speed, span)?;
         motion.check(span)?;

@@ -152,8 +152,17 @@ impl TrackWindow {
     /// Moves the window with the bogie centre at `centre` (on the line), shifting
     /// `track_state` bay by bay (MODEL.md: between integration steps, an exact change of the
     /// state). A move by more than the window's length leaves nothing of the old track in the
-    /// window: the track is then at rest, which is set at once instead of bay by bay.
+    /// window: the track is then at rest, which is set at once instead of bay by bay. The
+    /// track's support defects follow the window (`Track::place_supports`).
     pub fn follow(&mut self, track: &mut Track, track_state: &mut [f64], centre: f64) -> Moved {
+        let moved = self.follow_bays(track, track_state, centre);
+        if moved.bays != 0 {
+            track.place_supports(self.offset);
+        }
+        moved
+    }
+
+    fn follow_bays(&mut self, track: &mut Track, track_state: &mut [f64], centre: f64) -> Moved {
         if !self.travelling {
             return Moved::default();
         }

@@ -6,17 +6,24 @@
 
 mod checks;
 mod contact;
+mod defect_file;
 mod flats;
 pub mod limits;
 mod solver;
+mod supports;
 mod track;
 mod vehicle;
 
 pub(crate) use checks::positive_at_most;
 pub use checks::ParameterError;
 pub use contact::{validate_hertz_coefficient, ContactParams};
+pub use defect_file::{DefectFile, DefectFileError, DefectFileProblem, DEFECT_COLUMNS};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
 pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
+pub use supports::{
+    check_defect, validate_defect_step, validate_defects, DefectProblem, SupportDefect, MAX_GAP,
+    MAX_LINE_SLEEPER,
+};
 pub use track::{TrackParams, MAX_MODES, MAX_RK4_OMEGA_STEP, MAX_SLEEPERS};
 pub use vehicle::VehicleParams;
 

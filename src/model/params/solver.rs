@@ -1,6 +1,7 @@
 //! The integration settings (`solver.maxStep`, `solver.method`).
 
 use super::checks::{positive, reject, ParameterError};
+use super::supports::validate_defect_step;
 use super::track::TrackParams;
 use serde::{Deserialize, Serialize};
 
@@ -72,6 +73,10 @@ impl SolverParams {
     /// `solver.maxStep` and `solver.method` for a track with `track`'s rail modes.
     pub fn validate(&self, track: &TrackParams) -> Result<(), ParameterError> {
         validate_max_step(self.max_step)?;
+        // The support defects are integrated explicitly by both schemes: RK4 the whole
+        // sleeper, the exponential scheme their difference from the nominal support.
+        let whole_sleeper = self.method == SolverMethod::Rk4;
+        validate_defect_step(&track.defects, track, self.max_step, whole_sleeper)?;
         match self.method {
             // Only RK4 integrates the rail modes explicitly, so only RK4 limits their count;
             // the exponential scheme propagates them exactly over any step.

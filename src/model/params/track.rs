@@ -1,6 +1,7 @@
 //! The track's parameters (MODEL.md "Track", Table 1) and the bounds on its size.
 
 use super::checks::{non_negative_at_most, positive_at_most, reject, ParameterError};
+use super::supports::{validate_defects, SupportDefect};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -54,6 +55,10 @@ pub struct TrackParams {
     /// (MODEL.md "Running any distance"); `false`: the paper's fixed finite rail.
     #[serde(default = "travelling_by_default")]
     pub travelling: bool,
+    /// Sleepers of the line with their own support: hanging sleepers and local pad and ballast
+    /// stiffness and damping (MODEL.md "Support defects"); empty for the uniform track.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub defects: Vec<SupportDefect>,
 }
 
 fn travelling_by_default() -> bool {
@@ -98,6 +103,7 @@ impl Default for TrackParams {
             sleeper_count: 100,
             mode_count: 100,
             travelling: true,
+            defects: Vec::new(),
         }
     }
 }
@@ -188,7 +194,7 @@ impl TrackParams {
                 ),
             ));
         }
-        Ok(())
+        validate_defects(&self.defects, self)
     }
 
     /// Checks that the stiffest rail mode can be integrated by RK4 at `max_step`.

@@ -136,12 +136,14 @@ impl TrackSubsystem {
             )?;
         }
         check_speed(&InputSignal::held(speed), 0.0)?;
-        let track = Track::new(track_params);
+        let mut track = Track::new(track_params);
         // On the line the window starts where the wheels are (at o = 0 when that holds them);
         // on a fixed rail they must be on it.
         let window = TrackWindow::around(track_params, positions);
+        track.place_supports(window.offset());
         let local = [window.local(positions[0]), window.local(positions[1])];
         check_on_track(0.0, local, track.rail_length())?;
+        track.check_static(&[(local[0], static_loads[0]), (local[1], static_loads[1])])?;
         let state = moving_start(speed, local, track.rail_length(), &[0], |shift| {
             track.static_state(&[
                 (local[0] + shift, static_loads[0]),
@@ -243,6 +245,9 @@ impl TrackSubsystem {
         positions: [InputSignal; 2],
     ) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
+        // The support defects where the window is (also after a restored state).
+        let eq = &mut self.equations;
+        eq.track.place_supports(eq.window.offset());
         for j in 0..2 {
             check_wheel_input(j + 1, "treadDisplacement", &tread[j], "m")?;
             check_wheel_input(j + 1, "position", &positions[j], "m")?;

@@ -3,6 +3,7 @@
 //! at a point, and the window shift's change of state.
 
 use super::modes::{dot, rotate_chains, ChainRotation, PortableRotation};
+use super::supports::Supports;
 use crate::model::params::TrackParams;
 use crate::model::shift::ShiftTables;
 use std::f64::consts::PI;
@@ -59,6 +60,18 @@ pub struct Track {
     pub(super) pad_force_modal: Vec<f64>,
     /// Tables of the window shift (MODEL.md "Running any distance"), see `shift_window`.
     pub(super) shift: ShiftTables,
+    /// The support defects of the line and those in the window (`supports`).
+    pub(super) supports: Supports,
+}
+
+/// The static solve's terms of the point loads: the generalized loads `g_k` (times
+/// `2/(m_r l)`), per sleeper mode the free rail deflection `Σ σ_k g_k/ω_k²` and flexibility
+/// `Σ 1/ω_k²`, and `β = 2/(m_r l)·(N+1)/2`.
+pub(super) struct StaticTerms {
+    pub(super) generalized: Vec<f64>,
+    pub(super) free_rail: Vec<f64>,
+    pub(super) rail_flexibility: Vec<f64>,
+    pub(super) beta: f64,
 }
 
 /// Which way the window moves by one bay.
@@ -124,6 +137,7 @@ impl Track {
             rail_rate_at_sleepers: vec![0.0; sleepers],
             pad_force_modal: vec![0.0; sleepers],
             shift: ShiftTables::new(modes, sleepers),
+            supports: Supports::new(params),
             params: params.clone(),
         }
     }
@@ -262,6 +276,9 @@ impl Track {
     /// modal equation, eq. 7, the sleeper and the ballast equations), in the block basis.
     #[inline(always)]
     pub fn derivative(&mut self, state: &[f64], loads: &[PointLoad], rate: &mut [f64]) {
+        if self.has_supports() {
+            return self.supported_derivative(state, loads, rate);
+        }
         let (k_modes, n) = (self.modes, self.sleepers);
         let p = &self.params;
         let (positions, rates) = state.split_at(self.positions_len());
@@ -351,28 +368,22 @@ impl Track {
     }
 
     /// Static deflection under point loads `(x, P)`: all rates zero, solved block by block in
-    /// closed form (each block is a chain of springs under its modal loads).
+    /// closed form (each block is a chain of springs under its modal loads). With support
+    /// defects in the window the solve is `checked_static_state`'s (NaN where it fails).
     pub fn static_state(&self, loads: &[(f64, f64)]) -> Vec<f64> {
+        if self.has_supports() {
+            return self
+                .checked_static_state(loads)
+                .unwrap_or_else(|_| vec![f64::NAN; self.state_len()]);
+        }
         let (k_modes, n) = (self.modes, self.sleepers);
         let p = &self.params;
-        let mut generalized = vec![0.0; k_modes];
-        let mut shape = vec![0.0; k_modes];
-        for &(x, force) in loads {
-            self.mode_shape(x, &mut shape);
-            for (g, s) in generalized.iter_mut().zip(&shape) {
-                *g += self.modal_force_factor * force * s;
-            }
-        }
-        // Rail equation at rest: ω_k² q_k + β σ_k f_m = g_k, β = 2/(m_r l)·(N+1)/2.
-        let beta = self.modal_force_factor * 0.5 * (n as f64 + 1.0);
-        let mut free_rail = vec![0.0; n]; // Σ σ_k g_k/ω_k² over the modes of block m
-        let mut rail_flexibility = vec![0.0; n]; // Σ 1/ω_k²
-        for (k, alias) in self.alias.iter().enumerate() {
-            if let Some(m) = alias.sleeper_mode {
-                free_rail[m] += alias.sign * generalized[k] / self.rail_stiffness_per_mass[k];
-                rail_flexibility[m] += 1.0 / self.rail_stiffness_per_mass[k];
-            }
-        }
+        let StaticTerms {
+            generalized,
+            free_rail,
+            rail_flexibility,
+            beta,
+        } = self.static_terms(loads);
         // Pad, ballast and support in series: Q_m = c_m f_m.
         let mut pad_force = vec![0.0; n];
         let mut state = vec![0.0; self.state_len()];
@@ -394,6 +405,35 @@ impl Track {
             state[k] = (generalized[k] - beta * pad) / self.rail_stiffness_per_mass[k];
         }
         state
+    }
+
+    /// What the static solve of every block starts from (`StaticTerms`).
+    pub(super) fn static_terms(&self, loads: &[(f64, f64)]) -> StaticTerms {
+        let (k_modes, n) = (self.modes, self.sleepers);
+        let mut generalized = vec![0.0; k_modes];
+        let mut shape = vec![0.0; k_modes];
+        for &(x, force) in loads {
+            self.mode_shape(x, &mut shape);
+            for (g, s) in generalized.iter_mut().zip(&shape) {
+                *g += self.modal_force_factor * force * s;
+            }
+        }
+        // Rail equation at rest: ω_k² q_k + β σ_k f_m = g_k, β = 2/(m_r l)·(N+1)/2.
+        let beta = self.modal_force_factor * 0.5 * (n as f64 + 1.0);
+        let mut free_rail = vec![0.0; n]; // Σ σ_k g_k/ω_k² over the modes of block m
+        let mut rail_flexibility = vec![0.0; n]; // Σ 1/ω_k²
+        for (k, alias) in self.alias.iter().enumerate() {
+            if let Some(m) = alias.sleeper_mode {
+                free_rail[m] += alias.sign * generalized[k] / self.rail_stiffness_per_mass[k];
+                rail_flexibility[m] += 1.0 / self.rail_stiffness_per_mass[k];
+            }
+        }
+        StaticTerms {
+            generalized,
+            free_rail,
+            rail_flexibility,
+            beta,
+        }
     }
 
     /// Moves the window by one bay (MODEL.md "Running any distance"): an exact change of the

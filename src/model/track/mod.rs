@@ -19,13 +19,19 @@
 //! model as MODEL.md's equations for every `K ≥ 1` and `N ≥ 1`, not an approximation.
 //!
 //! State layout (`2(K + 2N)` values): `q (K), a (N), b (N)`, then their rates in the same order.
+//!
+//! Support defects (hanging sleepers, a sleeper's own pad and ballast) are local corrections
+//! of these blocks: forces on the sleepers concerned, projected onto the blocks (`supports`).
 
 mod blocks;
 mod equations;
 mod modes;
 mod probe;
+mod supported_statics;
+mod supports;
 
 pub use blocks::TrackBlock;
 pub use equations::{PhysicalTrackState, PointLoad, Shift, Track};
 pub(crate) use modes::{dot, ChainRotation, Chains, PortableRotation};
 pub use probe::{SleeperProbe, SleeperResponse};
+pub use supports::{ModalElongations, SupportLaw};

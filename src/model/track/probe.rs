@@ -2,6 +2,7 @@
 
 use super::equations::Track;
 use super::modes::dot;
+use super::supports::SupportLaw;
 use std::f64::consts::PI;
 
 /// Response at one sleeper (MODEL.md eq. 7 and eq. 10).
@@ -36,6 +37,8 @@ pub struct SleeperProbe {
     /// `S_im·λ_m`, m = 1..N, with `λ_m` the eigenvalues of the ballast shear operator: its row
     /// at sleeper i in the DST-I basis, so that `S_i` (MODEL.md, paper eq. 10) is two sums.
     shear_row: Vec<f64>,
+    /// The sleeper's pad and ballast (its support defect's, else the nominal ones).
+    law: SupportLaw,
 }
 
 impl Track {
@@ -73,6 +76,7 @@ impl Track {
             rail_shape,
             sleeper_row,
             shear_row,
+            law: self.support_law(line_sleeper),
         }
     }
 
@@ -100,11 +104,10 @@ impl Track {
         // shear row, each in independent partial sums (`dot`).
         let shear = p.ballast_shear_stiffness * dot(b, &probe.shear_row)
             + p.ballast_shear_damping * dot(b_rate, &probe.shear_row);
-        let ballast_spring = p.ballast_stiffness * (sleeper - ballast)
-            + p.ballast_damping * (sleeper_rate - ballast_rate);
+        let law = &probe.law;
+        let ballast_spring = law.ballast_force(sleeper - ballast, sleeper_rate - ballast_rate);
         SleeperResponse {
-            pad_force: p.pad_stiffness * (rail - sleeper)
-                + p.pad_damping * (rail_rate - sleeper_rate),
+            pad_force: law.pad_force(rail - sleeper, rail_rate - sleeper_rate),
             ballast_force: ballast_spring + shear,
             rail_displacement: rail,
             sleeper_displacement: sleeper,
