@@ -246,8 +246,26 @@ pub(super) struct BlockFunctions {
 
 impl BlockFunctions {
     pub(super) fn new(block: &TrackBlock, tau: f64) -> Result<Self, String> {
+        let columns: Vec<Vec<f64>> = (0..block.rail_modes.len())
+            .map(|slot| {
+                // The generalized load of rail slot `slot` on its rail-mode equation.
+                let mut load = vec![0.0; block.dof()];
+                load[slot] = block.load_factor;
+                load
+            })
+            .collect();
+        Self::with_inputs(block, tau, &columns)
+    }
+
+    /// `e^{τL}` and `φ_k(τL)·τB` for the input columns `columns` of `B`, each the forces of one
+    /// input on the block's degrees of freedom (`B` = `M⁻¹` times them, on the rates).
+    pub(super) fn with_inputs(
+        block: &TrackBlock,
+        tau: f64,
+        columns: &[Vec<f64>],
+    ) -> Result<Self, String> {
         let dof = block.dof();
-        let rails = block.rail_modes.len();
+        let inputs = columns.len();
         let states = 2 * dof;
         let mass = DMatrix::from_row_slice(dof, dof, &block.mass);
         let damping = DMatrix::from_row_slice(dof, dof, &block.damping);
@@ -266,7 +284,7 @@ impl BlockFunctions {
                 }
             })
             .collect();
-        let size = states + 3 * rails;
+        let size = states + 3 * inputs;
         let mut augmented = DMatrix::<f64>::zeros(size, size);
         let minus_ks = -(&inverse_mass * &stiffness);
         let minus_cs = -(&inverse_mass * &damping);
@@ -280,17 +298,15 @@ impl BlockFunctions {
                     tau * minus_cs[(i, j)] * frequency[j] / frequency[i];
             }
         }
-        for slot in 0..rails {
-            // τB: the generalized load of rail slot `slot` on its rail-mode equation.
-            let mut load = vec![0.0; dof];
-            load[slot] = block.load_factor;
-            let load = &inverse_mass * nalgebra::DVector::from_vec(load);
+        for (slot, column) in columns.iter().enumerate() {
+            // τB: input `slot` on the rates.
+            let load = &inverse_mass * nalgebra::DVector::from_column_slice(column);
             for i in 0..dof {
                 augmented[(dof + i, states + slot)] = tau * load[i] / frequency[i];
             }
             // The chain that makes φ2 and φ3 appear in the next column blocks.
-            augmented[(states + slot, states + rails + slot)] = 1.0;
-            augmented[(states + rails + slot, states + 2 * rails + slot)] = 1.0;
+            augmented[(states + slot, states + inputs + slot)] = 1.0;
+            augmented[(states + inputs + slot, states + 2 * inputs + slot)] = 1.0;
         }
         let exponential = augmented.exp();
         // Undo the scaling: rows of rates times ω, columns of rates divided by ω.
@@ -302,10 +318,10 @@ impl BlockFunctions {
             }
         }
         let phi = [0, 1, 2].map(|k| {
-            let mut matrix = DMatrix::<f64>::zeros(states, rails);
+            let mut matrix = DMatrix::<f64>::zeros(states, inputs);
             for i in 0..states {
-                for slot in 0..rails {
-                    matrix[(i, slot)] = exponential[(i, states + k * rails + slot)] * scale_row(i);
+                for slot in 0..inputs {
+                    matrix[(i, slot)] = exponential[(i, states + k * inputs + slot)] * scale_row(i);
                 }
             }
             matrix
