@@ -174,14 +174,21 @@ impl Supports {
                 break;
             };
             let nominal = self.nominal;
+            let pad = law.pad_stiffness != nominal.pad_stiffness
+                || law.pad_damping != nominal.pad_damping;
+            let ballast = law.gap != 0.0
+                || law.ballast_stiffness != nominal.ballast_stiffness
+                || law.ballast_damping != nominal.ballast_damping;
+            if !pad && !ballast {
+                // Every factor 1 and no gap: the nominal support, no correction. Not placing
+                // it keeps the uniform fast path (and its bits) where only such sleepers are.
+                continue;
+            }
             self.placed.push(PlacedSupport {
                 local,
                 law,
-                pad: law.pad_stiffness != nominal.pad_stiffness
-                    || law.pad_damping != nominal.pad_damping,
-                ballast: law.gap != 0.0
-                    || law.ballast_stiffness != nominal.ballast_stiffness
-                    || law.ballast_damping != nominal.ballast_damping,
+                pad,
+                ballast,
             });
             // S_im = sin(mπi/(N+1)) = sines[(m·i) mod 2(N+1)].
             let mut j = 0;
@@ -392,5 +399,73 @@ impl Track {
                 .map_or(0.0, |m| alias.sign * self.pad_force_modal[m]);
             *acc = -omega_sq * qk + factor * (generalized - pad_projection * pad);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::params::SupportDefect;
+    use crate::model::track::PointLoad;
+
+    /// The corrected right-hand side with a defect whose law is the nominal one (forced through
+    /// the correction, which the placement otherwise skips) is the uniform right-hand side to
+    /// round-off: the corrections are differences of forces of the size of the nominal ones.
+    #[test]
+    fn a_nominal_law_through_the_corrections_is_the_uniform_track_to_round_off() {
+        let nominal_params = TrackParams::default();
+        let mut uniform = Track::new(&nominal_params);
+        let mut params = nominal_params.clone();
+        params.defects = (20..=40)
+            .map(|sleeper| SupportDefect {
+                pad_stiffness_factor: 2.0,
+                ..SupportDefect::nominal(sleeper)
+            })
+            .collect();
+        let mut corrected = Track::new(&params);
+        assert_eq!(corrected.supports_in_window(), 21);
+        let nominal = corrected.supports.nominal();
+        for placed in corrected.supports.placed.iter_mut() {
+            placed.law = nominal;
+            placed.pad = true;
+            placed.ballast = true;
+        }
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let state: Vec<f64> = (0..uniform.state_len())
+            .map(|_| {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                1e-3 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+            })
+            .collect();
+        let shape = uniform.mode_shape_at(20.3);
+        let loads = [PointLoad {
+            force: 1e5,
+            shape: &shape,
+        }];
+        let mut a = vec![0.0; state.len()];
+        let mut b = vec![0.0; state.len()];
+        uniform.derivative(&state, &loads, &mut a);
+        corrected.derivative(&state, &loads, &mut b);
+        let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let worst = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0f64, f64::max);
+        assert!(worst <= 1e-13 * scale, "{worst} against {scale}");
+    }
+
+    /// Defects whose factors are all 1 and gaps 0 are not placed: the window holds none.
+    #[test]
+    fn nominal_defects_are_not_placed() {
+        let mut params = TrackParams::default();
+        params.defects = (1..=100).map(SupportDefect::nominal).collect();
+        params.defects[49].gap = 1e-3;
+        let track = Track::new(&params);
+        assert_eq!(track.supports_in_window(), 1);
+        assert_eq!(track.support_law(50).gap, 1e-3);
+        assert_eq!(track.support_law(51), SupportLaw::nominal(&params));
     }
 }
