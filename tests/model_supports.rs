@@ -167,3 +167,35 @@ fn a_stiffness_field_with_the_window_moving_matches_a_long_fixed_rail() {
     println!("the field changes pad 80's force by up to {field_effect:.0} N");
     assert!(field_effect > 0.05 * 2e4, "{field_effect} N");
 }
+
+/// The exponential scheme does not force its blocks with the corrections yet: a track with a
+/// defect is refused by name, one with only nominal entries runs as the nominal track.
+#[test]
+fn the_exponential_scheme_refuses_support_defects() {
+    use railvti::model::params::SolverMethod;
+    use railvti::model::ModelError;
+    let mut params = Scenario::S1.parameters();
+    params.solver.method = SolverMethod::Exponential;
+    params.track.defects = vec![SupportDefect::nominal(12), SupportDefect::hanging(30, 2e-3)];
+    match Monolithic::new(&params) {
+        Err(ModelError::Parameter(error)) => {
+            assert_eq!(error.parameter, "solver.method");
+            assert!(
+                error.message.contains("track.defect[2] (sleeper 30)"),
+                "{error}"
+            );
+            assert!(error.message.contains("solver.method = rk4"), "{error}");
+        }
+        other => panic!("not refused: {:?}", other.err()),
+    }
+    params.track.defects[1] = SupportDefect {
+        ballast_damping_factor: 1.5,
+        ..SupportDefect::nominal(30)
+    };
+    assert!(Monolithic::new(&params).is_err());
+    params.track.defects.truncate(1);
+    Monolithic::new(&params).expect("a nominal entry is no defect");
+    params.solver.method = SolverMethod::Rk4;
+    params.track.defects.push(SupportDefect::hanging(30, 2e-3));
+    Monolithic::new(&params).expect("RK4 runs them");
+}

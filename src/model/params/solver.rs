@@ -1,7 +1,7 @@
 //! The integration settings (`solver.maxStep`, `solver.method`).
 
 use super::checks::{positive, reject, ParameterError};
-use super::supports::validate_defect_step;
+use super::supports::{validate_defect_step, SupportDefect};
 use super::track::TrackParams;
 use serde::{Deserialize, Serialize};
 
@@ -18,7 +18,8 @@ pub enum SolverMethod {
     Rk4,
     /// Fourth-order exponential Runge–Kutta: every linear track block is propagated exactly,
     /// only the contact forces (and the vehicle) are integrated, so the step is set by the
-    /// contact and the flat, not by the highest rail mode.
+    /// contact and the flat, not by the highest rail mode. Not with support defects (yet):
+    /// a track with any is refused.
     Exponential,
 }
 
@@ -73,17 +74,34 @@ impl SolverParams {
     /// `solver.maxStep` and `solver.method` for a track with `track`'s rail modes.
     pub fn validate(&self, track: &TrackParams) -> Result<(), ParameterError> {
         validate_max_step(self.max_step)?;
-        // The support defects are integrated explicitly by both schemes: RK4 the whole
-        // sleeper, the exponential scheme their difference from the nominal support.
-        let whole_sleeper = self.method == SolverMethod::Rk4;
-        validate_defect_step(&track.defects, track, self.max_step, whole_sleeper)?;
         match self.method {
             // Only RK4 integrates the rail modes explicitly, so only RK4 limits their count;
-            // the exponential scheme propagates them exactly over any step.
-            SolverMethod::Rk4 => track.validate_step(self.max_step),
-            SolverMethod::Exponential => Ok(()),
+            // the exponential scheme propagates them exactly over any step. RK4 integrates a
+            // defective sleeper's support explicitly too.
+            SolverMethod::Rk4 => {
+                validate_defect_step(&track.defects, track, self.max_step)?;
+                track.validate_step(self.max_step)
+            }
+            SolverMethod::Exponential => refuse_support_defects(&track.defects),
         }
     }
+}
+
+/// The exponential scheme propagates the uniform track blocks only; it does not yet force
+/// them with the corrections of support defects (MODEL.md "Support defects"), so a track
+/// with any defect other than the nominal support is refused rather than run without it.
+fn refuse_support_defects(defects: &[SupportDefect]) -> Result<(), ParameterError> {
+    let Some((k, defect)) = defects.iter().enumerate().find(|(_, d)| !d.is_nominal()) else {
+        return Ok(());
+    };
+    Err(reject(
+        "solver.method",
+        format!(
+            "the exponential scheme does not support defects of the track yet, and              track.defect[{}] (sleeper {}) is one; use solver.method = rk4 for a track with              hanging sleepers or local pad and ballast factors",
+            k + 1,
+            defect.sleeper
+        ),
+    ))
 }
 
 /// `solver.maxStep`: positive and not below `MIN_MAX_STEP`.

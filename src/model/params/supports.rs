@@ -69,6 +69,15 @@ impl SupportDefect {
         }
     }
 
+    /// Every factor 1 and no gap: the nominal support (no defect at all).
+    pub fn is_nominal(&self) -> bool {
+        *self
+            == SupportDefect {
+                sleeper: self.sleeper,
+                ..SupportDefect::nominal(self.sleeper)
+            }
+    }
+
     /// The four factors in the order of the FMU variables and the file's columns.
     pub fn factors(&self) -> [(&'static str, f64); 4] {
         [
@@ -212,43 +221,21 @@ pub fn validate_defects(
     Ok(())
 }
 
-/// The support defects must stay stable under an explicit treatment at `max_step`: RK4
-/// integrates the whole sleeper explicitly, the exponential scheme the correction (the
-/// difference from the nominal pad and ballast, which it propagates exactly). The oscillator
-/// of one sleeper of mass `M_s` on that stiffness and damping, `M_s ẍ + c ẋ + k x = 0`, must
-/// have `|λ|·h ≤ MAX_RK4_OMEGA_STEP` for both roots `λ`.
+/// The support defects must stay stable under RK4 at `max_step`, which integrates the whole
+/// sleeper explicitly: the oscillator of one sleeper of mass `M_s` on its pad and ballast
+/// stiffness and damping, `M_s ẍ + c ẋ + k x = 0`, must have `|λ|·h ≤ MAX_RK4_OMEGA_STEP` for
+/// both roots `λ`.
 pub fn validate_defect_step(
     defects: &[SupportDefect],
     track: &TrackParams,
     max_step: f64,
-    whole_sleeper: bool,
 ) -> Result<(), ParameterError> {
     use super::track::MAX_RK4_OMEGA_STEP;
     for (k, d) in defects.iter().enumerate() {
-        // The correction of a hanging sleeper's ballast runs from −K_b (open) to (f − 1)K_b.
-        let ballast_scale = |factor: f64| {
-            let change = (factor - 1.0).abs();
-            if d.gap > 0.0 {
-                change.max(1.0)
-            } else {
-                change
-            }
-        };
-        let (stiffness, damping) = if whole_sleeper {
-            (
-                d.pad_stiffness_factor * track.pad_stiffness
-                    + d.ballast_stiffness_factor * track.ballast_stiffness,
-                d.pad_damping_factor * track.pad_damping
-                    + d.ballast_damping_factor * track.ballast_damping,
-            )
-        } else {
-            (
-                (d.pad_stiffness_factor - 1.0).abs() * track.pad_stiffness
-                    + ballast_scale(d.ballast_stiffness_factor) * track.ballast_stiffness,
-                (d.pad_damping_factor - 1.0).abs() * track.pad_damping
-                    + ballast_scale(d.ballast_damping_factor) * track.ballast_damping,
-            )
-        };
+        let stiffness = d.pad_stiffness_factor * track.pad_stiffness
+            + d.ballast_stiffness_factor * track.ballast_stiffness;
+        let damping = d.pad_damping_factor * track.pad_damping
+            + d.ballast_damping_factor * track.ballast_damping;
         let mass = track.sleeper_mass;
         // |λ| of m λ² + c λ + k = 0: √(k/m) when underdamped, else the larger real root.
         let discriminant = damping * damping - 4.0 * mass * stiffness;
@@ -358,12 +345,9 @@ mod tests {
             ballast_stiffness_factor: 500.0,
             ..SupportDefect::nominal(30)
         }];
-        for whole in [true, false] {
-            validate_defect_step(&stiff, &track, 78e-6, whole).expect_err("too stiff");
-            validate_defect_step(&stiff, &track, 5e-6, whole).expect("fine at 5 µs");
-        }
+        validate_defect_step(&stiff, &track, 78e-6).expect_err("too stiff");
+        validate_defect_step(&stiff, &track, 5e-6).expect("fine at 5 µs");
         let hanging = [SupportDefect::hanging(30, 2e-3)];
-        validate_defect_step(&hanging, &track, 78e-6, true).expect("nominal stiffness");
-        validate_defect_step(&hanging, &track, 1e-3, false).expect("the ballast removed");
+        validate_defect_step(&hanging, &track, 78e-6).expect("nominal stiffness");
     }
 }

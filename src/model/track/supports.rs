@@ -288,8 +288,8 @@ impl Track {
         self.supports.placed.len()
     }
 
-    /// Whether any support defect acts in the window now (the right-hand side and the
-    /// exponential scheme then add the corrections).
+    /// Whether any support defect acts in the window now (the right-hand side then adds the
+    /// corrections; the exponential scheme refuses a track with defects, `SolverParams`).
     #[inline(always)]
     pub fn has_supports(&self) -> bool {
         !self.supports.placed.is_empty()
