@@ -20,7 +20,7 @@
 //! window costs four sums and two updates over the N sleeper modes per evaluation, and the
 //! uniform track without defects costs nothing more.
 
-use super::equations::Track;
+use super::equations::{Loads, Track};
 use crate::model::params::{SupportDefect, TrackParams};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -311,12 +311,7 @@ impl Track {
 
     /// Time derivative of the track state with the support defects in the window (the
     /// corrections of the module docs added to `derivative`'s sums).
-    pub(super) fn supported_derivative(
-        &mut self,
-        state: &[f64],
-        loads: &[super::PointLoad],
-        rate: &mut [f64],
-    ) {
+    pub(super) fn supported_derivative(&mut self, state: &[f64], loads: Loads, rate: &mut [f64]) {
         let (k_modes, n) = (self.modes, self.sleepers);
         let positions = self.positions_len();
         let (q, q_rate) = (&state[..k_modes], &state[positions..positions + k_modes]);
@@ -392,7 +387,10 @@ impl Track {
             .zip(&self.rail_stiffness_per_mass)
             .enumerate()
         {
-            let generalized: f64 = loads.iter().map(|l| l.force * l.shape[k]).sum();
+            let generalized: f64 = match loads {
+                Loads::Points(loads) => loads.iter().map(|l| l.force * l.shape[k]).sum(),
+                Loads::Generalized(generalized) => generalized[k],
+            };
             let alias = self.alias[k];
             let pad = alias
                 .sleeper_mode
