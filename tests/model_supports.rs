@@ -199,3 +199,49 @@ fn the_exponential_scheme_refuses_support_defects() {
     params.track.defects.push(SupportDefect::hanging(30, 2e-3));
     Monolithic::new(&params).expect("RK4 runs them");
 }
+
+/// The static start with defects under the front wheel (x_0 = 10 m, sleepers 15–17): sleeper
+/// 15 over a 0.1 mm gap that the load closes, sleeper 16 over a 2 mm one that stays open,
+/// sleeper 17 on a soft pad and a stiff ballast. The active-set solve gives an equilibrium of
+/// the non-linear right-hand side to round-off, with each gap on the side it must be.
+#[test]
+fn the_static_start_with_gaps_is_an_equilibrium_to_round_off() {
+    let mut params = Scenario::S1.parameters();
+    params.wheel_flats = [vec![], vec![]];
+    params.speed = 0.0;
+    params.track.defects = vec![
+        SupportDefect::hanging(15, 1e-4),
+        SupportDefect::hanging(16, 2e-3),
+        SupportDefect {
+            pad_stiffness_factor: 0.5,
+            ballast_stiffness_factor: 2.0,
+            ..SupportDefect::nominal(17)
+        },
+    ];
+    let mut model = Monolithic::new(&params).expect("valid");
+    let elongation = |model: &Monolithic, sleeper: i64| {
+        let probe = model.sleeper_probe(sleeper).expect("on the line");
+        let r = model.sleeper_response(&probe);
+        (r.sleeper_displacement - r.ballast_displacement, r.pad_force)
+    };
+    let (closed, _) = elongation(&model, 15);
+    let (open, hanging_pad) = elongation(&model, 16);
+    assert!(
+        closed > 1e-4,
+        "sleeper 15: δ_b = {closed} m, the gap is closed"
+    );
+    assert!(open < 2e-3, "sleeper 16: δ_b = {open} m, the gap is open");
+    // An open gap: the pad carries nothing at rest (the track has no weight in the model).
+    assert!(hanging_pad.abs() < 1e-6, "pad 16 {hanging_pad} N");
+    let rate = model.derivative();
+    let n = model.state().len();
+    let track_len = model.track().state_len();
+    let scale = 2.0 / (params.track.rail_mass_per_length * params.track.rail_length()) * 102514.5;
+    let worst = rate[n - track_len / 2..]
+        .iter()
+        .fold(0.0f64, |m, a| m.max(a.abs()));
+    assert!(worst < 1e-9 * scale, "track acceleration {worst} m/s2");
+    for (i, a) in rate[5..10].iter().enumerate() {
+        assert!(a.abs() < 1e-9 * 9.81, "vehicle acceleration {i}: {a}");
+    }
+}
