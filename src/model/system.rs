@@ -95,6 +95,21 @@ impl CoupledSystem {
         }
     }
 
+    /// Whether the track's static deflection under the static wheel loads with the front wheel
+    /// at `front` can be found (support defects make it non-linear).
+    fn check_static(&self, front: f64) -> Result<(), ModelError> {
+        let loads = self
+            .vehicle
+            .static_wheel_loads(self.motion.acceleration.value);
+        let point_loads: Vec<(f64, f64)> = self
+            .offsets
+            .iter()
+            .map(|d| front - d)
+            .zip(loads.iter().copied())
+            .collect();
+        self.track.check_static(&point_loads)
+    }
+
     /// Static state with the front wheel at `front` after each wheel rolled `rolled` (MODEL.md
     /// "Initial state"): the wheel loads follow from the vehicle's statics, the track is
     /// linear, and the Hertz law is inverted exactly, so the equilibrium holds to round-off.
@@ -283,6 +298,7 @@ impl Monolithic {
             })
             .collect();
         let x0 = system.initial_position;
+        system.check_static(x0)?;
         let mut blocks = system.vehicle.car_starts().to_vec();
         blocks.push(track_start);
         let start = system.positions(0.0);
@@ -423,6 +439,8 @@ impl Monolithic {
 
     /// Right-hand side at the current state (accelerations etc.), for checks.
     pub fn derivative(&mut self) -> Vec<f64> {
+        let system = &mut self.system;
+        system.track.place_supports(system.window.offset());
         let state = self.trajectory.state();
         let mut rate = vec![0.0; state.len()];
         self.system
@@ -463,6 +481,9 @@ impl Monolithic {
         motion: &ConsistMotion,
     ) -> Result<Advanced, ModelError> {
         let span = self.trajectory.span_to(end)?;
+        // The support defects where the window is (also after a restored state).
+        let system = &mut self.system;
+        system.track.place_supports(system.window.offset());
         let speed = motion.speed;
         check_speed(&speed, span)?;
         motion.check(span, self.wheel_count())?;

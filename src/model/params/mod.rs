@@ -7,9 +7,11 @@
 mod checks;
 mod consist;
 mod contact;
+mod defect_file;
 mod flats;
 pub mod limits;
 mod solver;
+mod supports;
 mod track;
 mod vehicle;
 
@@ -17,8 +19,13 @@ pub(crate) use checks::{finite as validate_finite, positive_at_most};
 pub use checks::{validate_acceleration, validate_on_track, ParameterError};
 pub use consist::{Car, Consist, ConsistParameters, WagonBody, MAX_CARS, WINDOW_MARGIN};
 pub use contact::{validate_hertz_coefficient, ContactParams};
+pub use defect_file::{DefectFile, DefectFileError, DefectFileProblem, DEFECT_COLUMNS};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
 pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
+pub use supports::{
+    check_defect, validate_defect_step, validate_defects, DefectProblem, SupportDefect, MAX_GAP,
+    MAX_LINE_SLEEPER,
+};
 pub use track::{TrackParams, MAX_MODES, MAX_RK4_OMEGA_STEP, MAX_SLEEPERS};
 pub use vehicle::VehicleParams;
 

@@ -188,12 +188,19 @@ impl TrackSubsystem {
             )?;
         }
         check_speed(&InputSignal::held(speed), 0.0)?;
-        let track = Track::new(track_params);
+        let mut track = Track::new(track_params);
         // On the line the window starts where the wheels are (at o = 0 when that holds them);
         // on a fixed rail they must be on it.
         let window = TrackWindow::around(track_params, positions);
+        track.place_supports(window.offset());
         let local: Vec<f64> = positions.iter().map(|&x| window.local(x)).collect();
         check_on_track(0.0, &local, track.rail_length())?;
+        let static_point_loads: Vec<(f64, f64)> = local
+            .iter()
+            .copied()
+            .zip(static_loads.iter().copied())
+            .collect();
+        track.check_static(&static_point_loads)?;
         // The difference step of the moving start keeps clear of the supports for the port
         // nearest either end.
         let nearest = [
@@ -325,6 +332,9 @@ impl TrackSubsystem {
         let (tread, positions) = (tread.as_ref(), positions.as_ref());
         let ports = self.port_count();
         let span = self.trajectory.span_to(end)?;
+        // The support defects where the window is (also after a restored state).
+        let eq = &mut self.equations;
+        eq.track.place_supports(eq.window.offset());
         if tread.len() != ports || positions.len() != ports {
             return Err(ModelError::Input(format!(
                 "one tread displacement and position per wheel port: the track has {ports} \
