@@ -57,11 +57,13 @@ pub use outputs::{
     BodyOutputs, BogieOutputs, CarOutputs, ConsistOutputs, ContactOutputs, Outputs,
     VehicleConsistOutputs, VehicleWheelOutputs, WheelOutputs,
 };
-pub use params::{Car, Consist, ConsistParameters, Flat, ParameterError, Parameters, WagonBody};
+pub use params::{
+    Car, Consist, ConsistParameters, Detector, Flat, ParameterError, Parameters, WagonBody,
+};
 pub use scenarios::{Scenario, WagonScenario};
 pub use signal::InputSignal;
 pub use system::Monolithic;
-pub use track::{SleeperProbe, SleeperResponse};
+pub use track::{DetectorProbe, ShearMethod, SleeperProbe, SleeperResponse};
 
 /// The paths of the time integration under its earlier name, for code written against them
 /// (`numerics` is where the integration lives).

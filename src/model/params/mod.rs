@@ -7,6 +7,7 @@
 mod checks;
 mod consist;
 mod contact;
+mod detector;
 mod flats;
 pub mod limits;
 mod solver;
@@ -17,6 +18,7 @@ pub use checks::ParameterError;
 pub(crate) use checks::{finite as validate_finite, positive_at_most};
 pub use consist::{Car, Consist, ConsistParameters, WagonBody, MAX_CARS, WINDOW_MARGIN};
 pub use contact::{validate_hertz_coefficient, ContactParams};
+pub use detector::{Detector, DEFAULT_GAUGE_OFFSET, MAX_CRIBS};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
 pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
 pub use track::{TrackParams, MAX_MODES, MAX_RK4_OMEGA_STEP, MAX_SLEEPERS};

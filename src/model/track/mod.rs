@@ -21,11 +21,13 @@
 //! State layout (`2(K + 2N)` values): `q (K), a (N), b (N)`, then their rates in the same order.
 
 mod blocks;
+mod detector;
 mod equations;
 mod modes;
 mod probe;
 
 pub use blocks::TrackBlock;
+pub use detector::{DetectorProbe, ShearMethod};
 pub use equations::{PhysicalTrackState, PointLoad, Shift, Track};
 pub(crate) use modes::{dot, ChainRotation, Chains, PortableRotation};
 pub use probe::{SleeperProbe, SleeperResponse};
