@@ -17,13 +17,15 @@
 //!    inputs of a step (speed, acceleration, slip), the scenarios of MODEL.md.
 //! 2. `vehicle`, `wagon`, `consist`, `contact`, `defects`, `polygon`, `rail_profile`, `track`, `shift`, `window`, `initial`:
 //!    the physics — the quarter car, the wagon, a vehicle made of cars, the Hertz contact, the
-//!    wheel flats, out-of-round wheels, the rail-top profile, the track in its block basis, the
+//!    wheel flats, out-of-round wheels, the rail-top profile, the track in its block basis
+//!    (with what a detector's crib circuits read on the modal rail, `track::DetectorProbe`), the
 //!    change of basis of a window shift, the travelling window, the quasi-static moving start.
 //! 3. `numerics`: the stepping interface every scheme implements (`Stepper` over an
 //!    `OdeSystem`), the one loop over a span, RK4 and the exponential scheme.
 //! 4. `trajectory`: a state, its clock and its scheme, stepped as a transaction.
 //! 5. `system`, `split`: the runners — the coupled model (`system::Monolithic`) and the two
-//!    subsystems (`split::{VehicleSubsystem, TrackSubsystem}`).
+//!    subsystems (`split::{VehicleSubsystem, TrackSubsystem}`); a detector's readings need the
+//!    state and the right-hand side, so the runner hands them to the track's probe.
 
 pub mod consist;
 pub mod contact;
