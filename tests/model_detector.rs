@@ -4,7 +4,7 @@
 
 use railvti::model::params::{Detector, MAX_CRIBS};
 use railvti::model::{
-    Car, Consist, ConsistParameters, DetectorProbe, Flat, InputSignal, ModelError, Monolithic,
+    Car, Consist, ConsistParameters, DetectorProbe, InputSignal, ModelError, Monolithic,
     Parameters, Scenario, ShearMethod,
 };
 use std::f64::consts::PI;
@@ -609,9 +609,9 @@ fn reading_the_detector_does_not_disturb_the_run() {
     for method in railvti::model::params::SolverMethod::ALL {
         let mut params = Scenario::S4.parameters();
         params.solver.method = method;
-        let mut flat = params.wheel_flats[0][0].clone();
+        let mut flat = params.wheel_flats[0][0];
         flat.position = 0.2;
-        params.wheel_flats[0] = vec![Flat { ..flat }];
+        params.wheel_flats[0] = vec![flat];
         let mut read = Monolithic::new(&params).expect("valid");
         let mut plain = read.clone();
         let mut probe = read.detector_probe(&Detector::default()).expect("valid");
