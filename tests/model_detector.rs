@@ -3,6 +3,7 @@
 //! rail between them (the outputs) and by the third derivative of the sine series.
 
 use railvti::model::params::{Detector, MAX_CRIBS};
+use railvti::model::split::TrackSubsystem;
 use railvti::model::{
     Car, Consist, ConsistParameters, DetectorProbe, InputSignal, ModelError, Monolithic,
     Parameters, Scenario, ShearMethod,
@@ -624,4 +625,48 @@ fn reading_the_detector_does_not_disturb_the_run() {
         }
         assert_eq!(read.dynamic_state(), plain.dynamic_state(), "{method:?}");
     }
+}
+
+/// The track subsystem (the track side of a split pair) reads the same way: at rest under its
+/// ports' loads each crib with a port between its gauges reads that load to round-off and an
+/// empty crib 0; pressed 0.05 mm further it rings, and reading it at every step changes
+/// nothing of its run.
+#[test]
+fn the_track_subsystem_reads_its_ports_loads() {
+    let params = quarter_car(0.0, 100);
+    let (loads, positions) = ([102_514.5, 90_000.0], [10.5, 9.25]);
+    let (track, contact, solver) = (&params.track, &params.contact, &params.solver);
+    let mut subsystem =
+        TrackSubsystem::with_ports(track, contact, solver, &loads, &positions, 0.0, None)
+            .expect("valid");
+    let detector = Detector {
+        position: 9.0,
+        crib_count: 3,
+        ..Detector::default()
+    };
+    let mut probe = subsystem.detector_probe(&detector).expect("valid");
+    let readings = subsystem.detector_readings(&mut probe).to_vec();
+    for (r, expected) in readings.iter().zip([loads[1], 0.0, loads[0]]) {
+        assert!((r - expected).abs() < 1e-6, "{r} against {expected}");
+    }
+    let tread: Vec<InputSignal> = subsystem
+        .port_static_tread()
+        .iter()
+        .map(|u| InputSignal::held(u + 5e-5))
+        .collect();
+    let held: Vec<InputSignal> = positions.iter().map(|&x| InputSignal::held(x)).collect();
+    let mut plain = subsystem.clone();
+    let (h, mut largest) = (solver.max_step, 0.0f64);
+    for n in 1..=400 {
+        let end = n as f64 * h;
+        subsystem.advance(end, &tread, &held).expect("runs");
+        largest = largest.max(subsystem.detector_readings(&mut probe)[2]);
+        plain.advance(end, &tread, &held).expect("runs");
+    }
+    eprintln!(
+        "track subsystem pressed 0.05 mm: crib 3 reads up to {:.1} kN",
+        largest / 1e3
+    );
+    assert!(largest > 1.05 * loads[0], "the press is read: {largest}");
+    assert_eq!(subsystem.dynamic_state(), plain.dynamic_state());
 }
