@@ -350,7 +350,8 @@ fn peaks_and_statics(modes: usize, h: f64) -> ([f64; 3], Vec<[f64; 2]>) {
 /// Convergence in the mode count, K = N, 2N, 4N (N = 100; RK4 at 15.6 µs, stable for 4N). At
 /// rest the equilibrium reads every wheel's load exactly at every K (and 0 in the empty crib),
 /// while the series is far off at K = N (its shortest wave is two bays, the weighing zone half
-/// a bay) and closes in like 1/K. On S4's impact the equilibrium's peak changes by less than
+/// a bay) and still some 20 % off at 4N (the envelope of a step's series error falls only like
+/// 1/(K·distance), and every gauge is a quarter bay from a pad). On S4's impact the equilibrium's peak changes by less than
 /// the contact force's own truncation error from K = N on; the series' does not settle.
 #[test]
 fn the_equilibrium_converges_in_the_mode_count_and_the_series_slowly() {
