@@ -8,6 +8,7 @@ mod checks;
 mod consist;
 mod contact;
 mod defect_file;
+mod detector;
 mod flats;
 pub mod limits;
 mod solver;
@@ -20,6 +21,7 @@ pub use checks::{validate_acceleration, validate_on_track, ParameterError};
 pub use consist::{Car, Consist, ConsistParameters, WagonBody, MAX_CARS, WINDOW_MARGIN};
 pub use contact::{validate_hertz_coefficient, ContactParams};
 pub use defect_file::{DefectFile, DefectFileError, DefectFileProblem, DEFECT_COLUMNS};
+pub use detector::{Detector, DEFAULT_GAUGE_OFFSET, MAX_CRIBS};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
 pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
 pub use supports::{

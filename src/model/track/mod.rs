@@ -24,6 +24,7 @@
 //! of these blocks: forces on the sleepers concerned, projected onto the blocks (`supports`).
 
 mod blocks;
+mod detector;
 mod equations;
 mod modes;
 mod probe;
@@ -31,6 +32,7 @@ mod supported_statics;
 mod supports;
 
 pub use blocks::TrackBlock;
+pub use detector::{DetectorProbe, ShearMethod};
 pub use equations::{PhysicalTrackState, PointLoad, Shift, Track};
 pub(crate) use modes::{dot, ChainRotation, Chains, PortableRotation};
 pub use probe::{SleeperProbe, SleeperResponse};
