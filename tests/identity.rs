@@ -5,7 +5,7 @@
 fn every_fmu_has_its_identity_and_cites_the_source() {
     for adapter in railvti::fmus::adapters() {
         let description = adapter.description();
-        let name = description.model_identifier;
+        let name = description.model_identifier.as_str();
         let xml = description.model_description_xml();
         for (attribute, value) in [
             ("author", "The railvti authors"),

@@ -61,7 +61,7 @@ pub fn index_html(description: &FmuDescription) -> String {
         html,
         "<p>FMI 2.0 co-simulation FMU <code>{}</code>, GUID <code>{}</code>. Default experiment: \
          {} s to {} s, communication step {} s.</p>",
-        escape_xml(description.model_identifier),
+        escape_xml(&description.model_identifier),
         escape_xml(&description.guid()),
         format_real(description.default_experiment.start_time),
         format_real(description.default_experiment.stop_time),

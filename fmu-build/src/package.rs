@@ -144,7 +144,7 @@ pub fn write_model_descriptions(
         fs::write(&path, description.model_description_xml())
             .map_err(|e| format!("{}: {e}", path.display()))?;
         written.push(path);
-        let page = workspace_root().join(reference_path(description.model_identifier));
+        let page = workspace_root().join(reference_path(&description.model_identifier));
         if let Some(folder) = page.parent() {
             fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
         }
@@ -274,7 +274,11 @@ pub fn write_fmu_for(
     )];
     for (platform, library) in binaries {
         let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
-        entries.push((platform.binary(description.model_identifier), binary, 0o755));
+        entries.push((
+            platform.binary(&description.model_identifier),
+            binary,
+            0o755,
+        ));
     }
     entries.extend([
         (
@@ -474,7 +478,7 @@ mod tests {
     #[test]
     fn archives_carry_and_validation_checks_every_platform_binary() {
         let adapter = railvti::fmus::adapters()[0];
-        let identifier = adapter.description().model_identifier;
+        let identifier = &adapter.description().model_identifier;
         let dir = workspace_root()
             .join("target")
             .join("platform-test")

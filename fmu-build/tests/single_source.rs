@@ -176,7 +176,7 @@ fn committed_reference_pages_match_the_code() {
     let mut expected = std::collections::BTreeSet::new();
     for adapter in railvti::fmus::adapters() {
         let description = adapter.description();
-        let path = reference_path(description.model_identifier);
+        let path = reference_path(&description.model_identifier);
         let committed = std::fs::read_to_string(root.join(&path)).unwrap_or_default();
         assert!(
             committed == reference_markdown(description),

@@ -36,7 +36,7 @@ pub struct Identity {
 #[derive(Clone, Debug, PartialEq)]
 pub struct FmuDescription {
     /// `modelIdentifier`: the name of the binary and of the archive.
-    pub model_identifier: &'static str,
+    pub model_identifier: String,
     pub model_name: String,
     pub description: String,
     pub identity: Identity,
@@ -388,7 +388,7 @@ impl FmuDescription {
         let _ = writeln!(
             xml,
             r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="{}" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>"#,
-            escape_xml(self.model_identifier),
+            escape_xml(&self.model_identifier),
             self.can_interpolate_inputs,
             self.max_output_derivative_order
         );

@@ -196,12 +196,21 @@ fmi_function! {
 // ---- §2.1.5 creation and destruction --------------------------------------------------------
 
 /// Exports `fmi2Instantiate` over the adapters that `$adapters` (a path to a
-/// `fn() -> &'static [&'static dyn FmuAdapter]`) returns; every other FMI function works on
-/// the instance it is given and is exported by `fmi::exports`. In the style of rust-fmi's
-/// `export_fmu!`: the FMUs come in from the crate that uses this layer.
+/// `fn() -> &'static [&'static dyn FmuAdapter]`) returns and, with `factory = $factory` (a
+/// `registry::ResourceFactory`), the models built from an FMU's resources; every other FMI
+/// function works on the instance it is given and is exported by `fmi::exports`. In the style
+/// of rust-fmi's `export_fmu!`: the FMUs come in from the crate that uses this layer.
 #[macro_export]
 macro_rules! export_fmus {
     ($adapters:path) => {
+        $crate::export_fmus!(@registry $crate::fmi::registry::Registry::new($adapters));
+    };
+    ($adapters:path, factory = $factory:path) => {
+        $crate::export_fmus!(
+            @registry $crate::fmi::registry::Registry::with_factory($adapters, $factory)
+        );
+    };
+    (@registry $registry:expr) => {
         /// FMI 2.0 §2.1.5 `fmi2Instantiate` (see `fmi::exports::instantiate`).
         ///
         /// # Safety
@@ -218,8 +227,7 @@ macro_rules! export_fmus {
             visible: $crate::fmi::types::fmi2Boolean,
             loggingOn: $crate::fmi::types::fmi2Boolean,
         ) -> $crate::fmi::types::fmi2Component {
-            static REGISTRY: $crate::fmi::registry::Registry =
-                $crate::fmi::registry::Registry::new($adapters);
+            static REGISTRY: $crate::fmi::registry::Registry = $registry;
             // SAFETY: the caller's contract, passed on unchanged.
             unsafe {
                 $crate::fmi::exports::instantiate(
@@ -280,14 +288,14 @@ pub unsafe fn instantiate(
         let Some(guid) = (unsafe { c_text(guid) }) else {
             return refuse("fmuGUID is NULL");
         };
-        let Some((adapter, guid)) = registry.find(&guid) else {
-            return refuse(&format!(
-                "fmuGUID {guid} matches no model of this binary: modelDescription.xml and the binary do not belong together"
-            ));
-        };
         let logger = Logger::new(callback, environment, &c_name, logging_on != 0);
         let resource_location = unsafe { c_text(resource_location) };
-        let instance = Instance::new(adapter, guid, logger, resource_location.as_deref());
+        let resource_dir = Instance::resource_dir(&logger, resource_location.as_deref());
+        let found = match registry.find(&guid, resource_dir.as_deref()) {
+            Ok(found) => found,
+            Err(message) => return refuse(&message),
+        };
+        let instance = Instance::new(found.adapter, &found.guid, logger, resource_dir);
         Some(Box::into_raw(Box::new(instance)).cast())
     }));
     created.ok().flatten().unwrap_or(ptr::null_mut())

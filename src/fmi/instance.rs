@@ -9,7 +9,8 @@
 mod access;
 mod cosimulation;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use super::adapter::{FmuAdapter, Simulation};
 use super::description::FmuDescription;
@@ -25,10 +26,10 @@ const INSTANCE_MAGIC: u64 = 0x7261_696c_7674_6931;
 
 pub struct Instance {
     magic: u64,
-    description: &'static FmuDescription,
     /// The model's GUID, computed once (FMU states carry and check it).
     guid: String,
-    adapter: &'static dyn FmuAdapter,
+    /// The model; its description is the variable table of this instance.
+    adapter: Arc<dyn FmuAdapter>,
     pub logger: Logger,
     state: State,
     values: Values,
@@ -42,16 +43,11 @@ pub struct Instance {
 }
 
 impl Instance {
-    /// A new instance in state instantiated (FMI 2.0 §2.1.5). `resource_location`, the
-    /// host's `fmuResourceLocation`, is a `file:` URI; a missing or unusable one is logged and
-    /// leaves the instance without a resource directory.
-    pub fn new(
-        adapter: &'static dyn FmuAdapter,
-        guid: &str,
-        logger: Logger,
-        resource_location: Option<&str>,
-    ) -> Instance {
-        let resource_dir = match resource_location.map(file_uri_to_path) {
+    /// The path of the FMU's unpacked `resources` folder from `resource_location`, the
+    /// host's `fmuResourceLocation` (a `file:` URI, FMI 2.0 §2.1.5); a missing or unusable one
+    /// is logged and gives none.
+    pub fn resource_dir(logger: &Logger, resource_location: Option<&str>) -> Option<PathBuf> {
+        match resource_location.map(file_uri_to_path) {
             None => {
                 logger.event("fmi2Instantiate: no fmuResourceLocation given");
                 None
@@ -63,7 +59,17 @@ impl Instance {
                 ));
                 None
             }
-        };
+        }
+    }
+
+    /// A new instance of `adapter`'s model in state instantiated (FMI 2.0 §2.1.5), its
+    /// resources in `resource_dir` (`Instance::resource_dir`).
+    pub fn new(
+        adapter: Arc<dyn FmuAdapter>,
+        guid: &str,
+        logger: Logger,
+        resource_dir: Option<PathBuf>,
+    ) -> Instance {
         let description = adapter.description();
         logger.event(&format!(
             "fmi2Instantiate: instance of {} created",
@@ -73,7 +79,6 @@ impl Instance {
         start_values.set_resource_dir(resource_dir);
         Instance {
             magic: INSTANCE_MAGIC,
-            description,
             guid: guid.to_owned(),
             adapter,
             logger,
@@ -109,21 +114,26 @@ impl Instance {
         self.time
     }
 
-    pub fn model_name(&self) -> &str {
-        &self.description.model_name
+    /// The interface of this instance's model.
+    pub fn description(&self) -> &FmuDescription {
+        self.adapter.description()
     }
 
-    pub fn model_identifier(&self) -> &'static str {
-        self.description.model_identifier
+    pub fn model_name(&self) -> &str {
+        &self.description().model_name
+    }
+
+    pub fn model_identifier(&self) -> &str {
+        &self.description().model_identifier
     }
 
     pub fn guid(&self) -> &str {
         &self.guid
     }
 
-    fn variable(&self, vr: fmi2ValueReference) -> Result<(usize, &'static Variable), String> {
+    fn variable(&self, vr: fmi2ValueReference) -> Result<(usize, &Variable), String> {
         let index = vr as usize;
-        self.description
+        self.description()
             .variables
             .get(index)
             .map(|variable| (index, variable))
@@ -134,7 +144,7 @@ impl Instance {
         &self,
         vr: fmi2ValueReference,
         type_name: &str,
-    ) -> Result<(usize, &'static Variable), String> {
+    ) -> Result<(usize, &Variable), String> {
         match self.variable(vr) {
             Ok((index, variable)) if variable.kind.access_type() == type_name => {
                 Ok((index, variable))
@@ -310,7 +320,7 @@ impl Instance {
     /// time (which validates the parameters) and restores its dynamic state. Nothing of the
     /// instance changes, whatever the outcome.
     pub fn snapshot_from_bytes(&self, bytes: &[u8]) -> Result<Snapshot, String> {
-        let decoded = super::state::deserialize(bytes, &self.guid, self.description)?;
+        let decoded = super::state::deserialize(bytes, &self.guid, self.description())?;
         let mut values = self.start_values.clone();
         for (index, value) in decoded.values.iter().enumerate() {
             values.set_at(index, *value)?;

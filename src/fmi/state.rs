@@ -84,16 +84,16 @@ const TAG_BOOLEAN: u8 = 3;
 pub struct FmuState {
     magic: u64,
     guid: String,
-    model_identifier: &'static str,
+    model_identifier: String,
     pub(super) snapshot: Snapshot,
 }
 
 impl FmuState {
-    pub fn new(guid: &str, model_identifier: &'static str, snapshot: Snapshot) -> FmuState {
+    pub fn new(guid: &str, model_identifier: &str, snapshot: Snapshot) -> FmuState {
         FmuState {
             magic: FMU_STATE_MAGIC,
             guid: guid.to_owned(),
-            model_identifier,
+            model_identifier: model_identifier.to_owned(),
             snapshot,
         }
     }

@@ -44,7 +44,7 @@ fn fmu_description(
     documentation: String,
 ) -> crate::fmi::FmuDescription {
     crate::fmi::FmuDescription {
-        model_identifier,
+        model_identifier: model_identifier.into(),
         model_name: model_identifier.into(),
         description: format!("{description} ({SOURCE})"),
         identity: identity(),

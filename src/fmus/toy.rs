@@ -20,7 +20,7 @@ fn build() -> FmuDescription {
     use Causality::*;
     use Variability::*;
     FmuDescription {
-        model_identifier: "ToyOscillator",
+        model_identifier: "ToyOscillator".into(),
         model_name: "ToyOscillator".into(),
         description: "Damped mass-spring oscillator m x'' + c x' + k x = F (test FMU) <&>".into(),
         identity: Default::default(),

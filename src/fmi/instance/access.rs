@@ -4,8 +4,7 @@
 use super::Instance;
 use crate::fmi::types::{fmi2Status, fmi2ValueReference};
 use crate::fmi::value_types::VariableType;
-use crate::fmi::values::{Value, Values};
-use crate::fmi::variables::{Causality, Variable};
+use crate::fmi::variables::Causality;
 
 impl Instance {
     /// `fmi2Get<T>`: `out` is written only when every value reference is one of a `T`.
@@ -44,7 +43,7 @@ impl Instance {
         for (index, value) in checked {
             self.values.set_at(index, value)?;
             input_changed |= self
-                .description
+                .description()
                 .variables
                 .get(index)
                 .is_some_and(|variable| variable.causality == Causality::Input);

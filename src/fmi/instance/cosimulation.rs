@@ -104,10 +104,10 @@ impl Instance {
         orders: &[i32],
         values: &[f64],
     ) -> Result<fmi2Status, String> {
-        if !self.description.can_interpolate_inputs {
+        if !self.description().can_interpolate_inputs {
             return Err(format!(
                 "not supported by {} (canInterpolateInputs=\"false\")",
-                self.description.model_name
+                self.description().model_name
             ));
         }
         let mut checked = Vec::with_capacity(vrs.len());
@@ -152,11 +152,11 @@ impl Instance {
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<fmi2Status, String> {
-        let max_order = self.description.max_output_derivative_order;
+        let max_order = self.description().max_output_derivative_order;
         if max_order == 0 {
             return Err(format!(
                 "not supported by {} (maxOutputDerivativeOrder=\"0\")",
-                self.description.model_name
+                self.description().model_name
             ));
         }
         let simulation = self
@@ -216,7 +216,7 @@ impl Instance {
                 let reached = stop.as_ref().map_or(step, |stop| stop.time - current);
                 // FMI.md "Inputs across a step": the inputs as the FMU used them where the
                 // step ended, so that outputs read now do not depend on the step size.
-                for (index, variable) in self.description.variables.iter().enumerate() {
+                for (index, variable) in self.adapter.description().variables.iter().enumerate() {
                     let [first, second] = self.input_derivatives[index];
                     if variable.causality == Causality::Input && (first != 0.0 || second != 0.0) {
                         if let Ok(value) = self.values.real_at(index) {
