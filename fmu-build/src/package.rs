@@ -232,6 +232,18 @@ const LICENSES: [(&str, &str); 2] = [
 const RESOURCES_README: &str =
     "This directory is the FMU's resources folder (FMI 2.0 section 2.3); the model needs no files.\n";
 
+/// The README of a resources folder that holds the files the model is built from.
+fn resources_readme(files: &[(String, Vec<u8>)]) -> String {
+    let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
+    format!(
+        "This directory is the FMU's resources folder (FMI 2.0 section 2.3). The binary builds \
+         the model from {} when it is instantiated: the GUID in modelDescription.xml is computed \
+         from it, and an instance is refused if the two do not agree. Do not edit it; package \
+         the FMU again instead.\n",
+        names.join(", ")
+    )
+}
+
 /// Writes `<out_dir>/<ModelIdentifier>.fmu` with `library` as the host platform's binary.
 pub fn write_fmu(
     description: &FmuDescription,
@@ -250,6 +262,17 @@ pub fn write_fmu(
 pub fn write_fmu_for(
     description: &FmuDescription,
     binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
+    write_fmu_with_resources(description, binaries, &[], out_dir)
+}
+
+/// `write_fmu_for` with `resources` (name, bytes) in `resources/`: the files the adapter's
+/// model is built from (`FmuAdapter::resources`).
+pub fn write_fmu_with_resources(
+    description: &FmuDescription,
+    binaries: &[(Platform, PathBuf)],
+    resources: &[(String, Vec<u8>)],
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
     check_description(description)?;
@@ -288,10 +311,24 @@ pub fn write_fmu_for(
         ),
         (
             "resources/README.txt".to_owned(),
-            RESOURCES_README.as_bytes().to_vec(),
+            if resources.is_empty() {
+                RESOURCES_README.to_owned()
+            } else {
+                resources_readme(resources)
+            }
+            .into_bytes(),
             0o644,
         ),
     ]);
+    for (name, bytes) in resources {
+        if name.is_empty() || name.contains(['/', '\\']) || name == "README.txt" {
+            return Err(format!(
+                "{}: \"{name}\" is not a plain file name for resources/",
+                description.model_identifier
+            ));
+        }
+        entries.push((format!("resources/{name}"), bytes.clone(), 0o644));
+    }
     entries.extend(
         LICENSES
             .iter()
@@ -424,7 +461,12 @@ pub fn package_for(
     let mut archives = Vec::new();
     let mut failures = Vec::new();
     for adapter in adapters {
-        let path = write_fmu_for(adapter.description(), &binaries, out_dir)?;
+        let path = write_fmu_with_resources(
+            adapter.description(),
+            &binaries,
+            &adapter.resources(),
+            out_dir,
+        )?;
         let problems = validate_fmu_for(&path, platforms)?;
         if problems.is_empty() {
             archives.push(path);

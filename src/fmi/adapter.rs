@@ -13,6 +13,13 @@ pub trait FmuAdapter: Send + Sync + 'static {
     /// by the host, inputs, start values). `Err(message)` → `fmi2Error`; the message, which
     /// names the offending variable, is logged and the instance goes to the error state.
     fn initialize(&self, values: &Values, start_time: f64) -> Result<Box<dyn Simulation>, String>;
+
+    /// The files the packager writes into the FMU's `resources/` folder, by name: what the
+    /// model is built from when it is not compiled into the binary (read back at
+    /// instantiation by a `registry::ResourceFactory`). Default: none.
+    fn resources(&self) -> Vec<(String, Vec<u8>)> {
+        Vec::new()
+    }
 }
 
 /// Where and why a step stopped short because the model cannot go on (not an error: the

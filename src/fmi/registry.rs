@@ -48,6 +48,10 @@ impl FmuAdapter for Compiled {
     ) -> Result<Box<dyn super::adapter::Simulation>, String> {
         self.0.initialize(values, start_time)
     }
+
+    fn resources(&self) -> Vec<(String, Vec<u8>)> {
+        self.0.resources()
+    }
 }
 
 impl Registry {

@@ -238,11 +238,58 @@ pub(crate) fn wheel_name(wheel: usize, field: &str) -> String {
     format!("wheel[{wheel}].{field}")
 }
 
-fn wheel_description(template: &str, wheel: usize) -> String {
-    let which = if wheel == 1 { "front" } else { "rear" };
+/// Which of the quarter car's two wheels: `front` or `rear`.
+fn front_or_rear(wheel: usize) -> &'static str {
+    if wheel == 1 {
+        "front"
+    } else {
+        "rear"
+    }
+}
+
+/// A description template with `{j}` (the 1-based number) and `{which}` (the words that
+/// say which one) filled in.
+fn placed_description(template: &str, number: usize, which: &str) -> String {
     template
-        .replace("{j}", &wheel.to_string())
+        .replace("{j}", &number.to_string())
         .replace("{which}", which)
+}
+
+/// Where a variable of a group sits: the prefix of its name (`wheel[3].`, `car[2].carBody.`,
+/// empty for a global one), its 1-based number for `{j}` and the words for `{which}` in its
+/// description. Its `depends_on` inputs get the same prefix.
+pub(crate) struct Place {
+    pub prefix: String,
+    pub number: usize,
+    pub which: String,
+}
+
+impl Place {
+    /// A global variable: no prefix.
+    pub(crate) fn global() -> Place {
+        Place {
+            prefix: String::new(),
+            number: 0,
+            which: String::new(),
+        }
+    }
+
+    /// Wheel `j` (1-based), `which` saying which wheel it is.
+    pub(crate) fn wheel(j: usize, which: impl Into<String>) -> Place {
+        Place {
+            prefix: wheel_name(j, ""),
+            number: j,
+            which: which.into(),
+        }
+    }
+
+    fn name(&self, field: &str) -> String {
+        format!("{}{field}", self.prefix)
+    }
+
+    fn description(&self, template: &str) -> String {
+        placed_description(template, self.number, &self.which)
+    }
 }
 
 /// Writes an output or calculated parameter. Adding +0 turns a -0 into +0 and leaves every
@@ -323,17 +370,19 @@ impl Table {
 
     /// A Real input (`wheel`: `Some(j)` for `wheel[j].<name>`) starting at `start`.
     pub(crate) fn input(&mut self, input: &Input, wheel: Option<usize>, start: f64) -> usize {
-        let (name, description) = match wheel {
-            Some(j) => (
-                wheel_name(j, input.name),
-                wheel_description(input.description, j),
-            ),
-            None => (input.name.to_owned(), input.description.to_owned()),
+        let place = match wheel {
+            Some(j) => Place::wheel(j, front_or_rear(j)),
+            None => Place::global(),
         };
+        self.input_at(input, &place, start)
+    }
+
+    /// A Real input at `place`, starting at `start`.
+    pub(crate) fn input_at(&mut self, input: &Input, place: &Place, start: f64) -> usize {
         self.push(
             crate::fmi::Variable::real(
-                name,
-                description,
+                place.name(input.name),
+                place.description(input.description),
                 crate::fmi::Causality::Input,
                 crate::fmi::Variability::Continuous,
             )
@@ -350,31 +399,41 @@ impl Table {
 
     /// One output (`wheel` as for `input`).
     pub(crate) fn output<T, R>(&mut self, output: &Output<T, R>, wheel: Option<usize>) -> usize {
-        let (name, description, depends_on) = match wheel {
-            Some(j) => (
-                wheel_name(j, output.name),
-                wheel_description(output.description, j),
-                output
-                    .depends_on
-                    .iter()
-                    .map(|input| wheel_name(j, input))
-                    .collect(),
-            ),
-            None => (
-                output.name.to_owned(),
-                output.description.to_owned(),
-                output.depends_on.iter().map(|s| (*s).to_owned()).collect(),
-            ),
+        let place = match wheel {
+            Some(j) => Place::wheel(j, front_or_rear(j)),
+            None => Place::global(),
         };
+        self.output_at(output, &place)
+    }
+
+    /// One output at `place`.
+    pub(crate) fn output_at<T, R>(&mut self, output: &Output<T, R>, place: &Place) -> usize {
         let mut variable = crate::fmi::Variable::real(
-            name,
-            description,
+            place.name(output.name),
+            place.description(output.description),
             crate::fmi::Causality::Output,
             crate::fmi::Variability::Continuous,
         )
         .unit(output.unit, output.display_unit);
-        variable.dependencies = depends_on;
+        variable.dependencies = output
+            .depends_on
+            .iter()
+            .map(|input| place.name(input))
+            .collect();
         self.push(variable)
+    }
+
+    /// A block of outputs in a row at `place`.
+    pub(crate) fn outputs_at<T, R>(
+        &mut self,
+        outputs: &'static [Output<T, R>],
+        place: &Place,
+    ) -> OutputBlock<T, R> {
+        let first = self.variables.len();
+        for output in outputs {
+            self.output_at(output, place);
+        }
+        OutputBlock { first, outputs }
     }
 
     /// A block of outputs in a row (`wheel` as for `input`).
@@ -383,11 +442,11 @@ impl Table {
         outputs: &'static [Output<T, R>],
         wheel: Option<usize>,
     ) -> OutputBlock<T, R> {
-        let first = self.variables.len();
-        for output in outputs {
-            self.output(output, wheel);
-        }
-        OutputBlock { first, outputs }
+        let place = match wheel {
+            Some(j) => Place::wheel(j, front_or_rear(j)),
+            None => Place::global(),
+        };
+        self.outputs_at(outputs, &place)
     }
 
     /// The car body and bogie outputs (`BODY_OUTPUTS`), their displacements measured from
