@@ -17,15 +17,24 @@ if [[ ! -x "$checker" ]]; then
     exit 1
 fi
 
-# The FMUs this project ships; other archives in the folder (the pythonfmu brake model of
-# examples/brake, which needs a Python host) are not ours to check.
-fmus=()
-for name in VehicleTrack Vehicle Track; do
+# Every FMU railvti generated in the folder: those shipped by default (one per
+# modelDescription/*.xml, each of which must be there) and any other the packager wrote (a
+# consist's). Other archives (the pythonfmu brake model of examples/brake, which needs a Python
+# host) are not ours to check.
+for xml in modelDescription/*.xml; do
+    name="$(basename "$xml" .xml)"
     if [[ ! -f "$fmu_dir/$name.fmu" ]]; then
         echo "FAILED: no $name.fmu in $fmu_dir" >&2
         exit 1
     fi
-    fmus+=("$fmu_dir/$name.fmu")
+done
+fmus=()
+for fmu in "$fmu_dir"/*.fmu; do
+    if python3 -c 'import sys, zipfile
+text = zipfile.ZipFile(sys.argv[1]).read("modelDescription.xml").decode()
+sys.exit(0 if "generationTool=\"railvti " in text else 1)' "$fmu"; then
+        fmus+=("$fmu")
+    fi
 done
 
 work="$(mktemp -d)"

@@ -21,15 +21,29 @@ const COMMON: [&str; 12] = [
     "Choices where the source is silent",
 ];
 
-/// The section of `docs/model.md` that only the split pair carries.
+/// The section of `docs/model.md` that only the split pairs carry.
 const SPLIT: &str = "The split into Vehicle.fmu and Track.fmu";
+
+/// The section of `docs/model.md` that the FMUs of wagons and consists carry.
+const WAGONS: &str = "Wagons and consists";
+
+/// The FMUs of the quarter car: the others carry `WAGONS`.
+const QUARTER_CAR_FMUS: [&str; 3] = ["VehicleTrack", "Vehicle", "Track"];
+
+/// The monolithic FMUs: the others, halves of a split pair, carry `SPLIT`.
+const MONOLITHIC_FMUS: [&str; 2] = ["VehicleTrack", "WagonTrack"];
 
 /// The headings of the sections of `docs/model.md` in the documentation of `model_identifier`.
 pub fn sections_of(model_identifier: &str) -> Vec<&'static str> {
     let mut headings = COMMON.to_vec();
-    if model_identifier != "VehicleTrack" {
-        // After the travelling window, before the integration.
-        headings.insert(7, SPLIT);
+    // After the travelling window, before the integration.
+    let mut at = 7;
+    if !QUARTER_CAR_FMUS.contains(&model_identifier) {
+        headings.insert(at, WAGONS);
+        at += 1;
+    }
+    if !MONOLITHIC_FMUS.contains(&model_identifier) {
+        headings.insert(at, SPLIT);
     }
     headings
 }
@@ -70,6 +84,18 @@ pub fn vehicle_track() -> String {
     )
 }
 
+pub fn wagon_track() -> String {
+    documentation(
+        "WagonTrack",
+        "A whole wagon on the track in one FMU: a car body with bounce and pitch on two of the \
+         quarter car's bogies, four wheels (numbered front to rear, `wheel[1..4]`), each with the \
+         variables VehicleTrack.fmu has for its two. Drive it with the `speed` input (m/s) and, \
+         for braking or traction, `acceleration` and `wheel[j].slipVelocity`; read every \
+         wheel's contact and bearing force, the body's bounce and pitch, each bogie's motion \
+         and the monitored sleeper's forces.",
+    )
+}
+
 pub fn vehicle() -> String {
     documentation(
         "Vehicle",
@@ -93,7 +119,7 @@ mod tests {
 
     #[test]
     fn every_listed_section_is_in_the_model_page() {
-        for id in ["VehicleTrack", "Vehicle", "Track"] {
+        for id in ["VehicleTrack", "Vehicle", "Track", "WagonTrack"] {
             for heading in sections_of(id) {
                 let text = section(MODEL, heading);
                 assert!(
@@ -106,6 +132,9 @@ mod tests {
         }
         assert!(sections_of("Track").contains(&SPLIT));
         assert!(!sections_of("VehicleTrack").contains(&SPLIT));
+        assert!(!sections_of("VehicleTrack").contains(&WAGONS));
+        assert!(sections_of("WagonTrack").contains(&WAGONS));
+        assert!(!sections_of("WagonTrack").contains(&SPLIT));
     }
 
     #[test]

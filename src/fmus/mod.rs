@@ -4,6 +4,7 @@
 
 use crate::fmi::FmuAdapter;
 
+pub mod consist_track;
 pub mod documentation;
 pub mod parameters;
 #[cfg(any(test, feature = "toy-fmu"))]
@@ -552,6 +553,7 @@ pub fn adapters() -> &'static [&'static dyn FmuAdapter] {
         &vehicle_track::VehicleTrack,
         &vehicle::Vehicle,
         &track::Track,
+        &consist_track::WagonTrack,
     ]
 }
 

@@ -5,26 +5,29 @@
 
 use crate::fmi::{Causality, EnumerationItem, EnumerationType, Values, Variability, Variable};
 use crate::model::params::{
-    Flat, Parameters, SolverMethod, MAX_FLATS_PER_WHEEL, MAX_MODES, MAX_SLEEPERS,
+    Flat, Parameters, SolverMethod, WagonBody, MAX_FLATS_PER_WHEEL, MAX_MODES, MAX_SLEEPERS,
 };
 
-/// A Real parameter bound to a field of `Parameters`.
-pub struct RealParameter {
+/// A Real parameter bound to a field of `P` (`Parameters`, or a wagon's `WagonBody`).
+pub struct RealParameter<P: 'static = Parameters> {
     pub name: &'static str,
     pub description: &'static str,
     pub unit: &'static str,
     pub display_unit: Option<&'static str>,
-    pub field: fn(&mut Parameters) -> &mut f64,
+    pub field: fn(&mut P) -> &mut f64,
 }
 
 macro_rules! real {
     ($name:literal, $desc:literal, $unit:literal, $display:expr, |$p:ident| $field:expr) => {
+        real!($name, $desc, $unit, $display, |$p: Parameters| $field)
+    };
+    ($name:literal, $desc:literal, $unit:literal, $display:expr, |$p:ident: $ty:ty| $field:expr) => {
         RealParameter {
             name: $name,
             description: $desc,
             unit: $unit,
             display_unit: $display,
-            field: |$p: &mut Parameters| &mut $field,
+            field: |$p: &mut $ty| &mut $field,
         }
     };
 }
@@ -127,6 +130,48 @@ pub const VEHICLE: &[RealParameter] = &[
         |p| p.vehicle.bogie_centre_height
     ),
 ];
+
+/// The name of the front wheel's position among `VEHICLE`: one per vehicle, not per car.
+pub const INITIAL_POSITION: &str = "vehicle.initialPosition";
+
+/// What a wagon has beyond `VEHICLE` (MODEL.md "Wagons and trains"), bound to its `WagonBody`.
+pub const WAGON_BODY: &[RealParameter<WagonBody>] = &[
+    real!(
+        "vehicle.carBodyPitchInertia",
+        "Car body pitch inertia J_c (the whole body's share on the rail)",
+        "kg.m2",
+        None,
+        |b: WagonBody| b.car_body_pitch_inertia
+    ),
+    real!(
+        "vehicle.bogieCentreDistance",
+        "Distance 2 l_c between the two bogie centres",
+        "m",
+        None,
+        |b: WagonBody| b.bogie_centre_distance
+    ),
+    real!(
+        "vehicle.carLength",
+        "Car length L_car over couplers: the next car's front wheel is this far behind this \
+         car's",
+        "m",
+        None,
+        |b: WagonBody| b.car_length
+    ),
+    real!(
+        "vehicle.centreOfMassHeight",
+        "Height h_c of the car body's centre of mass above the axles (its pitch moment under \
+         an acceleration, -a M_c (h_c - h_p))",
+        "m",
+        None,
+        |b: WagonBody| b.centre_of_mass_height
+    ),
+];
+
+/// The description of a wagon's `vehicle.carBodyMass` (`VEHICLE` describes the quarter car's).
+pub const WAGON_BODY_MASS: &str = "Car body mass M_c of the wagon, the whole body's share on \
+                                   the rail (two quarter-car shares by default); each wheel \
+                                   carries (M_c/4 + M_t/2 + M_w) g at rest";
 
 /// `contact.*`.
 pub const CONTACT: &[RealParameter] = &[real!(
@@ -289,13 +334,23 @@ pub fn read_solver_method(values: &Values, params: &mut Parameters) -> Result<()
 
 /// Variables for a group of Real parameters, started at the library defaults.
 pub fn real_variables(group: &[RealParameter]) -> Vec<Variable> {
-    let mut defaults = Parameters::default();
+    real_variables_named(group, &Parameters::default(), str::to_owned)
+}
+
+/// Variables for Real parameters, started at their values in `defaults`, each named
+/// `name(p.name)` (a car's prefix in a consist).
+pub fn real_variables_named<'a, P: Clone + 'static>(
+    group: impl IntoIterator<Item = &'a RealParameter<P>>,
+    defaults: &P,
+    name: impl Fn(&str) -> String,
+) -> Vec<Variable> {
+    let mut defaults = defaults.clone();
     group
-        .iter()
+        .into_iter()
         .map(|p| {
             let start = *(p.field)(&mut defaults);
             Variable::real(
-                p.name,
+                name(p.name),
                 p.description,
                 Causality::Parameter,
                 Variability::Fixed,
@@ -312,8 +367,18 @@ pub fn read_reals(
     values: &Values,
     params: &mut Parameters,
 ) -> Result<(), String> {
+    read_reals_named(group, values, params, str::to_owned)
+}
+
+/// Reads Real parameters named `name(p.name)` from the FMU values into `target`.
+pub fn read_reals_named<'a, P: 'static>(
+    group: impl IntoIterator<Item = &'a RealParameter<P>>,
+    values: &Values,
+    target: &mut P,
+    name: impl Fn(&str) -> String,
+) -> Result<(), String> {
     for p in group {
-        *(p.field)(params) = values.real(p.name)?;
+        *(p.field)(target) = values.real(&name(p.name))?;
     }
     Ok(())
 }
@@ -387,23 +452,33 @@ fn flat_name(wheel: usize, slot: usize, field: &str) -> String {
     format!("wheel[{wheel}].flat[{slot}].{field}")
 }
 
+/// A wheel's unused flat slot: depth 0 (no flat).
+const NO_FLAT: Flat = Flat {
+    depth: 0.0,
+    length: 0.05,
+    position: 0.0,
+};
+
 /// `wheel[j].flat[m].{depth,length,position}` for j = 1, 2 and m = 1..3 (depth 0 = no flat).
 pub fn flat_variables() -> Vec<Variable> {
     let defaults = Parameters::default();
+    wheel_flat_variables(&defaults.wheel_flats, |wheel| {
+        if wheel == 1 { "front" } else { "rear" }.to_owned()
+    })
+}
+
+/// `wheel[j].flat[m].{depth,length,position}` for each wheel of `wheel_flats` (their start
+/// values) and m = 1..3; `which(j)` says which wheel j is in the descriptions.
+pub fn wheel_flat_variables(
+    wheel_flats: &[Vec<Flat>],
+    which: impl Fn(usize) -> String,
+) -> Vec<Variable> {
     let mut variables = Vec::new();
-    for wheel in 1..=2 {
+    for (index, flats) in wheel_flats.iter().enumerate() {
+        let wheel = index + 1;
+        let which = which(wheel);
         for slot in 1..=MAX_FLATS_PER_WHEEL {
-            let flat = defaults
-                .wheel_flats
-                .get(wheel - 1)
-                .and_then(|f| f.get(slot - 1))
-                .copied()
-                .unwrap_or(Flat {
-                    depth: 0.0,
-                    length: 0.05,
-                    position: 0.0,
-                });
-            let which = if wheel == 1 { "front" } else { "rear" };
+            let flat = flats.get(slot - 1).copied().unwrap_or(NO_FLAT);
             variables.push(
                 Variable::real(
                     flat_name(wheel, slot, "depth"),
@@ -443,20 +518,28 @@ pub fn flat_variables() -> Vec<Variable> {
 }
 
 pub fn read_flats(values: &Values, params: &mut Parameters) -> Result<(), String> {
-    for wheel in 1..=2 {
-        let mut flats = Vec::with_capacity(MAX_FLATS_PER_WHEEL);
-        for slot in 1..=MAX_FLATS_PER_WHEEL {
-            flats.push(Flat {
-                depth: values.real(&flat_name(wheel, slot, "depth"))?,
-                length: values.real(&flat_name(wheel, slot, "length"))?,
-                position: values.real(&flat_name(wheel, slot, "position"))?,
-            });
-        }
-        if let Some(target) = params.wheel_flats.get_mut(wheel - 1) {
-            *target = flats;
-        }
+    let flats = read_wheel_flats(values, 2)?;
+    for (target, flats) in params.wheel_flats.iter_mut().zip(flats) {
+        *target = flats;
     }
     Ok(())
+}
+
+/// The flats of wheels 1..=`wheels` (every slot, depth 0 where there is none).
+pub fn read_wheel_flats(values: &Values, wheels: usize) -> Result<Vec<Vec<Flat>>, String> {
+    (1..=wheels)
+        .map(|wheel| {
+            (1..=MAX_FLATS_PER_WHEEL)
+                .map(|slot| {
+                    Ok(Flat {
+                        depth: values.real(&flat_name(wheel, slot, "depth"))?,
+                        length: values.real(&flat_name(wheel, slot, "length"))?,
+                        position: values.real(&flat_name(wheel, slot, "position"))?,
+                    })
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// A value to give an FMU variable before initialization.
@@ -501,11 +584,7 @@ pub fn start_values(params: &Parameters) -> Vec<(String, StartValue)> {
             .cloned()
             .unwrap_or_default();
         for slot in 1..=MAX_FLATS_PER_WHEEL {
-            let flat = flats.get(slot - 1).copied().unwrap_or(Flat {
-                depth: 0.0,
-                length: 0.05,
-                position: 0.0,
-            });
+            let flat = flats.get(slot - 1).copied().unwrap_or(NO_FLAT);
             for (field, value) in [
                 ("depth", flat.depth),
                 ("length", flat.length),

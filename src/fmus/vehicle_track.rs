@@ -14,7 +14,7 @@ use crate::model::{BodyOutputs, Monolithic, Parameters, SleeperResponse, WheelOu
 pub struct VehicleTrack;
 
 /// Per-wheel outputs (`wheel[j].*`).
-const WHEEL_OUTPUTS: &[Output<WheelOutputs>] = &[
+pub(super) const WHEEL_OUTPUTS: &[Output<WheelOutputs>] = &[
     Output {
         name: "contactForce",
         description: "Wheel-rail contact force P_j (>= 0), {which} wheel",

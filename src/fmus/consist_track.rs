@@ -1,0 +1,503 @@
+//! The monolithic FMU of a vehicle made of cars (MODEL.md "Wagons and trains"): WagonTrack.fmu
+//! (one wagon, four wheels) and the FMU of any consist, with the variables of VehicleTrack.fmu
+//! for every wheel. One adapter serves them all: its variable table is generated from the
+//! consist it is built for (wheels, cars and bogies numbered front to rear).
+
+use std::sync::OnceLock;
+
+use super::documentation;
+use super::parameters::{
+    self, CONTACT, INITIAL_POSITION, SOLVER, TRACK, VEHICLE, WAGON_BODY, WAGON_BODY_MASS,
+};
+use super::vehicle_track::WHEEL_OUTPUTS;
+use super::{input_signal, Monitor, Output, OutputBlock, Place, Table};
+use super::{ACCELERATION, MONITOR, SLIP_VELOCITY, SPEED};
+use crate::fmi::{
+    Causality, DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability,
+    Variable,
+};
+use crate::model::{
+    BogieOutputs, CarOutputs, ConsistMotion, ConsistParameters, Monolithic, Parameters,
+    SleeperResponse, WagonScenario, WheelOutputs,
+};
+
+/// Each car body's outputs (`carBody.*`, `car[k].carBody.*` in a consist of several cars).
+const CAR_OUTPUTS: &[Output<CarOutputs>] = &[
+    Output {
+        name: "carBody.displacement",
+        description: "Car body displacement w_c at its centre (downward){which}",
+        unit: "m",
+        display_unit: Some("mm"),
+        value: |c| c.car_body_displacement,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "carBody.pitch",
+        description: "Car body pitch angle beta (positive lowers the front){which}",
+        unit: "rad",
+        display_unit: None,
+        value: |c| c.car_body_pitch,
+        rate: None,
+        depends_on: &[],
+    },
+];
+
+/// Each bogie's outputs (`bogie[i].*`, numbered over the consist).
+const BOGIE_OUTPUTS: &[Output<BogieOutputs>] = &[
+    Output {
+        name: "displacement",
+        description: "Displacement w_t of bogie {j} (downward), {which}",
+        unit: "m",
+        display_unit: Some("mm"),
+        value: |b| b.bogie_displacement,
+        rate: None,
+        depends_on: &[],
+    },
+    Output {
+        name: "pitch",
+        description: "Pitch angle psi of bogie {j} (positive lowers the front), {which}",
+        unit: "rad",
+        display_unit: None,
+        value: |b| b.bogie_pitch,
+        rate: None,
+        depends_on: &[],
+    },
+];
+
+/// Where the inputs and outputs sit in the table (value references).
+#[derive(Clone)]
+struct Layout {
+    static_load: Vec<usize>,
+    speed: usize,
+    acceleration: usize,
+    slip: Vec<usize>,
+    wheels: Vec<OutputBlock<WheelOutputs>>,
+    cars: Vec<OutputBlock<CarOutputs>>,
+    bogies: Vec<OutputBlock<BogieOutputs>>,
+    monitor: OutputBlock<SleeperResponse>,
+}
+
+/// The FMU of one consist on the track.
+pub struct ConsistTrack {
+    description: FmuDescription,
+    layout: Layout,
+    /// The consist and the start values of every variable.
+    defaults: ConsistParameters,
+}
+
+/// `Parameters` holding car `car`'s vehicle and the consist's track, contact, motion and
+/// solver: what the shared parameter tables (`VEHICLE`, `TRACK`, …) read and write.
+fn car_parameters(params: &ConsistParameters, car: usize) -> Parameters {
+    let mut vehicle = params
+        .consist
+        .cars
+        .get(car)
+        .map(|car| car.vehicle.clone())
+        .unwrap_or_default();
+    vehicle.initial_position = params.initial_position;
+    Parameters {
+        vehicle,
+        track: params.track.clone(),
+        contact: params.contact.clone(),
+        wheel_flats: [Vec::new(), Vec::new()],
+        speed: params.speed,
+        acceleration: params.acceleration,
+        slip: [0.0; 2],
+        solver: params.solver.clone(),
+    }
+}
+
+/// Which wheel, bogie or car a variable belongs to, for its description.
+struct Naming<'a> {
+    params: &'a ConsistParameters,
+}
+
+impl Naming<'_> {
+    fn several_cars(&self) -> bool {
+        self.params.consist.cars.len() > 1
+    }
+
+    /// `car k ` in a consist of several cars, empty for one car.
+    fn car(&self, car: usize) -> String {
+        if self.several_cars() {
+            format!("car {} ", car + 1)
+        } else {
+            String::new()
+        }
+    }
+
+    /// Wheel `j` (1-based): `bogie 1 leading`, `car 2 bogie 2 trailing`, or `front`/`rear`
+    /// for a quarter car.
+    fn wheel(&self, j: usize) -> String {
+        let cars = self.params.consist.wheel_cars();
+        let Some(&(car, in_car)) = cars.get(j.saturating_sub(1)) else {
+            return String::new();
+        };
+        let quarter_car = self.params.consist.cars[car].wagon.is_none();
+        let end = if in_car % 2 == 0 {
+            "leading"
+        } else {
+            "trailing"
+        };
+        if quarter_car {
+            return if in_car == 0 { "front" } else { "rear" }.to_owned();
+        }
+        format!("{}bogie {} {end}", self.car(car), in_car / 2 + 1)
+    }
+
+    /// Bogie `i` (1-based over the consist): `the leading bogie`, `car 3's trailing bogie`.
+    fn bogie(&self, i: usize) -> String {
+        let mut first = 0;
+        for (k, car) in self.params.consist.cars.iter().enumerate() {
+            let count = car.bogie_count();
+            if i > first && i <= first + count {
+                let which = if i == first + 1 {
+                    "leading"
+                } else {
+                    "trailing"
+                };
+                return if self.several_cars() {
+                    format!("car {}'s {which} bogie", k + 1)
+                } else {
+                    format!("the {which} bogie")
+                };
+            }
+            first += count;
+        }
+        String::new()
+    }
+
+    /// The name of `vehicle.X` for car `car` (0-based).
+    fn car_parameter(&self, car: usize, name: &str) -> String {
+        self.params.consist.car_parameter(car, name)
+    }
+}
+
+impl ConsistTrack {
+    /// The FMU `model_identifier` of the consist of `defaults`, whose values are the start
+    /// values of its variables.
+    pub fn new(
+        model_identifier: &'static str,
+        description: &str,
+        documentation: String,
+        defaults: ConsistParameters,
+    ) -> ConsistTrack {
+        let naming = Naming { params: &defaults };
+        let consist = &defaults.consist;
+        let mut table = Table::default();
+        for (k, car) in consist.cars.iter().enumerate() {
+            let name = |field: &str| naming.car_parameter(k, field);
+            let own = VEHICLE.iter().filter(|p| p.name != INITIAL_POSITION);
+            let mut variables =
+                parameters::real_variables_named(own, &car_parameters(&defaults, k), name);
+            if let Some(body) = &car.wagon {
+                let mass = naming.car_parameter(k, "vehicle.carBodyMass");
+                for variable in variables.iter_mut().filter(|v| v.name == mass) {
+                    variable.description = WAGON_BODY_MASS.to_owned();
+                }
+                variables.extend(parameters::real_variables_named(WAGON_BODY, body, name));
+            }
+            table.extend(variables);
+        }
+        let globals = car_parameters(&defaults, 0);
+        let initial_position = VEHICLE.iter().filter(|p| p.name == INITIAL_POSITION);
+        table.extend(parameters::real_variables_named(
+            initial_position,
+            &globals,
+            str::to_owned,
+        ));
+        table.extend(parameters::real_variables_named(
+            CONTACT,
+            &globals,
+            str::to_owned,
+        ));
+        table.extend(parameters::real_variables_named(
+            TRACK,
+            &globals,
+            str::to_owned,
+        ));
+        table.extend(track_integer_variables(&defaults));
+        table.extend(parameters::wheel_flat_variables(
+            &consist.wheel_flats(),
+            |j| naming.wheel(j),
+        ));
+        table.push(parameters::monitor_variable());
+        table.extend(parameters::real_variables_named(
+            SOLVER,
+            &globals,
+            str::to_owned,
+        ));
+        table.push(parameters::solver_method_variable());
+        let wheel_count = consist.wheel_count();
+        let static_load = (1..=wheel_count)
+            .map(|j| {
+                table.push(
+                    Variable::real(
+                        super::wheel_name(j, "staticLoad"),
+                        format!(
+                            "Static wheel load of wheel {j}, {} (M_w g + its bearing force at \
+                             rest)",
+                            naming.wheel(j)
+                        ),
+                        Causality::CalculatedParameter,
+                        Variability::Fixed,
+                    )
+                    .unit("N", Some("kN")),
+                )
+            })
+            .collect();
+        let speed = table.input(&SPEED, None, defaults.speed);
+        let acceleration = table.input(&ACCELERATION, None, defaults.acceleration);
+        let slips = defaults.wheel_slips();
+        let slip = (1..=wheel_count)
+            .map(|j| {
+                let place = Place::wheel(j, naming.wheel(j));
+                table.input_at(&SLIP_VELOCITY, &place, slips[j - 1])
+            })
+            .collect();
+        let wheels = (1..=wheel_count)
+            .map(|j| table.outputs_at(WHEEL_OUTPUTS, &Place::wheel(j, naming.wheel(j))))
+            .collect();
+        let cars = (0..consist.cars.len())
+            .map(|k| {
+                let place = if naming.several_cars() {
+                    Place {
+                        prefix: format!("car[{}].", k + 1),
+                        number: k + 1,
+                        which: format!(", car {}", k + 1),
+                    }
+                } else {
+                    Place::global()
+                };
+                table.outputs_at(CAR_OUTPUTS, &place)
+            })
+            .collect();
+        let bogies = (1..=consist.bogie_count())
+            .map(|i| {
+                let place = Place {
+                    prefix: format!("bogie[{i}]."),
+                    number: i,
+                    which: naming.bogie(i),
+                };
+                table.outputs_at(BOGIE_OUTPUTS, &place)
+            })
+            .collect();
+        let monitor = table.outputs(MONITOR, None);
+        let mut fmu = super::fmu_description(
+            model_identifier,
+            description,
+            table.into_variables(),
+            0,
+            documentation,
+        );
+        fmu.default_experiment.stop_time = WagonScenario::W1.duration();
+        ConsistTrack {
+            description: fmu,
+            layout: Layout {
+                static_load,
+                speed,
+                acceleration,
+                slip,
+                wheels,
+                cars,
+                bogies,
+                monitor,
+            },
+            defaults,
+        }
+    }
+
+    /// The parameters the host set, in the consist's structure.
+    fn read(&self, values: &Values) -> Result<ConsistParameters, String> {
+        let naming = Naming {
+            params: &self.defaults,
+        };
+        let mut params = self.defaults.clone();
+        for (k, car) in params.consist.cars.iter_mut().enumerate() {
+            let name = |field: &str| naming.car_parameter(k, field);
+            let mut own = car_parameters(&self.defaults, k);
+            let group = VEHICLE.iter().filter(|p| p.name != INITIAL_POSITION);
+            parameters::read_reals_named(group, values, &mut own, name)?;
+            car.vehicle = own.vehicle;
+            if let Some(body) = &mut car.wagon {
+                parameters::read_reals_named(WAGON_BODY, values, body, name)?;
+            }
+        }
+        let mut globals = car_parameters(&self.defaults, 0);
+        parameters::read_reals(CONTACT, values, &mut globals)?;
+        parameters::read_reals(TRACK, values, &mut globals)?;
+        parameters::read_reals(SOLVER, values, &mut globals)?;
+        parameters::read_track_integers(values, &mut globals)?;
+        parameters::read_solver_method(values, &mut globals)?;
+        params.track = globals.track;
+        params.contact = globals.contact;
+        params.solver = globals.solver;
+        params.initial_position = values.real(INITIAL_POSITION)?;
+        let flats = parameters::read_wheel_flats(values, self.layout.slip.len())?;
+        for car in &mut params.consist.cars {
+            car.wheel_flats.clear();
+        }
+        let owners = params.consist.wheel_cars();
+        for ((car, _), flats) in owners.into_iter().zip(flats) {
+            if let Some(car) = params.consist.cars.get_mut(car) {
+                car.wheel_flats.push(flats);
+            }
+        }
+        let layout = &self.layout;
+        params.speed = values.real_at(layout.speed)?;
+        // The acceleration at initialization is a constant one the equilibrium holds.
+        params.acceleration = values.real_at(layout.acceleration)?;
+        params.slip = layout
+            .slip
+            .iter()
+            .map(|&index| values.real_at(index))
+            .collect::<Result<_, _>>()?;
+        Ok(params)
+    }
+}
+
+/// `track.sleeperCount`, `track.modeCount`, `track.travelling` started at the consist's.
+fn track_integer_variables(defaults: &ConsistParameters) -> Vec<Variable> {
+    let mut variables = parameters::track_integer_variables();
+    let counts = [
+        ("track.sleeperCount", defaults.track.sleeper_count),
+        ("track.modeCount", defaults.track.mode_count),
+    ];
+    for variable in &mut variables {
+        if let Some(&(_, count)) = counts.iter().find(|(name, _)| *name == variable.name) {
+            let start = i32::try_from(count).unwrap_or(i32::MAX);
+            *variable = variable.clone().start_integer(start);
+        } else if variable.name == "track.travelling" {
+            *variable = variable.clone().start_boolean(defaults.track.travelling);
+        }
+    }
+    variables
+}
+
+impl FmuAdapter for ConsistTrack {
+    fn description(&self) -> &FmuDescription {
+        &self.description
+    }
+
+    fn initialize(&self, values: &Values, start_time: f64) -> Result<Box<dyn Simulation>, String> {
+        let params = self.read(values)?;
+        let model = Monolithic::with_consist(&params).map_err(|e| e.to_string())?;
+        let monitor = Monitor::new(values, self.layout.monitor, |sleeper| {
+            model.sleeper_probe(sleeper)
+        })?;
+        Ok(Box::new(ConsistTrackSimulation {
+            static_loads: model.consist_static_loads(),
+            model,
+            monitor,
+            start_time,
+            layout: self.layout.clone(),
+            stopped: None,
+        }))
+    }
+}
+
+#[derive(Clone)]
+struct ConsistTrackSimulation {
+    model: Monolithic,
+    monitor: Monitor,
+    /// Every wheel's load at rest (the calculated parameters).
+    static_loads: Vec<f64>,
+    /// The model's clock starts at 0 at the FMU's start time.
+    start_time: f64,
+    layout: Layout,
+    /// Where the last step stopped short (the end of a fixed rail).
+    stopped: Option<DomainEnd>,
+}
+
+impl Simulation for ConsistTrackSimulation {
+    fn do_step(&mut self, inputs: &Inputs, time: f64, step: f64) -> Result<(), String> {
+        let l = &self.layout;
+        let motion = ConsistMotion {
+            speed: input_signal(inputs, l.speed)?,
+            acceleration: input_signal(inputs, l.acceleration)?,
+            slip: l
+                .slip
+                .iter()
+                .map(|&index| input_signal(inputs, index))
+                .collect::<Result<_, _>>()?,
+        };
+        let end = time + step - self.start_time;
+        let advanced = self
+            .model
+            .advance_consist(end, &motion)
+            .map_err(|e| e.to_string())?;
+        self.model.refresh_probe(self.monitor.probe_mut());
+        self.stopped = advanced.stop_reason().map(|reason| DomainEnd {
+            time: self.model.time() + self.start_time,
+            reason,
+        });
+        Ok(())
+    }
+
+    fn domain_end(&self) -> Option<DomainEnd> {
+        self.stopped.clone()
+    }
+
+    fn clone_box(&self) -> Box<dyn Simulation> {
+        Box::new(self.clone())
+    }
+
+    fn dynamic_state(&self) -> Vec<f64> {
+        self.model.dynamic_state()
+    }
+
+    fn restore_dynamic_state(&mut self, state: &[f64]) -> Result<(), String> {
+        self.model
+            .restore_dynamic_state(state)
+            .map_err(|e| e.to_string())?;
+        self.model.refresh_probe(self.monitor.probe_mut());
+        Ok(())
+    }
+
+    fn write_outputs(&self, values: &mut Values) {
+        let outputs = self.model.consist_outputs();
+        let l = &self.layout;
+        for (block, wheel) in l.wheels.iter().zip(&outputs.wheels) {
+            block.write(values, wheel);
+        }
+        for (block, car) in l.cars.iter().zip(&outputs.cars) {
+            block.write(values, car);
+        }
+        for (block, bogie) in l.bogies.iter().zip(&outputs.bogies) {
+            block.write(values, bogie);
+        }
+        for (&index, &load) in l.static_load.iter().zip(&self.static_loads) {
+            let _ = values.set_real_at(index, load);
+        }
+        let response = self.model.sleeper_response(self.monitor.probe());
+        self.monitor.write(values, &response);
+    }
+}
+
+/// WagonTrack.fmu: one wagon of MODEL.md's defaults on the track, started at check value W1's
+/// setup on a travelling window.
+pub struct WagonTrack;
+
+fn wagon_track() -> &'static ConsistTrack {
+    static FMU: OnceLock<ConsistTrack> = OnceLock::new();
+    FMU.get_or_init(|| {
+        ConsistTrack::new(
+            "WagonTrack",
+            "Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) on a \
+             ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU",
+            documentation::wagon_track(),
+            ConsistParameters::default(),
+        )
+    })
+}
+
+impl FmuAdapter for WagonTrack {
+    fn description(&self) -> &FmuDescription {
+        wagon_track().description()
+    }
+
+    fn initialize(&self, values: &Values, start_time: f64) -> Result<Box<dyn Simulation>, String> {
+        wagon_track().initialize(values, start_time)
+    }
+}
