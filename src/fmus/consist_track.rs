@@ -88,7 +88,7 @@ pub struct ConsistTrack {
 
 /// `Parameters` holding car `car`'s vehicle and the consist's track, contact, motion and
 /// solver: what the shared parameter tables (`VEHICLE`, `TRACK`, …) read and write.
-fn car_parameters(params: &ConsistParameters, car: usize) -> Parameters {
+pub(super) fn car_parameters(params: &ConsistParameters, car: usize) -> Parameters {
     let mut vehicle = params
         .consist
         .cars
@@ -186,27 +186,8 @@ impl ConsistTrack {
         let naming = Naming { params: &defaults };
         let consist = &defaults.consist;
         let mut table = Table::default();
-        for (k, car) in consist.cars.iter().enumerate() {
-            let name = |field: &str| naming.car_parameter(k, field);
-            let own = VEHICLE.iter().filter(|p| p.name != INITIAL_POSITION);
-            let mut variables =
-                parameters::real_variables_named(own, &car_parameters(&defaults, k), name);
-            if let Some(body) = &car.wagon {
-                let mass = naming.car_parameter(k, "vehicle.carBodyMass");
-                for variable in variables.iter_mut().filter(|v| v.name == mass) {
-                    variable.description = WAGON_BODY_MASS.to_owned();
-                }
-                variables.extend(parameters::real_variables_named(WAGON_BODY, body, name));
-            }
-            table.extend(variables);
-        }
+        table.extend(car_variables(&defaults));
         let globals = car_parameters(&defaults, 0);
-        let initial_position = VEHICLE.iter().filter(|p| p.name == INITIAL_POSITION);
-        table.extend(parameters::real_variables_named(
-            initial_position,
-            &globals,
-            str::to_owned,
-        ));
         table.extend(parameters::real_variables_named(
             CONTACT,
             &globals,
@@ -218,10 +199,7 @@ impl ConsistTrack {
             str::to_owned,
         ));
         table.extend(track_integer_variables(&defaults));
-        table.extend(parameters::wheel_flat_variables(
-            &consist.wheel_flats(),
-            |j| naming.wheel(j),
-        ));
+        table.extend(flat_variables(&defaults));
         table.push(parameters::monitor_variable());
         table.extend(parameters::real_variables_named(
             SOLVER,
@@ -259,30 +237,7 @@ impl ConsistTrack {
         let wheels = (1..=wheel_count)
             .map(|j| table.outputs_at(WHEEL_OUTPUTS, &Place::wheel(j, naming.wheel(j))))
             .collect();
-        let cars = (0..consist.cars.len())
-            .map(|k| {
-                let place = if naming.several_cars() {
-                    Place {
-                        prefix: format!("car[{}].", k + 1),
-                        number: k + 1,
-                        which: format!(", car {}", k + 1),
-                    }
-                } else {
-                    Place::global()
-                };
-                table.outputs_at(CAR_OUTPUTS, &place)
-            })
-            .collect();
-        let bogies = (1..=consist.bogie_count())
-            .map(|i| {
-                let place = Place {
-                    prefix: format!("bogie[{i}]."),
-                    number: i,
-                    which: naming.bogie(i),
-                };
-                table.outputs_at(BOGIE_OUTPUTS, &place)
-            })
-            .collect();
+        let (cars, bogies) = body_outputs(&mut table, &defaults, "");
         let monitor = table.outputs(MONITOR, None);
         let mut fmu = super::fmu_description(
             model_identifier,
@@ -310,20 +265,8 @@ impl ConsistTrack {
 
     /// The parameters the host set, in the consist's structure.
     fn read(&self, values: &Values) -> Result<ConsistParameters, String> {
-        let naming = Naming {
-            params: &self.defaults,
-        };
         let mut params = self.defaults.clone();
-        for (k, car) in params.consist.cars.iter_mut().enumerate() {
-            let name = |field: &str| naming.car_parameter(k, field);
-            let mut own = car_parameters(&self.defaults, k);
-            let group = VEHICLE.iter().filter(|p| p.name != INITIAL_POSITION);
-            parameters::read_reals_named(group, values, &mut own, name)?;
-            car.vehicle = own.vehicle;
-            if let Some(body) = &mut car.wagon {
-                parameters::read_reals_named(WAGON_BODY, values, body, name)?;
-            }
-        }
+        read_cars(&self.defaults, values, &mut params)?;
         let mut globals = car_parameters(&self.defaults, 0);
         parameters::read_reals(CONTACT, values, &mut globals)?;
         parameters::read_reals(TRACK, values, &mut globals)?;
@@ -333,17 +276,6 @@ impl ConsistTrack {
         params.track = globals.track;
         params.contact = globals.contact;
         params.solver = globals.solver;
-        params.initial_position = values.real(INITIAL_POSITION)?;
-        let flats = parameters::read_wheel_flats(values, self.layout.slip.len())?;
-        for car in &mut params.consist.cars {
-            car.wheel_flats.clear();
-        }
-        let owners = params.consist.wheel_cars();
-        for ((car, _), flats) in owners.into_iter().zip(flats) {
-            if let Some(car) = params.consist.cars.get_mut(car) {
-                car.wheel_flats.push(flats);
-            }
-        }
         let layout = &self.layout;
         params.speed = values.real_at(layout.speed)?;
         // The acceleration at initialization is a constant one the equilibrium holds.
@@ -357,8 +289,121 @@ impl ConsistTrack {
     }
 }
 
+/// Every car's `vehicle.*` parameters (`car[k].vehicle.*` in a consist of several cars), then
+/// `vehicle.initialPosition`, the front wheel's, started at `defaults`.
+pub(super) fn car_variables(defaults: &ConsistParameters) -> Vec<Variable> {
+    let naming = Naming { params: defaults };
+    let mut all = Vec::new();
+    for (k, car) in defaults.consist.cars.iter().enumerate() {
+        let name = |field: &str| naming.car_parameter(k, field);
+        let own = VEHICLE.iter().filter(|p| p.name != INITIAL_POSITION);
+        let mut variables =
+            parameters::real_variables_named(own, &car_parameters(defaults, k), name);
+        if let Some(body) = &car.wagon {
+            let mass = naming.car_parameter(k, "vehicle.carBodyMass");
+            for variable in variables.iter_mut().filter(|v| v.name == mass) {
+                variable.description = WAGON_BODY_MASS.to_owned();
+            }
+            variables.extend(parameters::real_variables_named(WAGON_BODY, body, name));
+        }
+        all.extend(variables);
+    }
+    let initial_position = VEHICLE.iter().filter(|p| p.name == INITIAL_POSITION);
+    all.extend(parameters::real_variables_named(
+        initial_position,
+        &car_parameters(defaults, 0),
+        str::to_owned,
+    ));
+    all
+}
+
+/// Every wheel's `wheel[j].flat[m].*`, started at `defaults`.
+pub(super) fn flat_variables(defaults: &ConsistParameters) -> Vec<Variable> {
+    let naming = Naming { params: defaults };
+    parameters::wheel_flat_variables(&defaults.consist.wheel_flats(), |j| naming.wheel(j))
+}
+
+/// Reads what `car_variables` and `flat_variables` declare into `params`' consist and
+/// initial position (`defaults` gives the consist's structure).
+pub(super) fn read_cars(
+    defaults: &ConsistParameters,
+    values: &Values,
+    params: &mut ConsistParameters,
+) -> Result<(), String> {
+    let naming = Naming { params: defaults };
+    for (k, car) in params.consist.cars.iter_mut().enumerate() {
+        let name = |field: &str| naming.car_parameter(k, field);
+        let mut own = car_parameters(defaults, k);
+        let group = VEHICLE.iter().filter(|p| p.name != INITIAL_POSITION);
+        parameters::read_reals_named(group, values, &mut own, name)?;
+        car.vehicle = own.vehicle;
+        if let Some(body) = &mut car.wagon {
+            parameters::read_reals_named(WAGON_BODY, values, body, name)?;
+        }
+    }
+    params.initial_position = values.real(INITIAL_POSITION)?;
+    let flats = parameters::read_wheel_flats(values, defaults.consist.wheel_count())?;
+    for car in &mut params.consist.cars {
+        car.wheel_flats.clear();
+    }
+    let owners = params.consist.wheel_cars();
+    for ((car, _), flats) in owners.into_iter().zip(flats) {
+        if let Some(car) = params.consist.cars.get_mut(car) {
+            car.wheel_flats.push(flats);
+        }
+    }
+    Ok(())
+}
+
+/// Which wheel `j` (1-based) of `defaults`' consist is, for descriptions.
+pub(super) fn wheel_words(defaults: &ConsistParameters, j: usize) -> String {
+    Naming { params: defaults }.wheel(j)
+}
+
+/// The car body outputs of every car, then the outputs of every bogie; `datum` follows
+/// "(downward)" in the displacements' descriptions.
+pub(super) fn body_outputs(
+    table: &mut Table,
+    defaults: &ConsistParameters,
+    datum: &str,
+) -> (Vec<OutputBlock<CarOutputs>>, Vec<OutputBlock<BogieOutputs>>) {
+    let naming = Naming { params: defaults };
+    let cars = (0..defaults.consist.cars.len())
+        .map(|k| {
+            let place = if naming.several_cars() {
+                Place {
+                    prefix: format!("car[{}].", k + 1),
+                    number: k + 1,
+                    which: format!(", car {}", k + 1),
+                }
+            } else {
+                Place::global()
+            };
+            table.outputs_at(CAR_OUTPUTS, &place)
+        })
+        .collect();
+    let bogies = (1..=defaults.consist.bogie_count())
+        .map(|i| {
+            let place = Place {
+                prefix: format!("bogie[{i}]."),
+                number: i,
+                which: format!("{}{datum}", naming.bogie(i)),
+            };
+            table.outputs_at(BOGIE_OUTPUTS, &place)
+        })
+        .collect();
+    if !datum.is_empty() {
+        table.amend_descriptions(|variable| {
+            if variable.name.ends_with("carBody.displacement") {
+                variable.description = format!("{}{datum}", variable.description);
+            }
+        });
+    }
+    (cars, bogies)
+}
+
 /// `track.sleeperCount`, `track.modeCount`, `track.travelling` started at the consist's.
-fn track_integer_variables(defaults: &ConsistParameters) -> Vec<Variable> {
+pub(super) fn track_integer_variables(defaults: &ConsistParameters) -> Vec<Variable> {
     let mut variables = parameters::track_integer_variables();
     let counts = [
         ("track.sleeperCount", defaults.track.sleeper_count),

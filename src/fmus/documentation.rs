@@ -96,6 +96,25 @@ pub fn wagon_track() -> String {
     )
 }
 
+pub fn wagon() -> String {
+    documentation(
+        "Wagon",
+        "WagonTrack.fmu's vehicle side: the wagon on its own, four wheels, to be coupled to \
+         Track4.fmu or to another track model. It takes the four contact forces and gives the \
+         wheels' tread displacements and positions, as Vehicle.fmu does for two.",
+    )
+}
+
+pub fn track4() -> String {
+    documentation(
+        "Track4",
+        "WagonTrack.fmu's track side: the track and the wheel-rail contact with four wheel \
+         ports, to be coupled to Wagon.fmu or to another vehicle with four wheels (a multibody \
+         wagon from another tool). It takes the wheels' tread displacements and positions and \
+         gives the contact forces, as Track.fmu does for two.",
+    )
+}
+
 pub fn vehicle() -> String {
     documentation(
         "Vehicle",
@@ -119,7 +138,14 @@ mod tests {
 
     #[test]
     fn every_listed_section_is_in_the_model_page() {
-        for id in ["VehicleTrack", "Vehicle", "Track", "WagonTrack"] {
+        for id in [
+            "VehicleTrack",
+            "Vehicle",
+            "Track",
+            "WagonTrack",
+            "Wagon",
+            "Track4",
+        ] {
             for heading in sections_of(id) {
                 let text = section(MODEL, heading);
                 assert!(
@@ -135,6 +161,8 @@ mod tests {
         assert!(!sections_of("VehicleTrack").contains(&WAGONS));
         assert!(sections_of("WagonTrack").contains(&WAGONS));
         assert!(!sections_of("WagonTrack").contains(&SPLIT));
+        assert!(sections_of("Track4").contains(&SPLIT));
+        assert!(sections_of("Wagon").contains(&WAGONS));
     }
 
     #[test]

@@ -5,8 +5,10 @@
 use crate::fmi::FmuAdapter;
 
 pub mod consist_track;
+pub mod consist_vehicle;
 pub mod documentation;
 pub mod parameters;
+pub mod ported_track;
 #[cfg(any(test, feature = "toy-fmu"))]
 pub mod toy;
 pub mod track;
@@ -468,6 +470,11 @@ impl Table {
         [1, 2].map(|j| self.outputs(outputs, Some(j)))
     }
 
+    /// Lets `amend` change any variable pushed so far (a description that depends on the FMU).
+    pub(crate) fn amend_descriptions(&mut self, amend: impl FnMut(&mut crate::fmi::Variable)) {
+        self.variables.iter_mut().for_each(amend);
+    }
+
     pub(crate) fn into_variables(self) -> Vec<crate::fmi::Variable> {
         self.variables
     }
@@ -554,6 +561,8 @@ pub fn adapters() -> &'static [&'static dyn FmuAdapter] {
         &vehicle::Vehicle,
         &track::Track,
         &consist_track::WagonTrack,
+        &consist_vehicle::Wagon,
+        &ported_track::Track4,
     ]
 }
 

@@ -18,7 +18,7 @@ use crate::model::{ContactOutputs, InputSignal, Parameters, SleeperResponse};
 pub struct Track;
 
 /// `wheel[j].treadDisplacement`, the input from the vehicle.
-const TREAD_DISPLACEMENT: Input = Input {
+pub(super) const TREAD_DISPLACEMENT: Input = Input {
     name: "treadDisplacement",
     description: "Tread displacement of wheel {j} (wheel centre minus defect depth, downward); \
                   its value at initialization is the equilibrium datum",
@@ -28,7 +28,7 @@ const TREAD_DISPLACEMENT: Input = Input {
 };
 
 /// `wheel[j].position`, the input from the vehicle.
-const POSITION: Input = Input {
+pub(super) const POSITION: Input = Input {
     name: "position",
     description: "Position of wheel {j} along the rail",
     unit: "m",
@@ -38,7 +38,7 @@ const POSITION: Input = Input {
 
 /// `wheel[j].contactForce`: reacts at once to the same wheel's tread and position (its rate is
 /// `output_derivative`'s, its partial derivatives `partial_derivative`'s).
-const CONTACT_FORCE: Output<ContactOutputs> = Output {
+pub(super) const CONTACT_FORCE: Output<ContactOutputs> = Output {
     name: "contactForce",
     description: "Wheel-rail contact force on wheel {j} (>= 0)",
     unit: "N",
@@ -49,7 +49,7 @@ const CONTACT_FORCE: Output<ContactOutputs> = Output {
 };
 
 /// `wheel[j].railDisplacement`: reacts at once to the same wheel's position.
-const RAIL_DISPLACEMENT: Output<ContactOutputs> = Output {
+pub(super) const RAIL_DISPLACEMENT: Output<ContactOutputs> = Output {
     name: "railDisplacement",
     description: "Rail displacement under wheel {j} (downward)",
     unit: "m",

@@ -18,7 +18,7 @@ use crate::model::{BodyOutputs, Motion, Parameters, VehicleWheelOutputs};
 pub struct Vehicle;
 
 /// `wheel[j].contactForce`, the input from the track.
-const CONTACT_FORCE: Input = Input {
+pub(super) const CONTACT_FORCE: Input = Input {
     name: "contactForce",
     description: "Total wheel-rail contact force on wheel {j}, static part included",
     unit: "N",
@@ -27,7 +27,7 @@ const CONTACT_FORCE: Input = Input {
 };
 
 /// Per-wheel outputs (`wheel[j].*`); the tread displacement and the position have a rate.
-const WHEEL_OUTPUTS: &[Output<VehicleWheelOutputs>] = &[
+pub(super) const WHEEL_OUTPUTS: &[Output<VehicleWheelOutputs>] = &[
     Output {
         name: "treadDisplacement",
         description: "Tread displacement: wheel centre minus defect depth at the contact point \

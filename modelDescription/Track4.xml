@@ -1,0 +1,282 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Track4" guid="{0f3d6586-b216-d6b9-3744-f8b1c2e5862a}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz contact for four wheels: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Track4" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="MN/m" factor="1e-6"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kN.s/m" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m1.5">
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod" description="Integration scheme of the equations of motion">
+      <Enumeration>
+        <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta on the whole state (the paper&apos;s scheme); the stiffest rail mode bounds solver.maxStep"/>
+        <Item name="exponential" value="2" description="Fourth-order exponential Runge-Kutta: each linear track block is propagated exactly, so any track.modeCount runs at any solver.maxStep"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance lifecycle: instantiation, initialization, steps, reset"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="Switches every category on or off"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.25" stepSize="0.000078"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="track.railMassPerLength" valueReference="0" description="Rail mass per length m_r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="60.64"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="track.railBendingStiffness" valueReference="1" description="Rail bending stiffness EI" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" start="6620000"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="track.sleeperMass" valueReference="2" description="Half sleeper mass M_s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="118.5"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="track.ballastMass" valueReference="3" description="Ballast block mass M_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="739"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="track.padStiffness" valueReference="4" description="Rail pad stiffness K_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="120000000"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="track.padDamping" valueReference="5" description="Rail pad damping C_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="75000"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="track.ballastStiffness" valueReference="6" description="Ballast stiffness K_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="182000000"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="track.ballastDamping" valueReference="7" description="Ballast damping C_b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="58800"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="track.ballastShearStiffness" valueReference="8" description="Ballast shear stiffness K_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="147000000"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="track.ballastShearDamping" valueReference="9" description="Ballast shear damping C_w between neighbouring blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="80000"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="track.subgradeStiffness" valueReference="10" description="Subgrade stiffness K_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="78400000"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="track.subgradeDamping" valueReference="11" description="Subgrade damping C_f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" displayUnit="kN.s/m" start="31150"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="track.sleeperSpacing" valueReference="12" description="Sleeper spacing l_s (sleeper i at x = i l_s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="track.sleeperCount" valueReference="13" description="Number N of sleepers; the rail is (N + 1) l_s long, simply supported at both ends" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000" start="150"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="track.modeCount" valueReference="14" description="Number K of rail sine modes" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="40000" start="150"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="track.travelling" valueReference="15" description="true: a window of N sleepers travels with the vehicle along an unbounded line (any distance, standstill, reversing); false: the fixed rail of N sleepers, the run ends where a wheel reaches a rail support" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="contact.hertzCoefficient" valueReference="16" description="Hertz contact coefficient C_H in P = C_H max(0, compression)^1.5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" start="87000000000"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="wheel[1].staticLoad" valueReference="17" description="Static load of wheel 1: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="wheel[2].staticLoad" valueReference="18" description="Static load of wheel 2: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="wheel[3].staticLoad" valueReference="19" description="Static load of wheel 3: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="wheel[4].staticLoad" valueReference="20" description="Static load of wheel 4: the track starts in equilibrium under it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" start="102514.5"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="monitor.sleeper" valueReference="21" description="Sleeper i of the line (at x = i l_s, any integer) reported by the monitor.* outputs; they are 0 while the travelling window does not hold it (on a fixed rail: 1..N)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="22"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="solver.maxStep" valueReference="22" description="Largest integration step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.000078"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="solver.method" valueReference="23" description="Integration scheme: rk4 (1) classical Runge-Kutta, its step bounded by the stiffest rail mode; exponential (2) exact propagation of the linear track, any mode count at any step" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="wheel[1].treadDisplacement" valueReference="24" description="Tread displacement of wheel 1 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="wheel[1].position" valueReference="25" description="Position of wheel 1 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="30"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="wheel[2].treadDisplacement" valueReference="26" description="Tread displacement of wheel 2 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="wheel[2].position" valueReference="27" description="Position of wheel 2 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="28.75"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="wheel[3].treadDisplacement" valueReference="28" description="Tread displacement of wheel 3 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="wheel[3].position" valueReference="29" description="Position of wheel 3 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="17.8"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="wheel[4].treadDisplacement" valueReference="30" description="Tread displacement of wheel 4 (wheel centre minus defect depth, downward); its value at initialization is the equilibrium datum" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="wheel[4].position" valueReference="31" description="Position of wheel 4 along the rail" causality="input" variability="continuous">
+      <Real unit="m" start="16.55"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="speed" valueReference="32" description="Vehicle speed along the rail (pure rolling); 0 = standstill, negative = running backwards" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="7.5"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="wheel[1].contactForce" valueReference="33" description="Wheel-rail contact force on wheel 1 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="wheel[1].railDisplacement" valueReference="34" description="Rail displacement under wheel 1 (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="wheel[2].contactForce" valueReference="35" description="Wheel-rail contact force on wheel 2 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="wheel[2].railDisplacement" valueReference="36" description="Rail displacement under wheel 2 (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="wheel[3].contactForce" valueReference="37" description="Wheel-rail contact force on wheel 3 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="wheel[3].railDisplacement" valueReference="38" description="Rail displacement under wheel 3 (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="wheel[4].contactForce" valueReference="39" description="Wheel-rail contact force on wheel 4 (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="wheel[4].railDisplacement" valueReference="40" description="Rail displacement under wheel 4 (downward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="monitor.padForce" valueReference="41" description="Rail pad force F_p,i at the monitored sleeper (eq. 7 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="monitor.ballastForce" valueReference="42" description="Ballast force F_b + S at the monitored sleeper (eq. 10 of the documentation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="monitor.railDisplacement" valueReference="43" description="Rail displacement above the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="monitor.sleeperDisplacement" valueReference="44" description="Displacement of the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="monitor.ballastDisplacement" valueReference="45" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="34" dependencies="25 26"/>
+      <Unknown index="35" dependencies="26"/>
+      <Unknown index="36" dependencies="27 28"/>
+      <Unknown index="37" dependencies="28"/>
+      <Unknown index="38" dependencies="29 30"/>
+      <Unknown index="39" dependencies="30"/>
+      <Unknown index="40" dependencies="31 32"/>
+      <Unknown index="41" dependencies="32"/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="34" dependencies="25 26"/>
+      <Unknown index="35" dependencies="26"/>
+      <Unknown index="36" dependencies="27 28"/>
+      <Unknown index="37" dependencies="28"/>
+      <Unknown index="38" dependencies="29 30"/>
+      <Unknown index="39" dependencies="30"/>
+      <Unknown index="40" dependencies="31 32"/>
+      <Unknown index="41" dependencies="32"/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
