@@ -12,7 +12,7 @@ from fmpy.fmi2 import FMU2Slave
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = REPO_ROOT / "target" / "fmu"
-MODELS = ["VehicleTrack", "Vehicle", "Track"]
+MODELS = ["VehicleTrack", "Vehicle", "Track", "WagonTrack", "Wagon", "Track4"]
 
 
 class Slave:
@@ -47,6 +47,9 @@ class Slave:
                 [30, modes, 15],
             )
             self.fmu.setInteger([self.vr["solver.method"]], [method])
+            if "vehicle.carLength" in self.vr:
+                # A wagon's wheels (13.45 m apart) on the 30 sleepers' 18.6 m of rail.
+                self.fmu.setReal([self.vr["vehicle.initialPosition"]], [16.0])
         self.fmu.setupExperiment(startTime=0.0, stopTime=1.0)
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
