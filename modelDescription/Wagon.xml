@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wagon" guid="{b61a927b-8df0-474c-60eb-6014211a7087}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) with wheel flats on its own: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Wagon" guid="{15e58446-0cca-8358-9b3f-981f1b4a895b}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) with wheel flats on its own: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Wagon" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -439,7 +439,7 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="bogie[1].pitch" valueReference="96" description="Pitch angle psi of bogie 1 (positive lowers the front), the leading bogie, in the vehicle datum" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[1].pitch" valueReference="96" description="Pitch angle psi of bogie 1 (positive lowers the front), the leading bogie" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 98 -->
@@ -447,7 +447,7 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="bogie[2].pitch" valueReference="98" description="Pitch angle psi of bogie 2 (positive lowers the front), the trailing bogie, in the vehicle datum" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[2].pitch" valueReference="98" description="Pitch angle psi of bogie 2 (positive lowers the front), the trailing bogie" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>

@@ -387,14 +387,17 @@ pub(super) fn body_outputs(
             let place = Place {
                 prefix: format!("bogie[{i}]."),
                 number: i,
-                which: format!("{}{datum}", naming.bogie(i)),
+                which: naming.bogie(i),
             };
             table.outputs_at(BOGIE_OUTPUTS, &place)
         })
         .collect();
     if !datum.is_empty() {
         table.amend_descriptions(|variable| {
-            if variable.name.ends_with("carBody.displacement") {
+            let bogie = variable.name.starts_with("bogie[");
+            if variable.name.ends_with("carBody.displacement")
+                || (bogie && variable.name.ends_with(".displacement"))
+            {
                 variable.description = format!("{}{datum}", variable.description);
             }
         });
