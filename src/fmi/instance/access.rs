@@ -43,7 +43,7 @@ impl Instance {
         for (index, value) in checked {
             self.values.set_at(index, value)?;
             input_changed |= self
-                .description
+                .description()
                 .variables
                 .get(index)
                 .is_some_and(|variable| variable.causality == Causality::Input);
