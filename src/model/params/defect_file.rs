@@ -11,7 +11,8 @@
 //! line and the reason.
 
 use super::checks::ParameterError;
-use super::supports::{check_defect, SupportDefect};
+use super::supports::SupportDefect;
+use super::track::check_defect;
 use super::track::TrackParams;
 use std::collections::HashMap;
 use std::fmt;

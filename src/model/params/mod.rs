@@ -24,11 +24,11 @@ pub use defect_file::{DefectFile, DefectFileError, DefectFileProblem, DEFECT_COL
 pub use detector::{Detector, DEFAULT_GAUGE_OFFSET, MAX_CRIBS};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
 pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
-pub use supports::{
-    check_defect, validate_defect_step, validate_defects, DefectProblem, SupportDefect, MAX_GAP,
-    MAX_LINE_SLEEPER,
+pub use supports::{SupportDefect, MAX_GAP, MAX_LINE_SLEEPER};
+pub use track::{
+    check_defect, validate_defect_step, validate_defects, DefectProblem, TrackParams, MAX_MODES,
+    MAX_RK4_OMEGA_STEP, MAX_SLEEPERS,
 };
-pub use track::{TrackParams, MAX_MODES, MAX_RK4_OMEGA_STEP, MAX_SLEEPERS};
 pub use vehicle::VehicleParams;
 
 use checks::{at_most, finite};

@@ -1,7 +1,8 @@
 //! The integration settings (`solver.maxStep`, `solver.method`).
 
 use super::checks::{positive, reject, ParameterError};
-use super::supports::{validate_defect_step, SupportDefect};
+use super::supports::SupportDefect;
+use super::track::validate_defect_step;
 use super::track::TrackParams;
 use serde::{Deserialize, Serialize};
 
