@@ -28,6 +28,7 @@ mod detector;
 mod equations;
 mod modes;
 mod probe;
+mod supported;
 mod supported_statics;
 mod supports;
 
