@@ -11,11 +11,13 @@ use crate::model::initial::moving_start;
 use crate::model::numerics::exponential::ContactForcing;
 use crate::model::numerics::{OdeSystem, TrackScheme};
 use crate::model::outputs::ContactOutputs;
-use crate::model::params::{self, ContactParams, Detector, SolverParams, TrackParams};
+use crate::model::params::{self, ContactParams, SolverParams, TrackParams};
 use crate::model::signal::InputSignal;
-use crate::model::track::{DetectorProbe, ShearMethod, SleeperProbe, SleeperResponse, Track};
+use crate::model::track::Track;
 use crate::model::trajectory::Trajectory;
 use crate::model::window::{Advanced, TrackWindow};
+
+mod probes;
 
 /// The track subsystem's value watched for divergence: the first rail mode, which carries
 /// most of the rail's static deflection.
@@ -612,88 +614,6 @@ impl TrackSubsystem {
     /// first two ports).
     pub fn contact_force_rates(&self, tread_rates: [f64; 2], speed: f64) -> [f64; 2] {
         first_two(&self.port_contact_force_rates(&tread_rates, speed))
-    }
-
-    /// A probe for sleeper `sleeper` of the line (on a fixed rail only 1..N exist).
-    pub fn sleeper_probe(&self, sleeper: i64) -> Result<SleeperProbe, ModelError> {
-        let eq = &self.equations;
-        eq.window.check_sleeper(sleeper)?;
-        Ok(eq.window.probe(&eq.track, sleeper))
-    }
-
-    /// Makes `probe` fit the window as it is now (after the window moved).
-    pub fn refresh_probe(&self, probe: &mut SleeperProbe) {
-        let eq = &self.equations;
-        if probe.offset != eq.window.offset() {
-            *probe = eq.window.probe(&eq.track, probe.line_sleeper);
-        }
-    }
-
-    /// A probe for `detector` on the line (validated; a crib the window does not hold reads
-    /// 0), with the work space of its readings.
-    pub fn detector_probe(&self, detector: &Detector) -> Result<DetectorProbe, ModelError> {
-        let eq = &self.equations;
-        detector.validate(eq.track.params().sleeper_spacing)?;
-        Ok(eq
-            .track
-            .detector_probe(detector, eq.window.offset(), self.trajectory.state().len()))
-    }
-
-    /// What each crib of the probed detector reads now under the inputs of the current
-    /// instant (N): the equilibrium of the rail between its gauges (docs/design/detector.md),
-    /// 0 for a crib the window does not hold. Nothing is allocated.
-    pub fn detector_readings<'p>(&mut self, probe: &'p mut DetectorProbe) -> &'p [f64] {
-        self.detector_readings_by(probe, ShearMethod::Equilibrium)
-    }
-
-    /// `detector_readings` by the method `method`; the equilibrium takes the contact forces
-    /// and the rail's modal accelerations from one evaluation of the right-hand side at the
-    /// current state and inputs (which changes nothing of the run).
-    pub fn detector_readings_by<'p>(
-        &mut self,
-        probe: &'p mut DetectorProbe,
-        method: ShearMethod,
-    ) -> &'p [f64] {
-        let eq = &mut self.equations;
-        let offset = eq.window.offset();
-        if probe.offset != offset {
-            eq.track.fit_detector(probe, offset);
-        }
-        let state = self.trajectory.state();
-        match method {
-            ShearMethod::Series => eq.track.detector_series_readings(state, probe),
-            ShearMethod::Equilibrium => {
-                for j in 0..eq.local.len() {
-                    eq.local[j] = eq.window.local(self.positions_now[j]);
-                    eq.absolute_tread[j] = self.tread_now[j] + eq.tread_offset[j];
-                }
-                let mut rate = std::mem::take(&mut probe.rate);
-                rate.resize(state.len(), 0.0);
-                eq.contacts.track_derivative(
-                    &mut eq.track,
-                    state,
-                    &eq.local,
-                    &eq.absolute_tread,
-                    &mut eq.forces,
-                    &mut rate,
-                );
-                eq.track
-                    .detector_equilibrium_readings(&rate, &eq.local, &eq.forces, probe);
-                probe.rate = rate;
-            }
-        }
-        probe.readings()
-    }
-
-    /// The response at the probed sleeper (0 while the window does not hold it).
-    pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
-        let eq = &self.equations;
-        if probe.offset == eq.window.offset() {
-            eq.track.sleeper_response(self.trajectory.state(), probe)
-        } else {
-            let fresh = eq.window.probe(&eq.track, probe.line_sleeper);
-            eq.track.sleeper_response(self.trajectory.state(), &fresh)
-        }
     }
 }
 
