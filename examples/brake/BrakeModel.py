@@ -5,16 +5,18 @@ Vehicle.fmu + Track.fmu). Build it with (pythonfmu from PyPI, no compiler needed
 
     python examples/brake/build.py            # writes target/fmu/BrakeModel.fmu
 
-What it models, for the share of the car that one quarter car carries (one bogie side,
-two wheels, j = 1 front, j = 2 rear):
+What it models, for the share of the car that one rail carries: ``wheel_count`` wheels, j = 1
+at the front (2 here, one bogie side of the quarter car; ``build.py`` also builds WagonBrake.fmu,
+this model with ``wheel_count = 4`` for a wagon's four axles and the wagon's mass):
 
 - longitudinal dynamics of the car's share of mass ``mass`` (kg) with each wheel's rotating
   inertia as an equivalent mass ``wheelRotatingMass`` = J_w / R^2 (kg):
   ``mass * dv/dt = -sum_j F_j``, ``wheelRotatingMass * d(omega_j R)/dt = F_j - B_j``, where F_j
   is the rail's longitudinal force on wheel j and B_j its brake (tread) force;
 - a brake demand ``demandDeceleration`` (m/s^2) applied as a step at ``brakeStart`` (s); the
-  demanded force ``(mass + 2 wheelRotatingMass) * demandDeceleration`` reaches the wheels through
-  a first-order brake-cylinder lag ``cylinderTimeConstant`` (s), shared equally by both wheels;
+  demanded force ``(mass + n wheelRotatingMass) * demandDeceleration`` (n wheels) reaches the
+  wheels through a first-order brake-cylinder lag ``cylinderTimeConstant`` (s), shared equally
+  by the wheels;
 - adhesion: a rolling wheel transmits ``F_j = B_j + wheelRotatingMass * dv/dt`` as long as that
   is at most ``adhesionCoefficient * P_j``, with P_j the contact force it receives
   (``wheel[j].contactForce``, N); beyond it the wheel slides and ``F_j = mu * P_j`` (no
@@ -44,8 +46,6 @@ import math
 
 from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
 
-WHEELS = (1, 2)
-
 
 def analytic_stop(initial_speed: float, brake_start: float, demand: float, time_constant: float):
     """Stopping time (s, from t = 0) and distance (m, from t = 0) of a car at ``initial_speed``
@@ -74,16 +74,22 @@ def analytic_stop(initial_speed: float, brake_start: float, demand: float, time_
 
 class BrakeModel(Fmi2Slave):
     author = "railvti examples"
+    # The wheels the brake acts on (one rail's share) and their mass. build.py writes
+    # WagonBrake.fmu from this file with these two lines changed (a wagon: 4 wheels,
+    # M_c + 2 M_t + 4 M_w = 41 800 kg) and the class renamed.
+    wheel_count = 2  # quarter car
+    default_mass = 20900.0  # Table 1's quarter car: M_c + M_t + 2 M_w
     description = (
-        "Brake model of a freight car's quarter share: longitudinal dynamics, brake demand with "
-        "first-order brake-cylinder lag, adhesion limit mu * sum(P_j) from the contact forces, "
-        "wheel-slide protection (built with pythonfmu)"
+        "Brake model of a freight car's share on one rail: longitudinal dynamics, brake demand "
+        "with first-order brake-cylinder lag, adhesion limit mu * P_j per wheel from the contact "
+        "forces, wheel-slide protection (built with pythonfmu)"
     )
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        # Parameters (Table 1's quarter car: M_c + M_t + 2 M_w = 20 900 kg).
-        self.mass = 20900.0
+        n = self.wheel_count
+        wheels = range(1, n + 1)
+        self.mass = self.default_mass
         self.wheelRotatingMass = 500.0
         self.initialSpeed = 70.0 / 3.6
         self.brakeStart = 0.5
@@ -94,14 +100,14 @@ class BrakeModel(Fmi2Slave):
         self.reapplySlip = 0.2
         self.maxStep = 1e-4
         # Inputs.
-        self.contact_force = [102514.5, 102514.5]
+        self.contact_force = [102514.5] * n
         # State: distance, speed, cylinder force, peripheral speeds omega_j R.
         self.distance = 0.0
         self.speed = self.initialSpeed
         self.cylinderForce = 0.0
-        self.peripheral = [self.initialSpeed, self.initialSpeed]
-        self.sliding = [False, False]
-        self.released = [False, False]
+        self.peripheral = [self.initialSpeed] * n
+        self.sliding = [False] * n
+        self.released = [False] * n
         self.stopped = False
         self.acceleration = 0.0
         self.brakeForce = 0.0
@@ -119,7 +125,7 @@ class BrakeModel(Fmi2Slave):
                 nested=False,
             )
 
-        parameter("mass", "mass", "Car's share of mass carried by this quarter car (kg)")
+        parameter("mass", "mass", "Car's share of mass on the braked wheels (kg)")
         parameter("wheelRotatingMass", "wheelRotatingMass",
                   "Rotating inertia of one wheel as an equivalent mass J_w / R^2 (kg)")
         parameter("initialSpeed", "initialSpeed", "Speed at t = 0 (m/s)")
@@ -136,7 +142,7 @@ class BrakeModel(Fmi2Slave):
                   "Slip velocity below which wheel-slide protection reapplies the brake (m/s)")
         parameter("maxStep", "maxStep", "Largest internal RK4 sub-step (s)")
 
-        for j in WHEELS:
+        for j in wheels:
             self.register_variable(
                 Real(
                     f"wheel[{j}].contactForce",
@@ -167,55 +173,56 @@ class BrakeModel(Fmi2Slave):
         output("speed", lambda: self.speed, "Speed of the car (m/s)")
         output("acceleration", lambda: self.acceleration,
                "Forward acceleration of the car (m/s2, negative when braking)")
-        for j in WHEELS:
+        for j in wheels:
             output(f"wheel[{j}].slipVelocity", lambda i=j - 1: self.speed - self.peripheral[i],
                    f"Slip velocity v - omega R of wheel {j} (m/s; 0 rolling, = speed locked)")
         output("distance", lambda: self.distance, "Distance travelled since t = 0 (m)")
         output("brakeForce", lambda: self.brakeForce,
-               "Longitudinal rail force on the car, sum over both wheels (N, retarding positive)")
+               "Longitudinal rail force on the car, sum over the wheels (N, retarding positive)")
         output("cylinderForce", lambda: self.cylinderForce,
-               "Brake force the cylinder applies, both wheels together (N)")
-        for j in WHEELS:
+               "Brake force the cylinder applies, all wheels together (N)")
+        for j in wheels:
             output(f"wheel[{j}].released", lambda i=j - 1: 1.0 if self.released[i] else 0.0,
                    f"1 while wheel-slide protection releases the brake of wheel {j}")
 
     # -----------------------------------------------------------------------------------------
     def exit_initialization_mode(self):
+        n = self.wheel_count
         self.speed = self.initialSpeed
-        self.peripheral = [self.initialSpeed, self.initialSpeed]
+        self.peripheral = [self.initialSpeed] * n
         self.distance = 0.0
         self.cylinderForce = 0.0
-        self.sliding = [False, False]
-        self.released = [False, False]
+        self.sliding = [False] * n
+        self.released = [False] * n
         self.stopped = self.initialSpeed <= 0.0
         self.acceleration, _ = self._accelerations(self._state(), self._demand(0.0))[0:2]
         self.brakeForce = 0.0
 
     def _state(self):
-        return [self.distance, self.speed, self.cylinderForce,
-                self.peripheral[0], self.peripheral[1]]
+        return [self.distance, self.speed, self.cylinderForce, *self.peripheral]
 
     def _demand(self, time):
         if time < self.brakeStart:
             return 0.0
-        return (self.mass + 2.0 * self.wheelRotatingMass) * self.demandDeceleration
+        return (self.mass + self.wheel_count * self.wheelRotatingMass) * self.demandDeceleration
 
     def _accelerations(self, state, demand):
         """(dv/dt, rail forces F_j, d(omega_j R)/dt) in the current modes."""
-        _, _, cylinder, _, _ = state
+        n = self.wheel_count
+        cylinder = state[2]
         mu = self.adhesionCoefficient
-        brake = [0.0 if self.released[i] else 0.5 * cylinder for i in range(2)]
+        brake = [0.0 if self.released[i] else cylinder / n for i in range(n)]
         rolling_mass = self.mass
         pushing = 0.0
-        for i in range(2):
+        for i in range(n):
             if self.sliding[i]:
                 pushing += mu * max(self.contact_force[i], 0.0)
             else:
                 pushing += brake[i]
                 rolling_mass += self.wheelRotatingMass
         accel = -pushing / rolling_mass
-        forces, wheel_accel = [0.0, 0.0], [0.0, 0.0]
-        for i in range(2):
+        forces, wheel_accel = [0.0] * n, [0.0] * n
+        for i in range(n):
             if self.sliding[i]:
                 forces[i] = mu * max(self.contact_force[i], 0.0)
                 wheel_accel[i] = (forces[i] - brake[i]) / self.wheelRotatingMass
@@ -228,28 +235,28 @@ class BrakeModel(Fmi2Slave):
 
     def _rate(self, state, demand):
         accel, _, wheel_accel = self._accelerations(state, demand)
-        return [state[1], accel, (demand - state[2]) / self.cylinderTimeConstant,
-                wheel_accel[0], wheel_accel[1]]
+        return [state[1], accel, (demand - state[2]) / self.cylinderTimeConstant, *wheel_accel]
 
     def _update_modes(self, demand):
         """Mode changes at the end of a sub-step: adhesion lost or regained, WSP."""
+        n = self.wheel_count
         mu = self.adhesionCoefficient
-        for i in range(2):
+        for i in range(n):
             self.peripheral[i] = min(max(self.peripheral[i], 0.0), self.speed)
-        for _ in range(3):  # a change of one wheel changes the other's rolling force
+        for _ in range(n + 1):  # a change of one wheel changes the others' rolling force
             changed = False
             accel, forces, _ = self._accelerations(self._state(), demand)
-            for i in range(2):
+            for i in range(n):
                 limit = mu * max(self.contact_force[i], 0.0)
                 if not self.sliding[i] and forces[i] > limit * (1.0 + 1e-12):
                     self.sliding[i], changed = True, True
                 elif self.sliding[i] and self.peripheral[i] >= self.speed:
-                    brake = 0.0 if self.released[i] else 0.5 * self.cylinderForce
+                    brake = 0.0 if self.released[i] else self.cylinderForce / n
                     if brake + self.wheelRotatingMass * accel <= limit:
                         self.sliding[i], changed = False, True
             if not changed:
                 break
-        for i in range(2):
+        for i in range(n):
             slip = self.speed - self.peripheral[i]
             if not self.released[i] and slip > self.releaseSlip:
                 self.released[i] = True
@@ -277,16 +284,18 @@ class BrakeModel(Fmi2Slave):
                 h *= fraction
                 new = [a + h / 6.0 * (b + 2.0 * c + 2.0 * d + e)
                        for a, b, c, d, e in zip(y, k1, k2, k3, k4)]
-                new[1], new[3], new[4] = 0.0, 0.0, 0.0
+                new[1] = 0.0
+                new[3:] = [0.0] * self.wheel_count
                 self.stopped = True
-            (self.distance, self.speed, self.cylinderForce,
-             self.peripheral[0], self.peripheral[1]) = new
+            self.distance, self.speed, self.cylinderForce = new[:3]
+            self.peripheral = new[3:]
             time += h
             if not self.stopped:
                 self._update_modes(self._demand(time))
         if self.stopped:
-            self.speed, self.peripheral, self.acceleration = 0.0, [0.0, 0.0], 0.0
-            self.sliding, self.released = [False, False], [False, False]
+            n = self.wheel_count
+            self.speed, self.peripheral, self.acceleration = 0.0, [0.0] * n, 0.0
+            self.sliding, self.released = [False] * n, [False] * n
             # The cylinder goes on filling (exactly, the demand is constant); the car stands.
             demand = self._demand(end)
             decay = math.exp(-max(end - time, 0.0) / self.cylinderTimeConstant)
@@ -295,7 +304,7 @@ class BrakeModel(Fmi2Slave):
             return True
         accel, forces, _ = self._accelerations(self._state(), self._demand(end))
         self.acceleration = accel
-        self.brakeForce = forces[0] + forces[1]
+        self.brakeForce = sum(forces)
         return True
 
     @staticmethod

@@ -1,8 +1,9 @@
 """Couple a third-party brake model to the railvti FMUs: a master on fmpy's FMU2Slave.
 
-    python examples/brake/build.py              # once: target/fmu/BrakeModel.fmu (pythonfmu)
+    python examples/brake/build.py              # once: target/fmu/BrakeModel.fmu, WagonBrake.fmu
     python examples/python/braking.py           # scenario S5 through VehicleTrack.fmu
     python examples/python/braking.py split     # the same through Vehicle.fmu + Track.fmu
+    python examples/python/braking.py wagon     # S5 on a whole wagon: WagonTrack.fmu, 4 axles
 
 Scenario S5 (braking over a flat): S1's vehicle and rear-wheel flat at 70 km/h, the brake
 applied at t = 0.5 s, run to standstill and 2 s beyond. It prints the stopping distance and
@@ -19,6 +20,12 @@ The exchange, each communication step [t, t + h] (brake model first, Gauss-Seide
    slope to the values at t + h (fmi2SetRealInputDerivatives), so that inside the step the
    speed follows the straight line from v(t) to v(t + h) (it never dips below zero at
    standstill) and the wheels cover the brake model's distance to second order; step it.
+
+The wagon (``wagon``): WagonBrake.fmu, the same brake model on a wagon's four axles (one
+cylinder shared by the four wheels, adhesion and wheel-slide protection per wheel), drives
+WagonTrack.fmu. Braking moves load forward: the body's inertia at its centre of mass pitches it
+onto the leading bogie, and each bogie's own moment onto its leading wheel; the run prints each
+wheel's mean contact force in steady braking against the statics of ``braked_loads``.
 
 With Vehicle.fmu + Track.fmu the vehicle-track step is the recommended scheme of
 split_master.py; the speed goes to both FMUs, acceleration and slip velocities to Vehicle.fmu
@@ -38,6 +45,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from split_master import WHEELS, Slave, wheel  # noqa: E402
 
+GRAVITY = 9.81
+
 ROOT = Path(__file__).resolve().parents[2]
 
 # S5: S1's vehicle (the FMUs' defaults) with the load-transfer heights of the model contract's
@@ -56,10 +65,68 @@ S5_BRAKE = {
 }
 S5_AFTER_STANDSTILL = 2.0
 
+# S5 on a wagon: the same brake on WagonTrack.fmu's four axles, the load-transfer heights of
+# S5 and a body centre of mass 1.8 m above the axles (a loaded hopper), the brake model's mass
+# the wagon's share on one rail (M_c + 2 M_t + 4 M_w of the defaults), WagonTrack.fmu's flat
+# (S4's, 1 mm x 52.8 mm on wheel 1, the leading wheel).
+WAGON_VEHICLE = {
+    "vehicle.pivotHeight": 0.28,
+    "vehicle.bogieCentreHeight": 0.03,
+    "vehicle.centreOfMassHeight": 1.8,
+}
+WAGON_BRAKE = dict(S5_BRAKE, mass=38800.0 + 2 * 500.0 + 4 * 500.0)
+
+# The wagon's defaults (WagonTrack.fmu's start values) the statics of braked_loads need.
+WAGON_DEFAULTS = {
+    "vehicle.carBodyMass": 38800.0,
+    "vehicle.bogieMass": 500.0,
+    "vehicle.wheelMass": 500.0,
+    "vehicle.bogieCentreDistance": 12.2,
+    "vehicle.frontWheelDistance": 0.625,
+    "vehicle.rearWheelDistance": 0.625,
+    "vehicle.pivotHeight": 0.0,
+    "vehicle.bogieCentreHeight": 0.0,
+    "vehicle.centreOfMassHeight": 0.0,
+}
+
+
+def braked_loads(acceleration: float, vehicle: Mapping[str, float]) -> list[float]:
+    """The steady wheel loads (N) of a wagon under a constant forward acceleration (m/s^2,
+    negative when braking), wheels front to rear, from statics alone (MODEL.md "Wagons and
+    trains"): the body's inertia leaves it the moment M_b = -a M_c (h_c - h_p), balanced by
+    the secondary forces l_c (F_2,1 - F_2,2) = M_b with F_2,1 + F_2,2 = M_c g; each bogie the
+    moment M_a = -a (M_c h_p / 2 + M_t h_t), balanced by its wheels (P_front - P_rear) l = M_a
+    over its wheelbase l. `vehicle` holds WagonTrack.fmu's parameters (defaults where absent)."""
+    p = {**WAGON_DEFAULTS, **vehicle}
+    mass_body, mass_bogie, mass_wheel = (p["vehicle.carBodyMass"], p["vehicle.bogieMass"],
+                                         p["vehicle.wheelMass"])
+    l_c = 0.5 * p["vehicle.bogieCentreDistance"]
+    h_c, h_p, h_t = (p["vehicle.centreOfMassHeight"], p["vehicle.pivotHeight"],
+                     p["vehicle.bogieCentreHeight"])
+    body_moment = -acceleration * mass_body * (h_c - h_p)
+    secondary = [0.5 * mass_body * GRAVITY + body_moment / (2 * l_c),
+                 0.5 * mass_body * GRAVITY - body_moment / (2 * l_c)]
+    bogie_moment = -acceleration * (0.5 * mass_body * h_p + mass_bogie * h_t)
+    transfer = bogie_moment / (p["vehicle.frontWheelDistance"] + p["vehicle.rearWheelDistance"])
+    loads = []
+    for force in secondary:
+        share = 0.5 * (force + mass_bogie * GRAVITY) + mass_wheel * GRAVITY
+        loads += [share + transfer, share - transfer]
+    return loads
+
+
+def wheels_of(slave: Slave) -> tuple[int, ...]:
+    """The wheels j = 1, 2, ... whose wheel[j].contactForce the FMU declares."""
+    count = 0
+    while slave.has(wheel(count + 1, "contactForce")):
+        count += 1
+    return tuple(range(1, count + 1))
+
 
 @dataclass
 class BrakingRun:
-    """Communication-point histories; per-wheel arrays have shape (n, 2), column 0 = wheel[1]."""
+    """Communication-point histories; per-wheel arrays have shape (n, wheels), column 0 =
+    wheel[1]."""
 
     time: np.ndarray
     speed: np.ndarray  # brake model's speed (m/s)
@@ -104,14 +171,16 @@ def flat_passages(run: BrakingRun, wheel_index: int) -> list[dict]:
 
 
 class MonolithicSide:
-    """VehicleTrack.fmu as the vehicle-track model."""
+    """VehicleTrack.fmu (or WagonTrack.fmu, or any FMU with a track and wheels) as the
+    vehicle-track model."""
 
     def __init__(self, fmu_path, start_values: Mapping[str, float], stop_time: float):
         self.s = Slave(fmu_path, "vehicleTrack")
         f = self.s.fmu
-        self.force = self.s.vr([wheel(j, "contactForce") for j in WHEELS])
-        self.pos = self.s.vr([wheel(j, "position") for j in WHEELS])
-        self.depth = self.s.vr([wheel(j, "flatDepth") for j in WHEELS])
+        self.wheels = wheels_of(self.s)
+        self.force = self.s.vr([wheel(j, "contactForce") for j in self.wheels])
+        self.pos = self.s.vr([wheel(j, "position") for j in self.wheels])
+        self.depth = self.s.vr([wheel(j, "flatDepth") for j in self.wheels])
         self.motion = MotionInputs(self.s)
         f.setupExperiment(startTime=0.0, stopTime=stop_time)
         self.s.set_start_values(start_values)
@@ -144,6 +213,7 @@ class SplitSide:
             self.v.close()
             raise
         v, t = self.v.fmu, self.t.fmu
+        self.wheels = WHEELS
         self.v_force = self.v.vr([wheel(j, "contactForce") for j in WHEELS])
         self.v_tread = self.v.vr([wheel(j, "treadDisplacement") for j in WHEELS])
         self.v_pos = self.v.vr([wheel(j, "position") for j in WHEELS])
@@ -205,11 +275,10 @@ class MotionInputs:
     """speed, acceleration and wheel[j].slipVelocity of one FMU (those it declares): the value
     at t and, as first derivative, the slope to the value at t + h."""
 
-    NAMES = ["speed", "acceleration"] + [wheel(j, "slipVelocity") for j in WHEELS]
-
     def __init__(self, slave: Slave):
-        self.index = [i for i, n in enumerate(self.NAMES) if slave.has(n)]
-        self.vr = slave.vr([self.NAMES[i] for i in self.index])
+        names = motion_names(wheels_of(slave) or WHEELS)
+        self.index = [i for i, n in enumerate(names) if slave.has(n)]
+        self.vr = slave.vr([names[i] for i in self.index])
         self.fmu = slave.fmu
 
     def set(self, now, end, h):
@@ -224,6 +293,11 @@ class MotionInputs:
         self.fmu.setRealInputDerivatives(self.vr, [1] * len(self.vr), slopes)
 
 
+def motion_names(wheels) -> list[str]:
+    """The brake model's outputs in the order the masters exchange them."""
+    return ["speed", "acceleration"] + [wheel(j, "slipVelocity") for j in wheels]
+
+
 def run_braking(side, brake_fmu, brake_params: Mapping[str, float], step: float,
                 stop_time: float, after_standstill: float | None = S5_AFTER_STANDSTILL
                 ) -> BrakingRun:
@@ -233,8 +307,11 @@ def run_braking(side, brake_fmu, brake_params: Mapping[str, float], step: float,
     brake = Slave(brake_fmu, "brake")
     try:
         b = brake.fmu
-        b_force = brake.vr([wheel(j, "contactForce") for j in WHEELS])
-        b_out = brake.vr(["speed", "acceleration"] + [wheel(j, "slipVelocity") for j in WHEELS])
+        if wheels_of(brake) != side.wheels:
+            raise ValueError(f"the brake model {brake_fmu} acts on {len(wheels_of(brake))} "
+                             f"wheels, the vehicle has {len(side.wheels)}")
+        b_force = brake.vr([wheel(j, "contactForce") for j in side.wheels])
+        b_out = brake.vr(motion_names(side.wheels))
         b_extra = brake.vr(["distance", "brakeForce"])
         b.setupExperiment(startTime=0.0)
         brake.set_start_values(brake_params)
@@ -278,7 +355,7 @@ def run_braking(side, brake_fmu, brake_params: Mapping[str, float], step: float,
     extra = np.array(cols[2], dtype=float)
     run = BrakingRun(
         time=np.array(cols[0], dtype=float), speed=motion[:, 0], acceleration=motion[:, 1],
-        slip=motion[:, 2:4], brake_distance=extra[:, 0], brake_force=extra[:, 1],
+        slip=motion[:, 2:], brake_distance=extra[:, 0], brake_force=extra[:, 1],
         contact_force=np.array(cols[3], dtype=float), position=np.array(cols[4], dtype=float),
         flat_depth=np.array(cols[5], dtype=float), forces_given=np.array(cols[6], dtype=float),
         params=dict(brake_params),
@@ -307,14 +384,46 @@ def report(run: BrakingRun, label: str, wheel_index: int = 1):
               f"{q['peak'] / 1e3:8.2f} kN  at x = {q['position']:8.3f} m")
 
 
+def steady_braking(run: BrakingRun, start: float, end: float):
+    """Mean acceleration and mean contact force of each wheel over [start, end] (s)."""
+    span = (run.time >= start) & (run.time <= end)
+    return float(run.acceleration[span].mean()), run.contact_force[span].mean(axis=0)
+
+
+def report_wagon(run: BrakingRun, vehicle: Mapping[str, float]):
+    """Each wheel's mean contact force over a second of steady braking (the cylinder filled,
+    the flat's impacts averaged over two of its turns) against braked_loads."""
+    p = run.params
+    start = p["brakeStart"] + 6 * p["cylinderTimeConstant"]
+    acceleration, measured = steady_braking(run, start, start + 1.0)
+    analytic = braked_loads(acceleration, vehicle)
+    print(f"  steady braking over t = {start:.1f} ... {start + 1.0:.1f} s at "
+          f"{acceleration:.4f} m/s^2: mean contact force per wheel against the statics")
+    for j, (m, a) in enumerate(zip(measured, analytic), 1):
+        print(f"    wheel[{j}]  {m / 1e3:9.3f} kN  statics {a / 1e3:9.3f} kN  "
+              f"({(m - a) / a * 100:+.3f} %)")
+
+
 def main(argv):
     fmu_dir = ROOT / "target" / "fmu"
-    split = len(argv) > 1 and argv[1] == "split"
-    brake_fmu = fmu_dir / "BrakeModel.fmu"
+    mode = argv[1] if len(argv) > 1 else "monolithic"
+    if mode not in ("monolithic", "split", "wagon"):
+        sys.exit(f"unknown mode {mode!r}: monolithic (default), split or wagon")
+    split = mode == "split"
+    brake_fmu = fmu_dir / ("WagonBrake.fmu" if mode == "wagon" else "BrakeModel.fmu")
     if not brake_fmu.is_file():
         sys.exit(f"missing {brake_fmu}: build it with `python examples/brake/build.py`")
     stop_time = 30.0
     step = 78e-6
+    if mode == "wagon":
+        side = MonolithicSide(fmu_dir / "WagonTrack.fmu", WAGON_VEHICLE, stop_time)
+        try:
+            run = run_braking(side, brake_fmu, WAGON_BRAKE, step, stop_time)
+        finally:
+            side.close()
+        report(run, "S5 on a wagon through WagonTrack.fmu", wheel_index=0)
+        report_wagon(run, WAGON_VEHICLE)
+        return
     if split:
         side = SplitSide(fmu_dir / "Vehicle.fmu", fmu_dir / "Track.fmu", S5_VEHICLE, stop_time)
     else:
