@@ -86,3 +86,20 @@ def test_paper_contact_force_ratios_stand_beside_ours(fresh):
         assert f"(#{anchor})" in text
         letter = anchor[0].upper()
         assert any(line.startswith(f"### {letter}. ") for line in lines), anchor
+
+
+def test_the_wagon_against_the_quarter_car_is_model_md_w1(fresh):
+    """The report's Fig. 2 section: MODEL.md W1 to the rounding of its last digit, and the
+    body pitch moving the impact by some 0.02 %."""
+    w1 = fresh["W1"]
+    for key, check in (("quarter car peak P1", 221.57e3), ("quarter car min P1", 18.27e3),
+                       ("quarter car peak P2", 127.14e3), ("wagon peak P1", 221.61e3),
+                       ("wagon min P1", 18.27e3), ("wagon peak P2", 127.16e3)):
+        assert w1[key] == pytest.approx(check, rel=5e-4), key
+    change = w1["wagon peak P1"] / w1["quarter car peak P1"] - 1.0
+    assert 1e-4 < change < 4e-4, change
+    assert w1["wagon wheels 3-4, largest departure from W"] < 0.025 * 102514.5
+    assert w1["wagon leading bogie displacement range"] > \
+        10 * w1["wagon trailing bogie displacement range"]
+    text = (DOCS / "validation.md").read_text()
+    assert "## Fig. 2's question: the quarter car against the whole wagon (W1)" in text

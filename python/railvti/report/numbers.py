@@ -13,7 +13,16 @@ import numpy as np
 
 from ..fmu import Run
 from ..model import SCENARIOS, SLEEPER_SPACING, static_wheel_load
-from .runs import LOADS, MODES, STEPS, mode_study, no_flat, step_study
+from .runs import (
+    LOADS,
+    MODES,
+    STEPS,
+    W1_QUARTER_RUN,
+    W1_WAGON_RUN,
+    mode_study,
+    no_flat,
+    step_study,
+)
 
 SLEEPER_22 = 22 * SLEEPER_SPACING  # m
 
@@ -105,6 +114,33 @@ class S4Numbers(Record):
 
 
 @dataclass(frozen=True)
+class WagonComparison(Record):
+    """The paper's Fig. 2 question in numbers (MODEL.md W1): the quarter car against the whole
+    wagon, one flat on the leading wheel at 27 km/h, on the same fixed rail."""
+
+    quarter_peak_p1: float = key("quarter car peak P1")
+    quarter_min_p1: float = key("quarter car min P1")
+    quarter_peak_p2: float = key("quarter car peak P2")
+    wagon_peak_p1: float = key("wagon peak P1")
+    wagon_time_of_peak_p1: float = key("wagon time of peak P1")
+    wagon_min_p1: float = key("wagon min P1")
+    wagon_peak_p2: float = key("wagon peak P2")
+    # The trailing bogie's wheels: their largest departure from the static load.
+    wagon_trailing_deviation: float = key("wagon wheels 3-4, largest departure from W")
+    wagon_peak_body_pitch: float = key("wagon peak |body pitch|")
+    wagon_leading_bogie_range: float = key("wagon leading bogie displacement range")
+    wagon_trailing_bogie_range: float = key("wagon trailing bogie displacement range")
+
+
+# MODEL.md's W1 check values (an independent implementation, K = N = 150, RK4 at 78 µs).
+MODEL_MD_W1 = WagonComparison(
+    quarter_peak_p1=221.57e3, quarter_min_p1=18.27e3, quarter_peak_p2=127.14e3,
+    wagon_peak_p1=221.61e3, wagon_time_of_peak_p1=0.0726, wagon_min_p1=18.27e3,
+    wagon_peak_p2=127.16e3, wagon_trailing_deviation=math.nan, wagon_peak_body_pitch=math.nan,
+    wagon_leading_bogie_range=math.nan, wagon_trailing_bogie_range=math.nan)
+
+
+@dataclass(frozen=True)
 class LoadCase(Record):
     """Figs. 4–6: one of S1–S3, the rear flat over sleeper 22 under one wheel load."""
 
@@ -168,6 +204,7 @@ class Numbers:
     s4: S4Numbers
     loads: dict[str, LoadCase]  # "S1", "S2", "S3"
     s1_displacements: S1Displacements
+    wagon: WagonComparison | None = None  # W1, when the runs hold it
     steps: dict[str, Peaks] | None = None  # by step_key(h)
     modes: dict[str, ModePeaks] | None = None  # by the mode count, as text
 
@@ -175,6 +212,8 @@ class Numbers:
         out = {"static wheel load": self.static_wheel_load, "S4": self.s4.to_json(),
                **{name: case.to_json() for name, case in self.loads.items()},
                "S1 displacements": self.s1_displacements.to_json()}
+        if self.wagon is not None:
+            out["W1"] = self.wagon.to_json()
         if self.steps is not None:
             out["steps"] = {h: peaks.to_json() for h, peaks in self.steps.items()}
         if self.modes is not None:
@@ -183,12 +222,13 @@ class Numbers:
 
     @classmethod
     def from_json(cls, data: dict) -> Numbers:
-        steps, modes = data.get("steps"), data.get("modes")
+        steps, modes, wagon = data.get("steps"), data.get("modes"), data.get("W1")
         return cls(
             static_wheel_load=data["static wheel load"],
             s4=S4Numbers.from_json(data["S4"]),
             loads={name: LoadCase.from_json(data[name]) for name in LOADS},
             s1_displacements=S1Displacements.from_json(data["S1 displacements"]),
+            wagon=None if wagon is None else WagonComparison.from_json(wagon),
             steps=None if steps is None else {h: Peaks.from_json(p) for h, p in steps.items()},
             modes=None if modes is None else {k: ModePeaks.from_json(p)
                                               for k, p in modes.items()},
@@ -368,6 +408,26 @@ def peaks(s4: Run, s1: Run, cls=Peaks, **extra) -> Peaks:
     )
 
 
+def wagon_comparison(wagon: Run, quarter: Run, W: float) -> WagonComparison:
+    p1 = wagon.column("wheel[1].contactForce")
+    peak = int(np.argmax(p1))
+    trailing = max(float(np.abs(wagon.column(f"wheel[{j}].contactForce") - W).max())
+                   for j in (3, 4))
+    return WagonComparison(
+        quarter_peak_p1=float(quarter.column("wheel[1].contactForce").max()),
+        quarter_min_p1=float(quarter.column("wheel[1].contactForce").min()),
+        quarter_peak_p2=float(quarter.column("wheel[2].contactForce").max()),
+        wagon_peak_p1=float(p1[peak]),
+        wagon_time_of_peak_p1=float(wagon.times[peak]),
+        wagon_min_p1=float(p1.min()),
+        wagon_peak_p2=float(wagon.column("wheel[2].contactForce").max()),
+        wagon_trailing_deviation=trailing,
+        wagon_peak_body_pitch=float(np.abs(wagon.column("carBody.pitch")).max()),
+        wagon_leading_bogie_range=float(np.ptp(wagon.column("bogie[1].displacement"))),
+        wagon_trailing_bogie_range=float(np.ptp(wagon.column("bogie[2].displacement"))),
+    )
+
+
 def compute(runs: dict[str, Run]) -> Numbers:
     """Every number of the report from the runs of `run_all`."""
     numbers = Numbers(
@@ -375,6 +435,8 @@ def compute(runs: dict[str, Run]) -> Numbers:
         s4=s4_numbers(runs["S4"], static_wheel_load()),
         loads={name: load_case(name, runs[name], runs[no_flat(name)]) for name in LOADS},
         s1_displacements=s1_displacements(runs["S1"], runs[no_flat("S1")]),
+        wagon=wagon_comparison(runs[W1_WAGON_RUN], runs[W1_QUARTER_RUN], static_wheel_load())
+        if W1_WAGON_RUN in runs else None,
     )
     if step_study("S4", 78e-6) not in runs:
         return numbers

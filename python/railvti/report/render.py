@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 from ..model import WHEELBASE
-from .numbers import MODEL_MD_CONVERGED, Numbers, Peaks, step_key
+from .numbers import MODEL_MD_CONVERGED, MODEL_MD_W1, Numbers, Peaks, WagonComparison, step_key
 from .runs import LOADS, MODES, STEPS
 
 KN, MM = 1e-3, 1e3
@@ -21,6 +21,10 @@ def _is_length(name: str) -> bool:
 
 def kn(x):
     return f"{x * KN:.1f} kN"
+
+
+def kn2(x):
+    return f"{x * KN:.2f} kN"
 
 
 def mm(x):
@@ -123,7 +127,10 @@ WHY_TRACK = "[E](#e-track-deflections)"
 
 def render(n: Numbers, meta: ReportMeta) -> str:
     """docs/validation.md from the numbers."""
-    out = [*_introduction(n, meta), *_s4_section(n), *_loads_section(n),
+    out = [*_introduction(n, meta), *_s4_section(n)]
+    if n.wagon is not None:
+        out += _wagon_section(n.wagon, n.static_wheel_load)
+    out += [*_loads_section(n),
            *_displacements_section(n), *_explanations(n)]
     if n.steps is not None:
         out += _convergence_section(n)
@@ -194,6 +201,45 @@ def _s4_section(n: Numbers) -> list[str]:
         f"t = {s4.time_of_p2_peak_before_drop:.4f} s, then "
         f"{kn(s4.p2_after_drop)} at t = {s4.time_of_p2_after_drop:.4f} s, before "
         f"its peak of {kn(s4.peak_p2)} at t = {s4.time_of_peak_p2:.4f} s.\n")
+    return out
+
+
+def _wagon_section(w: WagonComparison, W: float) -> list[str]:
+    """The paper's Fig. 2 question: the quarter car against the whole wagon (MODEL.md W1)."""
+    check = MODEL_MD_W1
+    out = []
+    add = out.append
+    add("## Fig. 2's question: the quarter car against the whole wagon (W1)\n")
+    add("The paper checks its quarter car against Zhai's 10-DOF car and argues that the quarter "
+        "car is enough for the impact. WagonTrack.fmu carries the whole wagon (body bounce and "
+        "pitch on two of the paper's bogies, four wheels: MODEL.md \"Wagons and trains\"), so "
+        "the question can be put in numbers: S4's flat on the leading wheel at 27 km/h, the "
+        "wagon of the defaults (its body's share 38 800 kg, every static wheel load again "
+        f"{kn(W)}) against S4's quarter car, on the same fixed rail of N = K = 150 with the "
+        "leading wheel at 30 m, RK4 at 78 µs (MODEL.md W1).\n")
+    lines = ["| quantity | quarter car | wagon | wagon vs quarter car | MODEL.md W1 "
+             "(quarter car / wagon) |", "|---|---:|---:|---:|---:|"]
+    for quantity, quarter, wagon, quarter_check, wagon_check in (
+            ("peak P1 (flatted leading wheel)", w.quarter_peak_p1, w.wagon_peak_p1,
+             check.quarter_peak_p1, check.wagon_peak_p1),
+            ("minimum P1", w.quarter_min_p1, w.wagon_min_p1, check.quarter_min_p1,
+             check.wagon_min_p1),
+            ("peak P2 (same bogie, trailing wheel)", w.quarter_peak_p2, w.wagon_peak_p2,
+             check.quarter_peak_p2, check.wagon_peak_p2)):
+        lines.append(f"| {quantity} | {kn2(quarter)} | {kn2(wagon)} | "
+                     f"{pct(wagon, quarter, 3)} | {kn2(quarter_check)} / {kn2(wagon_check)} |")
+    add("\n".join(lines) + "\n")
+    add(f"The body pitch changes the impact by {pct(w.wagon_peak_p1, w.quarter_peak_p1, 3)} "
+        "(MODEL.md: 0.02 %): the flat's impact lasts a few milliseconds, far shorter than the "
+        "body's bounce and pitch periods, so what sits above the primary suspension does not "
+        "take part in it, and the paper's argument holds. The wagon's peak P1 comes at "
+        f"t = {w.wagon_time_of_peak_p1:.4f} s (MODEL.md ≈ {check.wagon_time_of_peak_p1} s). "
+        "The trailing bogie's wheels, 12.2 m behind, stay within "
+        f"{100 * w.wagon_trailing_deviation / W:.2f} % of the static load (MODEL.md: within "
+        "2.5 %; the rail's wave reaches them some 55 ms later); the impact pitches the body "
+        f"by at most {w.wagon_peak_body_pitch * 1e6:.2f} µrad and moves the leading bogie over "
+        f"{mm(w.wagon_leading_bogie_range)}, the trailing one over "
+        f"{mm(w.wagon_trailing_bogie_range)}.\n")
     return out
 
 
