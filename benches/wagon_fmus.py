@@ -3,12 +3,13 @@ thread that steps the FMU, so that other load on a shared machine counts less) a
 memory, each FMU run in a process of its own, alternating rounds, best of each (a benchmark, not
 a test).
 
-    python benches/wagon_fmus.py [FMU_DIR] [--rounds 5] [--duration 0.5]
+    python benches/wagon_fmus.py [FMU_DIR] [--rounds 5] [--duration 0.5] [--fmu PATH ...]
 
 Both run their defaults (RK4 at 78 us on a travelling window: VehicleTrack N = K = 100,
 WagonTrack N = K = 150, the fewest a wagon needs being 121), and VehicleTrack also on
 WagonTrack's N = K = 150, stepped by fmpy's FMU2Slave at 78 us, wheel[1].contactForce read
-after every step.
+after every step. `--fmu PATH` adds an FMU with its defaults, e.g. a consist FMU written by
+`fmu-build package --consist examples/consists/ten_wagons.toml`, in the same rounds.
 """
 
 from __future__ import annotations
@@ -66,16 +67,21 @@ def main(argv=None):
                                                           / "target" / "fmu"))
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--duration", type=float, default=0.5)
+    parser.add_argument("--fmu", action="append", default=[],
+                        help="another FMU to run with its defaults (repeatable)")
     parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.child:
         fmu, start = json.loads(args.child)
         print(json.dumps(run_one(fmu, start, args.duration)))
         return
+    cases = {label: (str(Path(args.fmu_dir) / f"{name}.fmu"), start)
+             for label, (name, start) in CASES.items()}
+    for path in args.fmu:
+        cases[f"{Path(path).stem} (its defaults)"] = (str(Path(path).resolve()), {})
     best: dict[str, dict] = {}
     for _ in range(args.rounds):
-        for label, (name, start) in CASES.items():
-            fmu = str(Path(args.fmu_dir) / f"{name}.fmu")
+        for label, (fmu, start) in cases.items():
             out = subprocess.run(
                 [sys.executable, __file__, "--duration", str(args.duration),
                  "--child", json.dumps([fmu, start])],
