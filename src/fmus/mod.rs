@@ -4,6 +4,7 @@
 
 use crate::fmi::FmuAdapter;
 
+pub mod consist_file;
 pub mod consist_track;
 pub mod consist_vehicle;
 pub mod documentation;
