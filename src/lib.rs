@@ -13,8 +13,12 @@ pub mod fmus;
 pub mod model;
 
 // The FMI layer serves the FMUs of `fmus` (the toy oscillator too in test builds and with the
-// `toy-fmu` feature): the registry is handed to it here, never looked up from inside it.
-export_fmus!(crate::fmus::instantiable_adapters);
+// `toy-fmu` feature) and those of the consist file in an FMU's resources: the registry is
+// handed to it here, never looked up from inside it.
+export_fmus!(
+    crate::fmus::instantiable_adapters,
+    factory = crate::fmus::consist_fmus::consist_fmus
+);
 
 #[cfg(test)]
 #[allow(unsafe_code)] // the tests call the FMI functions through the C boundary

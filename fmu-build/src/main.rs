@@ -37,6 +37,29 @@ fn platforms() -> Result<Option<Vec<package::Platform>>, String> {
         .transpose()
 }
 
+/// The value after `option` (`--consist FILE`, `--out DIR`) on the command line, if given.
+fn option_value(option: &str) -> Result<Option<String>, String> {
+    let mut all = args();
+    while let Some(arg) = all.next() {
+        if arg == option {
+            return all
+                .next()
+                .map(Some)
+                .ok_or(format!("{option} needs a value"));
+        }
+    }
+    Ok(None)
+}
+
+/// `package --consist FILE.toml [--out DIR]`: the consist's FMU and its split pair, in DIR
+/// (default target/fmu).
+fn consist_package(root: &std::path::Path, file: &str) -> Result<Vec<std::path::PathBuf>, String> {
+    let out = option_value("--out")?
+        .map_or_else(|| root.join("target").join("fmu"), std::path::PathBuf::from);
+    let platforms = platforms()?;
+    package::package_consist(std::path::Path::new(file), &out, platforms.as_deref())
+}
+
 /// The optional `[scenario]` argument at `position` (S1–S4).
 fn scenario_arg(position: usize, default: Scenario) -> Result<Scenario, String> {
     match args().nth(position) {
@@ -178,7 +201,8 @@ fn convergence_job(root: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4|S5] [step_s]
+const USAGE: &str = "usage: fmu-build <xml | package [--consist FILE.toml [--out DIR]]
+                 | run [S1|S2|S3|S4|S5] [step_s]
                  | split [S1|S2|S3|S4|S5] [step_s] [recommended|gauss-seidel|jacobi|iterative
                                            |iterative-three-point]
                  | convergence [S4] [scheme] | ssp>  [--platforms linux64,win64]
@@ -188,6 +212,9 @@ const USAGE: &str = "usage: fmu-build <xml | package | run [S1|S2|S3|S4|S5] [ste
            (every command that packages: on Linux linux64 and, where its cross toolchain
            is installed, win64; --platforms linux64 for a quick local build,
            --platforms linux64,win64 to insist on both)
+  package --consist FILE.toml [--out DIR]
+           the consist file's FMUs instead (docs/guide/consists.md): <name>.fmu and its
+           split pair <name>Vehicle.fmu + <name>Track.fmu in DIR (default target/fmu)
   run      package, then run a MODEL.md scenario (default S1, step 78 us) through
            target/fmu/VehicleTrack.fmu; prints a table, writes out/<scenario>.csv;
            S5 (braking over a flat) couples a brake model and prints the stopping
@@ -214,7 +241,11 @@ fn main() -> ExitCode {
     let result = match command.as_str() {
         "xml" => package::write_model_descriptions(adapters, &root.join("modelDescription")),
         "scenarios" => fmu_build::scenarios::write(&root),
-        "package" => build_fmus(&root.join("target").join("fmu")),
+        "package" => match option_value("--consist") {
+            Ok(Some(file)) => consist_package(&root, &file),
+            Ok(None) => build_fmus(&root.join("target").join("fmu")),
+            Err(message) => Err(message),
+        },
         "run" => build_fmus(&root.join("target").join("fmu"))
             .and_then(|paths| main_job(&root).map(|()| paths)),
         "split" => build_fmus(&root.join("target").join("fmu"))

@@ -481,6 +481,23 @@ pub fn package_for(
     }
 }
 
+/// `fmu-build package --consist FILE.toml`: the consist file's monolithic FMU and its split pair
+/// (`railvti::fmus::consist_fmus`), each carrying the file in `resources/`, for `platforms`
+/// (None: the default ones, as `package`). Returns the three archives.
+pub fn package_consist(
+    file: &Path,
+    out_dir: &Path,
+    platforms: Option<&[Platform]>,
+) -> Result<Vec<PathBuf>, String> {
+    let consist = railvti::fmus::consist_file::ConsistFile::read(file)?;
+    let adapters = railvti::fmus::consist_fmus::consist_adapters(&consist);
+    let adapters: Vec<&dyn FmuAdapter> = adapters.iter().map(|a| a.as_ref()).collect();
+    match platforms {
+        Some(platforms) => package_for(&adapters, out_dir, platforms),
+        None => package(&adapters, out_dir),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,8 +15,9 @@ use std::sync::{Arc, OnceLock};
 use super::adapter::FmuAdapter;
 
 /// The models a binary builds from an FMU's `resources` folder. `Ok(empty)`: the folder holds
-/// no model description this factory reads; `Err`: it holds one that cannot be used (unreadable,
-/// malformed, refused parameters), the message naming the file and the reason.
+/// no model description this factory reads; `Err`: it holds none or one that cannot be used
+/// (missing, unreadable, malformed, refused parameters), the message naming the file and the
+/// reason (the registry puts the GUID before it).
 pub type ResourceFactory = fn(&Path) -> Result<Vec<Arc<dyn FmuAdapter>>, String>;
 
 /// The adapters of a binary, with their GUIDs computed once, and the factory of the models it
@@ -115,7 +116,12 @@ impl Registry {
                  builds from its resources would be described)"
             ));
         };
-        let built = factory(resources)?;
+        let built = factory(resources).map_err(|reason| {
+            format!(
+                "fmuGUID {guid} matches no model of this binary, and none can be built from its \
+                 resources: {reason}"
+            )
+        })?;
         if built.is_empty() {
             return Err(no_match);
         }
@@ -260,9 +266,11 @@ mod tests {
             .find(&unknown, Some(resources))
             .err()
             .unwrap();
-        assert_eq!(
-            error,
-            "/tmp/unpacked/resources/model.json: line 3: expected a number"
+        assert!(error.contains(&unknown), "{error}");
+        assert!(error.contains("matches no model of this binary"), "{error}");
+        assert!(
+            error.ends_with(": /tmp/unpacked/resources/model.json: line 3: expected a number"),
+            "{error}"
         );
     }
 }

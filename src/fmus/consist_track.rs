@@ -178,7 +178,7 @@ impl ConsistTrack {
     /// The FMU `model_identifier` of the consist of `defaults`, whose values are the start
     /// values of its variables.
     pub fn new(
-        model_identifier: &'static str,
+        model_identifier: &str,
         description: &str,
         documentation: String,
         defaults: ConsistParameters,

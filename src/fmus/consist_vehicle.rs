@@ -43,7 +43,7 @@ pub struct ConsistVehicle {
 
 impl ConsistVehicle {
     pub fn new(
-        model_identifier: &'static str,
+        model_identifier: &str,
         description: &str,
         documentation: String,
         defaults: ConsistParameters,

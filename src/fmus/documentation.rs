@@ -66,7 +66,9 @@ pub fn section<'a>(markdown: &'a str, heading: &str) -> &'a str {
     &markdown[start..end]
 }
 
-fn documentation(model_identifier: &str, intro: &str) -> String {
+/// `intro`, then the sections of `docs/model.md` that `model_identifier` carries (the FMUs of a
+/// consist file carry those of WagonTrack, Wagon and Track4).
+pub(super) fn documentation(model_identifier: &str, intro: &str) -> String {
     let mut text = format!("{intro}\n\n");
     for heading in sections_of(model_identifier) {
         text.push_str(section(MODEL, heading).trim_end());

@@ -5,6 +5,7 @@
 use crate::fmi::FmuAdapter;
 
 pub mod consist_file;
+pub mod consist_fmus;
 pub mod consist_track;
 pub mod consist_vehicle;
 pub mod documentation;
@@ -41,7 +42,7 @@ pub fn identity() -> crate::fmi::Identity {
 /// description, SI units with display units, the S1 default experiment at the paper's 78 µs
 /// step, interpolated inputs.
 fn fmu_description(
-    model_identifier: &'static str,
+    model_identifier: &str,
     description: &str,
     variables: Vec<crate::fmi::Variable>,
     max_output_derivative_order: u32,

@@ -41,7 +41,7 @@ impl PortedTrack {
     /// The track for the wheels of `defaults`' consist: its static loads, wheel positions,
     /// track, contact and solver are the start values.
     pub fn new(
-        model_identifier: &'static str,
+        model_identifier: &str,
         description: &str,
         documentation: String,
         defaults: ConsistParameters,
