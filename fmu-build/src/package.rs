@@ -458,16 +458,27 @@ pub fn package_for(
     for platform in platforms {
         binaries.push((*platform, build_release_for(*platform)?));
     }
+    write_archives(adapters, &binaries, out_dir)
+}
+
+/// One validated archive per adapter in `out_dir`, each holding every one of `binaries` and
+/// the adapter's resources.
+pub fn write_archives(
+    adapters: &[&dyn FmuAdapter],
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<Vec<PathBuf>, String> {
+    let platforms: Vec<Platform> = binaries.iter().map(|(platform, _)| *platform).collect();
     let mut archives = Vec::new();
     let mut failures = Vec::new();
     for adapter in adapters {
         let path = write_fmu_with_resources(
             adapter.description(),
-            &binaries,
+            binaries,
             &adapter.resources(),
             out_dir,
         )?;
-        let problems = validate_fmu_for(&path, platforms)?;
+        let problems = validate_fmu_for(&path, &platforms)?;
         if problems.is_empty() {
             archives.push(path);
         } else {
