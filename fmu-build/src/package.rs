@@ -458,16 +458,27 @@ pub fn package_for(
     for platform in platforms {
         binaries.push((*platform, build_release_for(*platform)?));
     }
+    write_archives(adapters, &binaries, out_dir)
+}
+
+/// One validated archive per adapter in `out_dir`, each holding every one of `binaries` and
+/// the adapter's resources.
+pub fn write_archives(
+    adapters: &[&dyn FmuAdapter],
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<Vec<PathBuf>, String> {
+    let platforms: Vec<Platform> = binaries.iter().map(|(platform, _)| *platform).collect();
     let mut archives = Vec::new();
     let mut failures = Vec::new();
     for adapter in adapters {
         let path = write_fmu_with_resources(
             adapter.description(),
-            &binaries,
+            binaries,
             &adapter.resources(),
             out_dir,
         )?;
-        let problems = validate_fmu_for(&path, platforms)?;
+        let problems = validate_fmu_for(&path, &platforms)?;
         if problems.is_empty() {
             archives.push(path);
         } else {
@@ -478,6 +489,23 @@ pub fn package_for(
         Ok(archives)
     } else {
         Err(failures.join("\n"))
+    }
+}
+
+/// `fmu-build package --consist FILE.toml`: the consist file's monolithic FMU and its split pair
+/// (`railvti::fmus::consist_fmus`), each carrying the file in `resources/`, for `platforms`
+/// (None: the default ones, as `package`). Returns the three archives.
+pub fn package_consist(
+    file: &Path,
+    out_dir: &Path,
+    platforms: Option<&[Platform]>,
+) -> Result<Vec<PathBuf>, String> {
+    let consist = railvti::fmus::consist_file::ConsistFile::read(file)?;
+    let adapters = railvti::fmus::consist_fmus::consist_adapters(&consist);
+    let adapters: Vec<&dyn FmuAdapter> = adapters.iter().map(|a| a.as_ref()).collect();
+    match platforms {
+        Some(platforms) => package_for(&adapters, out_dir, platforms),
+        None => package(&adapters, out_dir),
     }
 }
 
