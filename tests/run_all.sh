@@ -74,6 +74,10 @@ part "tools and the FMI Compliance Checker" bash tests/setup.sh
 part "the win64 cross toolchain and Wine" bash tests/win64/tools.sh
 # `ssp` packages the three FMUs first, then writes target/fmu/VehicleTrack-split.ssp.
 part "package the FMUs and the SSP" cargo run --release -p fmu-build -- ssp
+# The FMUs of a consist file beside them (ThreeWagons.fmu and its split pair): the checks below
+# pick up every railvti FMU of the folder.
+part "package the 3-wagon consist FMUs" \
+    cargo run --release -p fmu-build -- package --consist examples/consists/three_wagons.toml
 part "Rust tests" cargo test --workspace --release
 part "Rust formatting and lints" rust_style
 part "Python environment" python_environment

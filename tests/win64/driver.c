@@ -82,12 +82,13 @@ static int read_plan(const char *path) {
     char *f[6];
     while (fgets(line, sizeof line, file)) {
         int n = split_tabs(line, f, 6);
-        if (!strcmp(f[0], "fmu") && n == 5 && nfmus < MAX_FMUS) {
+        if (!strcmp(f[0], "fmu") && n >= 5 && nfmus < MAX_FMUS) {
             Fmu *fmu = &fmus[nfmus++];
             copy_text(fmu->id, sizeof fmu->id, f[1]);
             copy_text(fmu->guid, sizeof fmu->guid, f[2]);
             copy_text(fmu->binary, sizeof fmu->binary, f[3]);
             copy_text(fmu->uri, sizeof fmu->uri, f[4]);
+            fmu->from_resources = n == 6 && !strcmp(f[5], "resources");
         } else if (!strcmp(f[0], "var") && n == 5 && nfmus > 0) {
             Fmu *fmu = &fmus[nfmus - 1];
             if (fmu->nvars == MAX_VARS) continue;

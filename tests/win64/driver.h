@@ -100,7 +100,7 @@ typedef struct {
 } Api;
 
 /* ---- the plan ---------------------------------------------------------------------------- */
-#define MAX_FMUS 8
+#define MAX_FMUS 16
 #define MAX_VARS 512
 #define MAX_SCENARIOS 4
 #define MAX_SETS 32
@@ -115,6 +115,9 @@ typedef struct {
 
 typedef struct {
     char id[64], guid[128], binary[PATH_TEXT], uri[PATH_TEXT];
+    /* Built by the binary from its resources (a consist file's FMU): it needs a resource
+     * location that holds them, where the others need none. */
+    int from_resources;
     library_t library;
     Api api;
     Var vars[MAX_VARS];

@@ -2,9 +2,10 @@
 
 usage: plan.py linux64|win64 OUT UNPACKED_FMU_DIR...
 
-For each FMU: its model identifier, GUID, the path of its binary for the platform and the
+For each FMU: its model identifier, GUID, the path of its binary for the platform, the
 `fmuResourceLocation` URI of its resources folder in that platform's form (`file:///Z:/...` on
-Wine, which maps the drive Z: onto /), then every variable (value reference, type, causality,
+Wine, which maps the drive Z: onto /) and `resources` when the binary builds it from them (a
+consist file's FMU) or `-`, then every variable (value reference, type, causality,
 name). Then the two scenarios the driver runs at once: S1 (the defaults, until the default
 experiment's stop time) and S4 (MODEL.md: a 1 mm x 52.8 mm flat on the front wheel at
 27 km/h, 0.25 s); a scenario's values are set on every FMU that has the variable.
@@ -50,10 +51,12 @@ def main() -> None:
         if not binary.is_file():
             sys.exit(f"plan.py: {binary} is missing")
         binary_name = windows_path(binary) if platform == "win64" else str(binary.resolve())
+        # A consist file's FMU: the binary builds it from resources/consist.toml.
+        built_from = "resources" if (fmu_dir / "resources" / "consist.toml").is_file() else "-"
         lines.append(
             "\t".join(
                 ["fmu", identifier, root.get("guid"), binary_name,
-                 resource_uri(fmu_dir / "resources", platform)]
+                 resource_uri(fmu_dir / "resources", platform), built_from]
             )
         )
         for variable in root.iter("ScalarVariable"):

@@ -69,7 +69,9 @@ void robust_fmu(const Fmu *fmu, const Fmu *other) {
     CHECK(api->Instantiate("x", fmi2CoSimulation, fmu->guid, fmu->uri, NULL, 0, 0) == NULL,
           "%s: fmi2Instantiate with NULL callbacks", fmu->id);
 
-    /* fmuResourceLocation: NULL is fine; a location this platform cannot open is a warning. */
+    /* fmuResourceLocation: NULL is fine; a location this platform cannot open is a warning.
+     * An FMU the binary builds from its resources (a consist file's) is refused, with one
+     * error, wherever the location does not hold them. */
     struct { const char *uri; int warns; } locations[] = {
         {NULL, 0},
         {"http://example.org/resources", 1},
@@ -91,10 +93,13 @@ void robust_fmu(const Fmu *fmu, const Fmu *other) {
         memset(&log, 0, sizeof log);
         fmi2Component c = api->Instantiate("uri", fmi2CoSimulation, fmu->guid, locations[k].uri,
                                            &callbacks, 0, 1);
-        CHECK(c != NULL && log.warnings == locations[k].warns && log.errors == 0,
-              "%s: fmuResourceLocation %s: %s, %d warning(s) (expected %d), last: %s", fmu->id,
-              locations[k].uri ? locations[k].uri : "NULL", c ? "instance" : "NULL",
-              log.warnings, locations[k].warns, log.last);
+        int expected_errors = fmu->from_resources ? 1 : 0;
+        CHECK((c != NULL) == !fmu->from_resources && log.warnings == locations[k].warns &&
+                  log.errors == expected_errors,
+              "%s: fmuResourceLocation %s: %s, %d warning(s) (expected %d), %d error(s) "
+              "(expected %d), last: %s",
+              fmu->id, locations[k].uri ? locations[k].uri : "NULL", c ? "instance" : "NULL",
+              log.warnings, locations[k].warns, log.errors, expected_errors, log.last);
         api->FreeInstance(c);
     }
 
