@@ -101,6 +101,7 @@ pub(super) fn car_parameters(params: &ConsistParameters, car: usize) -> Paramete
         track: params.track.clone(),
         contact: params.contact.clone(),
         wheel_flats: [Vec::new(), Vec::new()],
+        wheel_polygons: Default::default(),
         speed: params.speed,
         acceleration: params.acceleration,
         slip: [0.0; 2],

@@ -15,9 +15,9 @@
 //!    routine), the records the model reports, reproducible test inputs.
 //! 1. `guards`, `motion`, `scenarios`: the checks of spans, inputs and states, the motion
 //!    inputs of a step (speed, acceleration, slip), the scenarios of MODEL.md.
-//! 2. `vehicle`, `wagon`, `consist`, `contact`, `defects`, `polygon`, `rail_profile`, `track`, `shift`, `window`, `initial`:
+//! 2. `vehicle`, `wagon`, `consist`, `contact`, `defects`, `polygon`, `rail_profile`, `rail_top`, `track`, `shift`, `window`, `initial`:
 //!    the physics — the quarter car, the wagon, a vehicle made of cars, the Hertz contact, the
-//!    wheel flats, out-of-round wheels, the rail-top profile, the track in its block basis
+//!    wheel flats, out-of-round wheels, the rail-top profile and how a runner reads it on the line, the track in its block basis
 //!    (with what a detector's crib circuits read on the modal rail, `track::DetectorProbe`), the
 //!    change of basis of a window shift, the travelling window, the quasi-static moving start.
 //! 3. `numerics`: the stepping interface every scheme implements (`Stepper` over an
@@ -39,6 +39,7 @@ pub mod outputs;
 pub mod params;
 pub mod polygon;
 pub mod rail_profile;
+pub(crate) mod rail_top;
 pub mod scenarios;
 mod shift;
 pub mod signal;

@@ -11,8 +11,12 @@ pub struct WheelOutputs {
     pub displacement: f64,
     /// Rail displacement under the wheel `w_r(x_j)` (m, downward).
     pub rail_displacement: f64,
-    /// Defect depth at the contact point `r_j(s)` (m).
+    /// The wheel's radius deviation at the contact point `r_j(s_j)`: its flats and polygons
+    /// (m).
     pub flat_depth: f64,
+    /// The rail-top profile at the contact point `η(x_j)` (m, positive down; MODEL.md "Real
+    /// track").
+    pub rail_profile: f64,
     /// Position along the rail `x_j` (m).
     pub position: f64,
     /// Rolled distance `s_j` (m, MODEL.md "Wheel rotation").
@@ -65,6 +69,8 @@ pub struct ContactOutputs {
     pub contact_force: f64,
     /// Rail displacement under the wheel `w_r(x_j)` (m, downward).
     pub rail_displacement: f64,
+    /// The rail-top profile at the contact point `η(x_j)` (m, positive down).
+    pub rail_profile: f64,
 }
 
 /// One car body's quantities (a quarter car's body has no pitch of its own: 0).

@@ -11,7 +11,7 @@ use std::borrow::Cow;
 
 use super::consist::ConsistVehicle;
 use super::contact::{hertz_compression, hertz_force, WheelRailContacts};
-use super::defects::WheelProfile;
+use super::defects::{consist_wheel_profiles, WheelProfile};
 use super::error::ModelError;
 use super::guards::{all_finite, check_dynamic_state, check_speed, Watched};
 use super::initial::moving_start;
@@ -19,14 +19,16 @@ use super::motion::{ConsistMotion, Motion};
 use super::numerics::exponential::ContactForcing;
 use super::numerics::{OdeSystem, TrackScheme};
 use super::outputs::{ConsistOutputs, Outputs, WheelOutputs};
-use super::params::Detector;
 use super::params::{ConsistParameters, Parameters};
+use super::rail_top::RailTop;
 use super::signal::InputSignal;
-use super::track::{DetectorProbe, ShearMethod, SleeperProbe, SleeperResponse, Track};
+use super::track::Track;
 use super::trajectory::Trajectory;
 use super::window::{Advanced, TrackWindow};
 
 pub use super::guards::{ABSURD_DISPLACEMENT, MAX_STEPS_PER_CALL};
+
+mod probes;
 
 /// The coupled right-hand side.
 #[derive(Debug, Clone)]
@@ -37,6 +39,10 @@ struct CoupledSystem {
     track: Track,
     contacts: WheelRailContacts,
     profiles: Vec<WheelProfile>,
+    /// The rail-top profile `η` on the line (MODEL.md "Real track").
+    rail_top: RailTop,
+    /// The longest step: how far ahead of the wheels `rail_top` is prepared.
+    max_step: f64,
     /// The sleepers the track state holds (MODEL.md "Running any distance").
     window: TrackWindow,
     initial_position: f64,
@@ -128,7 +134,8 @@ impl CoupledSystem {
             .map(|j| {
                 let shape = self.track.mode_shape_at(positions[j]);
                 self.track.rail_displacement(&track_state, &shape)
-                    + self.profiles[j].depth(rolled[j])
+                    + self.profiles[j].start_depth(rolled[j])
+                    + self.rail_top.eta(positions[j])
                     + hertz_compression(self.contacts.hertz_coefficient, loads[j])
             })
             .collect();
@@ -144,10 +151,13 @@ impl OdeSystem for CoupledSystem {
         let mut positions = std::mem::take(&mut self.positions);
         self.local_positions_into(self.rolled_at(time), &mut positions);
         let (vehicle_state, track_state) = state.split_at(self.track_start);
+        let travelled = self.rolled_at(time);
         for j in 0..positions.len() {
             let rolled = self.wheel_rolled_at(j, time);
+            // MODEL.md "Real track": the gap less `r_j(s_j)` and `η(x_j)` on the line.
+            let eta = self.rail_top.eta(self.position(travelled, j));
             self.tread[j] =
-                vehicle_state[self.vehicle.wheel_index(j)] - self.profiles[j].depth(rolled);
+                vehicle_state[self.vehicle.wheel_index(j)] - self.profiles[j].depth(rolled) - eta;
         }
         let (vehicle_rate, track_rate) = rate.split_at_mut(self.track_start);
         self.contacts.track_derivative(
@@ -170,6 +180,28 @@ impl OdeSystem for CoupledSystem {
         let centre = self.centre(self.rolled_at(time));
         self.window
             .follow(&mut self.track, &mut state[self.track_start..], centre);
+        self.prepare_rail_top(time);
+    }
+}
+
+impl CoupledSystem {
+    /// Readies `η` for the wheels over the step from `time` (MODEL.md "Real track"): the line
+    /// positions of the first and the last wheel at both ends of a longest step.
+    fn prepare_rail_top(&mut self, time: f64) {
+        if self.rail_top.is_flat() {
+            return;
+        }
+        let last = self.offsets.len() - 1;
+        let (now, next) = (self.rolled_at(time), self.rolled_at(time + self.max_step));
+        let ends = [
+            self.position(now, 0),
+            self.position(next, 0),
+            self.position(now, last),
+            self.position(next, last),
+        ];
+        let low = ends.iter().copied().fold(f64::INFINITY, f64::min);
+        let high = ends.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        self.rail_top.prepare(low, high);
     }
 }
 
@@ -199,12 +231,13 @@ impl ContactForcing for CoupledSystem {
         forces: &mut [f64],
     ) {
         let hertz = self.contacts.hertz_coefficient;
+        let travelled = self.rolled_at(time);
         for (j, force) in forces.iter_mut().enumerate() {
             let rolled = self.wheel_rolled_at(j, time);
-            *force = hertz_force(
-                hertz,
-                explicit[self.vehicle.wheel_index(j)] - self.profiles[j].depth(rolled) - rail[j],
-            );
+            let eta = self.rail_top.eta(self.position(travelled, j));
+            let tread =
+                explicit[self.vehicle.wheel_index(j)] - self.profiles[j].depth(rolled) - eta;
+            *force = hertz_force(hertz, tread - rail[j]);
         }
         let acceleration = self.motion.acceleration.at(time - self.step_start);
         self.vehicle
@@ -257,14 +290,7 @@ impl Monolithic {
             wheels,
             params.solver.max_step,
         )?;
-        let cars = params.consist.wheel_cars();
-        let profiles = cars
-            .iter()
-            .map(|&(k, j)| {
-                let car = &params.consist.cars[k];
-                WheelProfile::new(car.flats(j), car.vehicle.wheel_radius)
-            })
-            .collect();
+        let profiles = consist_wheel_profiles(&params.consist)?;
         let offsets = params.consist.wheel_offsets();
         // The quarter car's centre at t = 0 is its bogie centre, `x_0 − (l_f + l_r)/2`.
         let span = offsets[wheels - 1];
@@ -274,6 +300,8 @@ impl Monolithic {
             track_start,
             contacts: WheelRailContacts::new(params.contact.hertz_coefficient, modes, wheels),
             profiles,
+            rail_top: RailTop::new(&params.track.profile)?,
+            max_step: params.solver.max_step,
             window: TrackWindow::new(&params.track, initial_centre),
             initial_position: params.initial_position,
             offsets,
@@ -298,6 +326,8 @@ impl Monolithic {
                 }
             })
             .collect();
+        let mut system = system;
+        system.prepare_rail_top(0.0);
         let x0 = system.initial_position;
         system.check_static(x0)?;
         let mut blocks = system.vehicle.car_starts().to_vec();
@@ -367,6 +397,12 @@ impl Monolithic {
 
     pub fn max_step(&self) -> f64 {
         self.trajectory.max_step()
+    }
+
+    /// What the rail-top profile asked to be logged once since the last call (a measured file
+    /// that does not cover the wheels: η is zero beyond it).
+    pub fn take_profile_notice(&mut self) -> Option<String> {
+        self.system.rail_top.take_notice().map(|n| n.to_string())
     }
 
     /// Replaces the state (same layout and length as `state()`), e.g. to start off equilibrium.
@@ -501,6 +537,7 @@ impl Monolithic {
         let target = rail_end.map_or(end, |stop| start + stop.tau);
         let window = self.system.window.clone();
         self.system.motion.assign(motion);
+        self.system.prepare_rail_top(start);
         let result = self
             .trajectory
             .advance(&mut self.system, target, &self.watched);
@@ -542,12 +579,14 @@ impl Monolithic {
             .contacts
             .rail_displacement(&sys.track, track_state, wheel, local);
         let flat_depth = sys.profiles[wheel].depth(rolled);
+        let rail_profile = sys.rail_top.eta(position);
         let displacement = vehicle_state[sys.vehicle.wheel_index(wheel)];
         WheelOutputs {
             contact_force: hertz_force(
                 sys.contacts.hertz_coefficient,
-                displacement - rail - flat_depth,
+                displacement - rail - flat_depth - rail_profile,
             ),
+            rail_profile,
             bearing_force: bearing[wheel],
             displacement,
             rail_displacement: rail,
@@ -592,92 +631,6 @@ impl Monolithic {
                 .collect(),
             cars,
             bogies,
-        }
-    }
-
-    /// A probe for sleeper `sleeper` of the line (sleeper `i` at `x = i·l_s`; on a fixed rail
-    /// only 1..N exist).
-    pub fn sleeper_probe(&self, sleeper: i64) -> Result<SleeperProbe, ModelError> {
-        self.system.window.check_sleeper(sleeper)?;
-        Ok(self.system.window.probe(&self.system.track, sleeper))
-    }
-
-    /// Makes `probe` fit the window as it is now (after the window moved).
-    pub fn refresh_probe(&self, probe: &mut SleeperProbe) {
-        if probe.offset != self.system.window.offset() {
-            *probe = self
-                .system
-                .window
-                .probe(&self.system.track, probe.line_sleeper);
-        }
-    }
-
-    /// A probe for `detector` on the line (validated; a crib the window does not hold reads
-    /// 0), with the work space of its readings.
-    pub fn detector_probe(&self, detector: &Detector) -> Result<DetectorProbe, ModelError> {
-        detector.validate(self.system.track.params().sleeper_spacing)?;
-        Ok(self.system.track.detector_probe(
-            detector,
-            self.system.window.offset(),
-            self.trajectory.state().len(),
-        ))
-    }
-
-    /// What each crib of the probed detector reads now (N, front of the line first): the
-    /// equilibrium of the rail between its gauges (`ShearMethod::Equilibrium`,
-    /// docs/design/detector.md), 0 for a crib the window does not hold. The probe follows the
-    /// window by itself; nothing is allocated.
-    pub fn detector_readings<'p>(&mut self, probe: &'p mut DetectorProbe) -> &'p [f64] {
-        self.detector_readings_by(probe, ShearMethod::Equilibrium)
-    }
-
-    /// `detector_readings` by the method `method`. The equilibrium takes the rail's modal
-    /// accelerations and the contact forces from one evaluation of the right-hand side at the
-    /// current state (which changes nothing of the run).
-    pub fn detector_readings_by<'p>(
-        &mut self,
-        probe: &'p mut DetectorProbe,
-        method: ShearMethod,
-    ) -> &'p [f64] {
-        let offset = self.system.window.offset();
-        if probe.offset != offset {
-            self.system.track.fit_detector(probe, offset);
-        }
-        let track_start = self.system.track_start;
-        let state = self.trajectory.state();
-        match method {
-            ShearMethod::Series => self
-                .system
-                .track
-                .detector_series_readings(&state[track_start..], probe),
-            ShearMethod::Equilibrium => {
-                let mut rate = std::mem::take(&mut probe.rate);
-                rate.resize(state.len(), 0.0);
-                self.system
-                    .derivative(self.trajectory.time(), state, &mut rate);
-                let sys = &self.system;
-                sys.track.detector_equilibrium_readings(
-                    &rate[track_start..],
-                    &sys.positions,
-                    &sys.forces,
-                    probe,
-                );
-                probe.rate = rate;
-            }
-        }
-        probe.readings()
-    }
-
-    /// Pad and ballast forces and displacements at the probed sleeper (0 while the window does
-    /// not hold it: the track there is at rest).
-    pub fn sleeper_response(&self, probe: &SleeperProbe) -> SleeperResponse {
-        let state = &self.trajectory.state()[self.system.track_start..];
-        let track = &self.system.track;
-        if probe.offset == self.system.window.offset() {
-            track.sleeper_response(state, probe)
-        } else {
-            let fresh = self.system.window.probe(track, probe.line_sleeper);
-            track.sleeper_response(state, &fresh)
         }
     }
 }

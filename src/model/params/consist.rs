@@ -12,6 +12,7 @@ use super::checks::{
 };
 use super::contact::{validate_hertz_coefficient, ContactParams};
 use super::flats::{validate_flats, Flat};
+use super::polygons::{validate_polygons, Polygon};
 use super::solver::SolverParams;
 use super::track::TrackParams;
 use super::vehicle::VehicleParams;
@@ -87,6 +88,10 @@ pub struct Car {
     /// are perfect).
     #[serde(default)]
     pub wheel_flats: Vec<Vec<Flat>>,
+    /// Polygon orders of each of the car's wheels, front to rear (MODEL.md "Real track";
+    /// fewer entries than wheels: the others are round).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub wheel_polygons: Vec<Vec<Polygon>>,
 }
 
 impl Car {
@@ -96,6 +101,7 @@ impl Car {
             vehicle,
             wagon: None,
             wheel_flats: Vec::new(),
+            wheel_polygons: Vec::new(),
         }
     }
 
@@ -110,6 +116,7 @@ impl Car {
             vehicle,
             wagon: Some(WagonBody::default()),
             wheel_flats: Vec::new(),
+            wheel_polygons: Vec::new(),
         }
     }
 
@@ -149,6 +156,11 @@ impl Car {
     pub fn flats(&self, wheel: usize) -> &[Flat] {
         self.wheel_flats.get(wheel).map_or(&[], Vec::as_slice)
     }
+
+    /// The polygon orders of wheel `wheel` (0-based within the car).
+    pub fn polygons(&self, wheel: usize) -> &[Polygon] {
+        self.wheel_polygons.get(wheel).map_or(&[], Vec::as_slice)
+    }
 }
 
 /// A vehicle made of cars, front to rear (MODEL.md "Wagons and trains"). Either one quarter
@@ -165,6 +177,16 @@ impl Consist {
         let mut car = Car::quarter_car(vehicle.clone());
         car.wheel_flats = wheel_flats.to_vec();
         Consist { cars: vec![car] }
+    }
+
+    /// This consist with the quarter car's (or the first car's) wheels `0..2` out of round.
+    pub fn with_polygons(mut self, wheel_polygons: &[Vec<Polygon>; 2]) -> Self {
+        if let Some(car) = self.cars.first_mut() {
+            if wheel_polygons.iter().any(|p| !p.is_empty()) {
+                car.wheel_polygons = wheel_polygons.to_vec();
+            }
+        }
+        self
     }
 
     /// `count` copies of `car`, one behind the other.
@@ -274,9 +296,24 @@ impl Consist {
                     ),
                 ));
             }
+            if car.wheel_polygons.len() > car.wheel_count() {
+                return Err(reject(
+                    self.car_parameter(k, "wheelPolygons"),
+                    format!(
+                        "polygons are given for {} wheels, the car has {}",
+                        car.wheel_polygons.len(),
+                        car.wheel_count()
+                    ),
+                ));
+            }
             let circumference = car.vehicle.wheel_circumference();
             for j in 0..car.wheel_count() {
                 validate_flats(first_wheel + j + 1, car.flats(j), circumference)?;
+                validate_polygons(
+                    first_wheel + j + 1,
+                    car.polygons(j),
+                    car.vehicle.wheel_radius,
+                )?;
             }
             first_wheel += car.wheel_count();
         }

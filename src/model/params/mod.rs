@@ -11,6 +11,8 @@ mod defect_file;
 mod detector;
 mod flats;
 pub mod limits;
+mod polygons;
+mod profile;
 mod solver;
 mod supports;
 mod track;
@@ -23,6 +25,8 @@ pub use contact::{validate_hertz_coefficient, ContactParams};
 pub use defect_file::{DefectFile, DefectFileError, DefectFileProblem, DEFECT_COLUMNS};
 pub use detector::{Detector, DEFAULT_GAUGE_OFFSET, MAX_CRIBS};
 pub use flats::{validate_flats, Flat, MAX_FLATS_PER_WHEEL};
+pub use polygons::{validate_polygons, Polygon, MAX_POLYGONS_PER_WHEEL, MAX_POLYGON_ORDER};
+pub use profile::{ProfileSpectrum, TrackProfile, MAX_PROFILE_SCALE, PROFILE_WAVELENGTH_LIMITS};
 pub use solver::{validate_max_step, SolverMethod, SolverParams, MIN_MAX_STEP};
 pub use supports::{SupportDefect, MAX_GAP, MAX_LINE_SLEEPER};
 pub use track::{
@@ -47,6 +51,9 @@ pub struct Parameters {
     pub contact: ContactParams,
     /// Flats of the front (index 0) and rear (index 1) wheel.
     pub wheel_flats: [Vec<Flat>; 2],
+    /// Polygon orders of the front (index 0) and rear (index 1) wheel (MODEL.md "Real track").
+    #[serde(default, skip_serializing_if = "no_polygons")]
+    pub wheel_polygons: [Vec<Polygon>; 2],
     /// Speed at t = 0 (m/s), used for the quasi-static moving start.
     pub speed: f64,
     /// Forward acceleration at t = 0 (m/s², negative when braking): the static equilibrium
@@ -82,6 +89,9 @@ impl Parameters {
         for (index, flats) in self.wheel_flats.iter().enumerate() {
             validate_flats(index + 1, flats, circumference)?;
         }
+        for (index, polygons) in self.wheel_polygons.iter().enumerate() {
+            validate_polygons(index + 1, polygons, self.vehicle.wheel_radius)?;
+        }
         validate_on_track(
             "vehicle.initialPosition",
             self.vehicle.initial_position,
@@ -91,11 +101,16 @@ impl Parameters {
     }
 }
 
+fn no_polygons(polygons: &[Vec<Polygon>; 2]) -> bool {
+    polygons.iter().all(Vec::is_empty)
+}
+
 impl From<&Parameters> for ConsistParameters {
     /// The quarter car of `params` as a consist of one car.
     fn from(params: &Parameters) -> Self {
         ConsistParameters {
-            consist: Consist::quarter_car(&params.vehicle, &params.wheel_flats),
+            consist: Consist::quarter_car(&params.vehicle, &params.wheel_flats)
+                .with_polygons(&params.wheel_polygons),
             initial_position: params.vehicle.initial_position,
             track: params.track.clone(),
             contact: params.contact.clone(),

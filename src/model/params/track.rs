@@ -2,6 +2,7 @@
 
 use super::checks::{finite, non_negative_at_most, positive_at_most, reject, ParameterError};
 use super::limits::{DAMPING, STIFFNESS};
+use super::profile::TrackProfile;
 use super::supports::{SupportDefect, MAX_GAP, MAX_LINE_SLEEPER};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
@@ -61,6 +62,10 @@ pub struct TrackParams {
     /// stiffness and damping (MODEL.md "Support defects"); empty for the uniform track.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub defects: Vec<SupportDefect>,
+    /// The rail-top profile `η(x)` along the line (MODEL.md "Real track"); the default is the
+    /// perfect rail.
+    #[serde(default, skip_serializing_if = "TrackProfile::is_default")]
+    pub profile: TrackProfile,
 }
 
 fn travelling_by_default() -> bool {
@@ -106,6 +111,7 @@ impl Default for TrackParams {
             mode_count: 100,
             travelling: true,
             defects: Vec::new(),
+            profile: TrackProfile::default(),
         }
     }
 }
@@ -196,6 +202,7 @@ impl TrackParams {
                 ),
             ));
         }
+        self.profile.validate()?;
         validate_defects(&self.defects, self)
     }
 

@@ -12,6 +12,7 @@ use crate::model::numerics::exponential::ContactForcing;
 use crate::model::numerics::{OdeSystem, TrackScheme};
 use crate::model::outputs::ContactOutputs;
 use crate::model::params::{self, ContactParams, SolverParams, TrackParams};
+use crate::model::rail_top::RailTop;
 use crate::model::signal::InputSignal;
 use crate::model::track::Track;
 use crate::model::trajectory::Trajectory;
@@ -34,6 +35,10 @@ struct TrackEquations {
     positions: Vec<InputSignal>,
     /// Added to the tread inputs to make them absolute (see `TrackSubsystem::new`).
     tread_offset: Vec<f64>,
+    /// The rail-top profile `η` on the line (MODEL.md "Real track"), and the longest step,
+    /// how far ahead of the ports it is prepared.
+    rail_top: RailTop,
+    max_step: f64,
     step_start: f64,
     /// The sleepers the track state holds; it follows the wheel positions.
     window: TrackWindow,
@@ -51,6 +56,28 @@ impl TrackEquations {
         let last = self.positions.len() - 1;
         0.5 * (self.positions[0].at(tau) + self.positions[last].at(tau))
     }
+
+    /// Readies `η` for the ports over the step from `time`: the line positions of the first
+    /// and the last port at both ends of a longest step.
+    fn prepare_rail_top(&mut self, time: f64) {
+        if self.rail_top.is_flat() {
+            return;
+        }
+        let (now, next) = (
+            time - self.step_start,
+            time - self.step_start + self.max_step,
+        );
+        let last = self.positions.len() - 1;
+        let ends = [
+            self.positions[0].at(now),
+            self.positions[0].at(next),
+            self.positions[last].at(now),
+            self.positions[last].at(next),
+        ];
+        let low = ends.iter().copied().fold(f64::INFINITY, f64::min);
+        let high = ends.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        self.rail_top.prepare(low, high);
+    }
 }
 
 impl OdeSystem for TrackEquations {
@@ -58,8 +85,11 @@ impl OdeSystem for TrackEquations {
     fn derivative(&mut self, time: f64, state: &[f64], rate: &mut [f64]) {
         let tau = time - self.step_start;
         for j in 0..self.positions.len() {
-            self.local[j] = self.window.local(self.positions[j].at(tau));
-            self.absolute_tread[j] = self.tread[j].at(tau) + self.tread_offset[j];
+            let x = self.positions[j].at(tau);
+            self.local[j] = self.window.local(x);
+            // MODEL.md "Real track": the gap less `η(x_j)` on the line.
+            self.absolute_tread[j] =
+                self.tread[j].at(tau) + self.tread_offset[j] - self.rail_top.eta(x);
         }
         self.contacts.track_derivative(
             &mut self.track,
@@ -75,6 +105,7 @@ impl OdeSystem for TrackEquations {
     fn between_steps(&mut self, time: f64, state: &mut [f64]) {
         let centre = self.centre_at(time - self.step_start);
         self.window.follow(&mut self.track, state, centre);
+        self.prepare_rail_top(time);
     }
 }
 
@@ -109,10 +140,9 @@ impl ContactForcing for TrackEquations {
         let tau = time - self.step_start;
         let hertz = self.contacts.hertz_coefficient;
         for (j, force) in forces.iter_mut().enumerate() {
-            *force = hertz_force(
-                hertz,
-                self.tread[j].at(tau) + self.tread_offset[j] - rail[j],
-            );
+            let eta = self.rail_top.eta(self.positions[j].at(tau));
+            let tread = self.tread[j].at(tau) + self.tread_offset[j] - eta;
+            *force = hertz_force(hertz, tread - rail[j]);
         }
     }
 }
@@ -190,6 +220,10 @@ impl TrackSubsystem {
             )?;
         }
         check_speed(&InputSignal::held(speed), 0.0)?;
+        let mut rail_top = RailTop::new(&track_params.profile)?;
+        let low = positions.iter().copied().fold(f64::INFINITY, f64::min);
+        let high = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        rail_top.prepare(low, high);
         let mut track = Track::new(track_params);
         // On the line the window starts where the wheels are (at o = 0 when that holds them);
         // on a fixed rail they must be on it.
@@ -221,6 +255,7 @@ impl TrackSubsystem {
         let mut tread_now = vec![0.0; ports];
         for j in 0..ports {
             let absolute = track.rail_displacement(&state, &track.mode_shape_at(local[j]))
+                + rail_top.eta(positions[j])
                 + hertz_compression(contact.hertz_coefficient, static_loads[j]);
             match tread_datum {
                 Some(datum) => {
@@ -242,6 +277,8 @@ impl TrackSubsystem {
                 tread: tread_now.iter().map(|&u| InputSignal::held(u)).collect(),
                 positions: positions.iter().map(|&x| InputSignal::held(x)).collect(),
                 tread_offset,
+                rail_top,
+                max_step,
                 step_start: 0.0,
                 window,
                 local: vec![0.0; ports],
@@ -252,6 +289,12 @@ impl TrackSubsystem {
             tread_now,
             positions_now: positions.to_vec(),
         })
+    }
+
+    /// What the rail-top profile asked to be logged once since the last call (a measured file
+    /// that does not cover the wheels: η is zero beyond it).
+    pub fn take_profile_notice(&mut self) -> Option<String> {
+        self.equations.rail_top.take_notice().map(|n| n.to_string())
     }
 
     /// Number of wheel ports.
@@ -295,7 +338,10 @@ impl TrackSubsystem {
         self.positions_now
             .iter()
             .zip(slope)
-            .map(|(&x, slope)| self.rail_velocity_at(x) + speed * slope)
+            .map(|(&x, slope)| {
+                let eta_slope = self.equations.rail_top.slope(x);
+                self.rail_velocity_at(x) + speed * (slope + eta_slope)
+            })
             .collect()
     }
 
@@ -373,6 +419,7 @@ impl TrackSubsystem {
         self.equations.tread.copy_from_slice(tread);
         self.equations.positions.copy_from_slice(positions);
         self.equations.step_start = start;
+        self.equations.prepare_rail_top(start);
         let tau = match self
             .trajectory
             .advance(&mut self.equations, target, &WATCHED_RAIL)
@@ -493,13 +540,20 @@ impl TrackSubsystem {
 
     fn compressions(&self, tread: &[f64], positions: &[f64]) -> Vec<f64> {
         let rail = self.port_rail_displacements_at(positions);
-        let offset = &self.equations.tread_offset;
+        let eq = &self.equations;
         tread
             .iter()
-            .zip(offset)
+            .zip(&eq.tread_offset)
+            .zip(positions)
             .zip(rail)
-            .map(|((u, offset), rail)| u + offset - rail)
+            .map(|(((u, offset), &x), rail)| u + offset - eq.rail_top.eta(x) - rail)
             .collect()
+    }
+
+    /// `η(x)` (m, positive down) at each given line position (MODEL.md "Real track").
+    pub fn rail_profile_at(&self, positions: &[f64]) -> Vec<f64> {
+        let eq = &self.equations;
+        positions.iter().map(|&x| eq.rail_top.eta(x)).collect()
     }
 
     /// Every port's contact force at the current state and inputs.
@@ -532,13 +586,18 @@ impl TrackSubsystem {
     pub fn port_contact_outputs_at(&self, tread: &[f64], positions: &[f64]) -> Vec<ContactOutputs> {
         let forces = self.port_contact_forces_at(tread, positions);
         let rail = self.port_rail_displacements_at(positions);
+        let profile = self.rail_profile_at(positions);
         forces
             .into_iter()
             .zip(rail)
-            .map(|(contact_force, rail_displacement)| ContactOutputs {
-                contact_force,
-                rail_displacement,
-            })
+            .zip(profile)
+            .map(
+                |((contact_force, rail_displacement), rail_profile)| ContactOutputs {
+                    contact_force,
+                    rail_displacement,
+                    rail_profile,
+                },
+            )
             .collect()
     }
 
@@ -604,8 +663,10 @@ impl TrackSubsystem {
             .iter()
             .enumerate()
             .map(|(j, &rate)| {
-                let rail_rate = self.rail_velocity_at(self.positions_now[j]);
-                k[j] * (rate - rail_rate - speed * slope[j])
+                let x = self.positions_now[j];
+                let rail_rate = self.rail_velocity_at(x);
+                let eta_slope = self.equations.rail_top.slope(x);
+                k[j] * (rate - rail_rate - speed * (slope[j] + eta_slope))
             })
             .collect()
     }

@@ -5,7 +5,7 @@
 use std::borrow::Cow;
 
 use crate::model::consist::ConsistVehicle;
-use crate::model::defects::WheelProfile;
+use crate::model::defects::{consist_wheel_profiles, WheelProfile};
 use crate::model::error::ModelError;
 use crate::model::guards::{check_dynamic_state, check_speed, check_wheel_input, Watched};
 use crate::model::motion::{ConsistMotion, Motion};
@@ -166,14 +166,7 @@ impl VehicleSubsystem {
         let mut state = vehicle.static_state(wheel_centres, acceleration);
         vehicle.set_rigid_rates(&mut state, wheel_rates);
         let loads = vehicle.static_wheel_loads(acceleration);
-        let profiles = consist
-            .wheel_cars()
-            .iter()
-            .map(|&(k, j)| {
-                let car = &consist.cars[k];
-                WheelProfile::new(car.flats(j), car.vehicle.wheel_radius)
-            })
-            .collect();
+        let profiles = consist_wheel_profiles(consist)?;
         let watched = vehicle.watched();
         let len = vehicle.state_len();
         Ok(VehicleSubsystem {
