@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{54e26d58-a4a4-8ce5-f50b-a29b5ac330c0}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle" guid="{11a21f60-252d-13fd-9bf7-88519b18f902}" description="Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -277,6 +277,78 @@
     <!-- 56 -->
     <ScalarVariable name="bogie.pitch" valueReference="55" description="Bogie pitch angle psi (positive lowers the front)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="wheel[1].polygon[1].order" valueReference="56" description="Order n of polygon 1 on the front wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="wheel[1].polygon[1].amplitude" valueReference="57" description="Amplitude a of polygon 1 on the front wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="wheel[1].polygon[1].phase" valueReference="58" description="Phase of polygon 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="wheel[1].polygon[2].order" valueReference="59" description="Order n of polygon 2 on the front wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="wheel[1].polygon[2].amplitude" valueReference="60" description="Amplitude a of polygon 2 on the front wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="wheel[1].polygon[2].phase" valueReference="61" description="Phase of polygon 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="wheel[1].polygon[3].order" valueReference="62" description="Order n of polygon 3 on the front wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="wheel[1].polygon[3].amplitude" valueReference="63" description="Amplitude a of polygon 3 on the front wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="wheel[1].polygon[3].phase" valueReference="64" description="Phase of polygon 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="wheel[2].polygon[1].order" valueReference="65" description="Order n of polygon 1 on the rear wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="wheel[2].polygon[1].amplitude" valueReference="66" description="Amplitude a of polygon 1 on the rear wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="wheel[2].polygon[1].phase" valueReference="67" description="Phase of polygon 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="wheel[2].polygon[2].order" valueReference="68" description="Order n of polygon 2 on the rear wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="wheel[2].polygon[2].amplitude" valueReference="69" description="Amplitude a of polygon 2 on the rear wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="wheel[2].polygon[2].phase" valueReference="70" description="Phase of polygon 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="wheel[2].polygon[3].order" valueReference="71" description="Order n of polygon 3 on the rear wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="wheel[2].polygon[3].amplitude" valueReference="72" description="Amplitude a of polygon 3 on the rear wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="wheel[2].polygon[3].phase" valueReference="73" description="Phase of polygon 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -9,6 +9,7 @@ pub mod consist_vehicle;
 pub mod documentation;
 pub mod parameters;
 pub mod ported_track;
+pub mod real_track;
 #[cfg(any(test, feature = "toy-fmu"))]
 pub mod toy;
 pub mod track;

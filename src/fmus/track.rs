@@ -6,6 +6,7 @@ use std::sync::OnceLock;
 
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
+use super::real_track::{self, PORT_RAIL_PROFILE};
 use super::{Input, Monitor, Output, OutputBlock, Table, MONITOR, SPEED};
 use crate::fmi::{
     Causality, DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability,
@@ -69,6 +70,7 @@ struct Layout {
     contact_force: [usize; 2],
     rail_displacement: [usize; 2],
     monitor: OutputBlock<SleeperResponse>,
+    rail_profile: [usize; 2],
 }
 
 fn build() -> (FmuDescription, Layout) {
@@ -110,6 +112,11 @@ fn build() -> (FmuDescription, Layout) {
     let monitor = table.outputs(MONITOR, None);
     // Last, so that adding it moved no value reference of the variables before it.
     table.push(parameters::solver_method_variable());
+    // The real track (MODEL.md "Real track", "Support defects"), after every earlier variable.
+    // The polygons are the wheels' (Vehicle.fmu): they are in the tread displacement input.
+    table.extend(real_track::profile_variables());
+    table.extend(real_track::defect_variables());
+    let rail_profile = [1, 2].map(|wheel| table.output(&PORT_RAIL_PROFILE, Some(wheel)));
     let description = super::fmu_description(
         "Track",
         "Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, \
@@ -127,6 +134,7 @@ fn build() -> (FmuDescription, Layout) {
         contact_force,
         rail_displacement,
         monitor,
+        rail_profile,
     };
     (description, layout)
 }
@@ -150,6 +158,8 @@ impl FmuAdapter for Track {
         parameters::read_reals(SOLVER, values, &mut params)?;
         parameters::read_track_integers(values, &mut params)?;
         parameters::read_solver_method(values, &mut params)?;
+        real_track::read_profile(values, &mut params.track.profile)?;
+        params.track.defects = real_track::read_defects(values)?;
         let read = |indices: [usize; 2]| -> Result<[f64; 2], String> {
             Ok([values.real_at(indices[0])?, values.real_at(indices[1])?])
         };
@@ -267,8 +277,9 @@ impl Simulation for TrackSimulation {
         Ok(())
     }
 
-    /// Exact direct dependences: `∂P_j/∂u_j = k_H`, `∂P_j/∂x_j = −k_H ∂w_r/∂x`,
-    /// `∂w_r(x_j)/∂x_j = ∂w_r/∂x`, at the state and the inputs as they are now.
+    /// Exact direct dependences: `∂P_j/∂u_j = k_H`, `∂P_j/∂x_j = −k_H (∂w_r/∂x + dη/dx)`,
+    /// `∂w_r(x_j)/∂x_j = ∂w_r/∂x`, `∂η(x_j)/∂x_j = dη/dx`, at the state and the inputs as they
+    /// are now.
     fn partial_derivative(
         &self,
         values: &Values,
@@ -284,11 +295,12 @@ impl Simulation for TrackSimulation {
             values.real_at(self.layout.position[1])?,
         ];
         for j in 0..2 {
-            let (force, rail) = (
+            let (force, rail, profile) = (
                 self.layout.contact_force[j],
                 self.layout.rail_displacement[j],
+                self.layout.rail_profile[j],
             );
-            if output != force && output != rail {
+            if output != force && output != rail && output != profile {
                 continue;
             }
             if input == self.layout.tread[j] && output == force {
@@ -296,10 +308,15 @@ impl Simulation for TrackSimulation {
             }
             if input == self.layout.position[j] {
                 let slope = self.model.rail_slopes_at(positions)[j];
+                let profile_slope = self.model.rail_profile_slopes_at(&positions)[j];
                 if output == rail {
                     return Ok(slope);
                 }
-                return Ok(-self.model.contact_stiffness_at(tread, positions)[j] * slope);
+                if output == profile {
+                    return Ok(profile_slope);
+                }
+                let stiffness = self.model.contact_stiffness_at(tread, positions)[j];
+                return Ok(-stiffness * (slope + profile_slope));
             }
         }
         Ok(0.0)
@@ -315,6 +332,7 @@ impl Simulation for TrackSimulation {
             for (output, index) in [
                 (&CONTACT_FORCE, self.layout.contact_force[j]),
                 (&RAIL_DISPLACEMENT, self.layout.rail_displacement[j]),
+                (&PORT_RAIL_PROFILE, self.layout.rail_profile[j]),
             ] {
                 super::publish(values, index, (output.value)(contact));
             }

@@ -6,14 +6,16 @@ use std::sync::OnceLock;
 
 use super::documentation;
 use super::parameters::{self, SOLVER, VEHICLE};
+use super::real_track;
 use super::{Input, Output, OutputBlock, Table, ACCELERATION, SLIP_VELOCITY, SPEED};
 use crate::fmi::{
     Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
 };
-use crate::model::defects::WheelProfile;
+use crate::model::defects::consist_wheel_profiles;
+use crate::model::params::Consist;
 use crate::model::split::VehicleSubsystem;
 use crate::model::vehicle::Vehicle as VehicleEquations;
-use crate::model::{BodyOutputs, Motion, Parameters, VehicleWheelOutputs};
+use crate::model::{BodyOutputs, ConsistMotion, Motion, Parameters, VehicleWheelOutputs};
 
 pub struct Vehicle;
 
@@ -123,6 +125,11 @@ fn build() -> (FmuDescription, Layout) {
     let slip = table.wheel_inputs(&SLIP_VELOCITY, defaults.slip);
     let wheels = table.wheel_outputs(WHEEL_OUTPUTS);
     let body = table.body_outputs(", in the vehicle datum");
+    // Out-of-round wheels (MODEL.md "Real track"), after every earlier variable: a wheel's
+    // polygons are in its tread displacement, as its flats are.
+    table.extend(real_track::polygon_variables(2, |wheel| {
+        if wheel == 1 { "front" } else { "rear" }.to_owned()
+    }));
     let description = super::fmu_description(
         "Vehicle",
         "Freight car, 5-DOF pitch-plane quarter car with wheel flats: takes contact \
@@ -167,19 +174,36 @@ impl FmuAdapter for Vehicle {
             values.real_at(layout.slip[0])?,
             values.real_at(layout.slip[1])?,
         ]);
+        let polygons = real_track::read_polygons(values, 2)?;
+        let polygons = [0, 1].map(|j| polygons.get(j).cloned().unwrap_or_default());
+        let consist =
+            Consist::quarter_car(&params.vehicle, &params.wheel_flats).with_polygons(&polygons);
         // Datum: the static equilibrium with the treads at 0, i.e. the wheel centres at the
-        // defect depth under them at t = 0.
-        let centres = [0, 1].map(|j| {
-            WheelProfile::new(&params.wheel_flats[j], params.vehicle.wheel_radius).depth(0.0)
-        });
-        let model = VehicleSubsystem::with_motion(
-            &params.vehicle,
-            &params.wheel_flats,
-            motion,
-            params.solver.max_step,
-            centres,
-            [0.0; 2],
-        )
+        // defect depth (flats and polygons) under them at t = 0.
+        let centres: Vec<f64> = consist_wheel_profiles(&consist)
+            .map_err(|e| e.to_string())?
+            .iter()
+            .map(|profile| profile.depth(0.0))
+            .collect();
+        let model = if polygons.iter().all(Vec::is_empty) {
+            VehicleSubsystem::with_motion(
+                &params.vehicle,
+                &params.wheel_flats,
+                motion,
+                params.solver.max_step,
+                [centres[0], centres[1]],
+                [0.0; 2],
+            )
+        } else {
+            VehicleSubsystem::with_consist(
+                &consist,
+                params.vehicle.initial_position,
+                &ConsistMotion::from(motion),
+                params.solver.max_step,
+                &centres,
+                &[0.0; 2],
+            )
+        }
         .map_err(|e| e.to_string())?;
         Ok(Box::new(VehicleSimulation {
             model,

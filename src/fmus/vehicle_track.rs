@@ -4,6 +4,7 @@ use std::sync::OnceLock;
 
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
+use super::real_track;
 use super::{Monitor, Output, OutputBlock, Table, ACCELERATION, MONITOR, SLIP_VELOCITY, SPEED};
 use crate::fmi::{
     Causality, DomainEnd, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability,
@@ -91,6 +92,7 @@ struct Layout {
     wheels: [OutputBlock<WheelOutputs>; 2],
     body: OutputBlock<BodyOutputs>,
     monitor: OutputBlock<SleeperResponse>,
+    rail_profile: [OutputBlock<WheelOutputs>; 2],
 }
 
 fn build() -> (FmuDescription, Layout) {
@@ -125,6 +127,13 @@ fn build() -> (FmuDescription, Layout) {
     let monitor = table.outputs(MONITOR, None);
     // Last, so that adding it moved no value reference of the variables before it.
     table.push(parameters::solver_method_variable());
+    // The real track (MODEL.md "Real track", "Support defects"), after every earlier variable.
+    table.extend(real_track::profile_variables());
+    table.extend(real_track::defect_variables());
+    table.extend(real_track::polygon_variables(2, |wheel| {
+        if wheel == 1 { "front" } else { "rear" }.to_owned()
+    }));
+    let rail_profile = table.wheel_outputs(real_track::RAIL_PROFILE_OUTPUTS);
     let description = super::fmu_description(
         "VehicleTrack",
         "Freight car (5-DOF pitch-plane quarter car) on a ballasted track with \
@@ -141,6 +150,7 @@ fn build() -> (FmuDescription, Layout) {
         wheels,
         body,
         monitor,
+        rail_profile,
     };
     (description, layout)
 }
@@ -166,6 +176,11 @@ impl FmuAdapter for VehicleTrack {
         parameters::read_track_integers(values, &mut params)?;
         parameters::read_solver_method(values, &mut params)?;
         parameters::read_flats(values, &mut params)?;
+        real_track::read_profile(values, &mut params.track.profile)?;
+        params.track.defects = real_track::read_defects(values)?;
+        let [front, rear] = <[Vec<_>; 2]>::try_from(real_track::read_polygons(values, 2)?)
+            .map_err(|_| "two wheels' polygons".to_owned())?;
+        params.wheel_polygons = [front, rear];
         params.speed = values.real_at(layout.speed)?;
         // The acceleration at initialization is a constant one the equilibrium holds.
         params.acceleration = values.real_at(layout.acceleration)?;
@@ -238,6 +253,9 @@ impl Simulation for VehicleTrackSimulation {
     fn write_outputs(&self, values: &mut Values) {
         let outputs = self.model.outputs();
         for (block, wheel) in self.layout.wheels.iter().zip(&outputs.wheels) {
+            block.write(values, wheel);
+        }
+        for (block, wheel) in self.layout.rail_profile.iter().zip(&outputs.wheels) {
             block.write(values, wheel);
         }
         self.layout.body.write(values, &outputs.body);

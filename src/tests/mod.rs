@@ -7,4 +7,5 @@ mod driver;
 mod enumerations;
 mod fmi_layer;
 mod fmu_state;
+mod real_track;
 mod reset_and_outputs;

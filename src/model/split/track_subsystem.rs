@@ -550,6 +550,12 @@ impl TrackSubsystem {
             .collect()
     }
 
+    /// `dη/dx` at each given line position.
+    pub fn rail_profile_slopes_at(&self, positions: &[f64]) -> Vec<f64> {
+        let eq = &self.equations;
+        positions.iter().map(|&x| eq.rail_top.slope(x)).collect()
+    }
+
     /// `η(x)` (m, positive down) at each given line position (MODEL.md "Real track").
     pub fn rail_profile_at(&self, positions: &[f64]) -> Vec<f64> {
         let eq = &self.equations;
