@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Track4" guid="{0f3d6586-b216-d6b9-3744-f8b1c2e5862a}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz contact for four wheels: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Track4" guid="{ff72717f-8142-4e14-b662-db2292efa4ed}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz contact for four wheels: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Track4" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -51,6 +51,19 @@
       <Enumeration>
         <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta on the whole state (the paper&apos;s scheme); the stiffest rail mode bounds solver.maxStep"/>
         <Item name="exponential" value="2" description="Fourth-order exponential Runge-Kutta: each linear track block is propagated exactly, so any track.modeCount runs at any solver.maxStep"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ProfileSpectrum" description="Spectral density a rail-top profile is generated from (MODEL.md &quot;Real track&quot;)">
+      <Enumeration>
+        <Item name="none" value="0" description="No generated profile"/>
+        <Item name="fra1" value="1" description="FRA track class 1 (Fryba), band 1.524-304.8 m"/>
+        <Item name="fra2" value="2" description="FRA track class 2"/>
+        <Item name="fra3" value="3" description="FRA track class 3"/>
+        <Item name="fra4" value="4" description="FRA track class 4"/>
+        <Item name="fra5" value="5" description="FRA track class 5"/>
+        <Item name="fra6" value="6" description="FRA track class 6 (the best)"/>
+        <Item name="germanLow" value="7" description="German high-speed spectrum, low disturbance, band 3-150 m"/>
+        <Item name="germanHigh" value="8" description="German high-speed spectrum, high disturbance"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -246,6 +259,138 @@
     <ScalarVariable name="monitor.ballastDisplacement" valueReference="45" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="track.profile.spectrum" valueReference="46" description="Spectrum the rail-top profile eta(x) is generated from, by seed, for any distance (none = 0, fra1..fra6 = 1..6, germanLow = 7, germanHigh = 8)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ProfileSpectrum" start="0"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="track.profile.seed" valueReference="47" description="Seed of the generated rail-top profile: eta depends on x and the seed alone" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="track.profile.minWavelength" valueReference="48" description="Shortest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="track.profile.maxWavelength" valueReference="49" description="Longest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="track.profile.scale" valueReference="50" description="Factor on the rail-top profile eta (measured and generated alike; 0 = a perfect rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="track.defect[1].sleeper" valueReference="51" description="Sleeper i of the line (at x = i l_s) with support defect 1; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="track.defect[1].gap" valueReference="52" description="Gap under the sleeper of defect 1 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="track.defect[1].padStiffnessFactor" valueReference="53" description="Factor on the rail pad stiffness K_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="track.defect[1].padDampingFactor" valueReference="54" description="Factor on the rail pad damping C_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="track.defect[1].ballastStiffnessFactor" valueReference="55" description="Factor on the ballast stiffness K_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="track.defect[1].ballastDampingFactor" valueReference="56" description="Factor on the ballast damping C_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="track.defect[2].sleeper" valueReference="57" description="Sleeper i of the line (at x = i l_s) with support defect 2; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="track.defect[2].gap" valueReference="58" description="Gap under the sleeper of defect 2 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="track.defect[2].padStiffnessFactor" valueReference="59" description="Factor on the rail pad stiffness K_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="track.defect[2].padDampingFactor" valueReference="60" description="Factor on the rail pad damping C_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="track.defect[2].ballastStiffnessFactor" valueReference="61" description="Factor on the ballast stiffness K_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="track.defect[2].ballastDampingFactor" valueReference="62" description="Factor on the ballast damping C_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="track.defect[3].sleeper" valueReference="63" description="Sleeper i of the line (at x = i l_s) with support defect 3; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="track.defect[3].gap" valueReference="64" description="Gap under the sleeper of defect 3 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="track.defect[3].padStiffnessFactor" valueReference="65" description="Factor on the rail pad stiffness K_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="track.defect[3].padDampingFactor" valueReference="66" description="Factor on the rail pad damping C_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="track.defect[3].ballastStiffnessFactor" valueReference="67" description="Factor on the ballast stiffness K_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="track.defect[3].ballastDampingFactor" valueReference="68" description="Factor on the ballast damping C_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="track.defect[4].sleeper" valueReference="69" description="Sleeper i of the line (at x = i l_s) with support defect 4; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-3"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="track.defect[4].gap" valueReference="70" description="Gap under the sleeper of defect 4 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="track.defect[4].padStiffnessFactor" valueReference="71" description="Factor on the rail pad stiffness K_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="track.defect[4].padDampingFactor" valueReference="72" description="Factor on the rail pad damping C_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="track.defect[4].ballastStiffnessFactor" valueReference="73" description="Factor on the ballast stiffness K_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="track.defect[4].ballastDampingFactor" valueReference="74" description="Factor on the ballast damping C_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="wheel[1].railProfile" valueReference="75" description="Rail-top profile eta(x_j) at wheel 1&apos;s contact point (positive down: a dip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="wheel[2].railProfile" valueReference="76" description="Rail-top profile eta(x_j) at wheel 2&apos;s contact point (positive down: a dip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="wheel[3].railProfile" valueReference="77" description="Rail-top profile eta(x_j) at wheel 3&apos;s contact point (positive down: a dip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="wheel[4].railProfile" valueReference="78" description="Rail-top profile eta(x_j) at wheel 4&apos;s contact point (positive down: a dip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -262,6 +407,10 @@
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
+      <Unknown index="76" dependencies="26"/>
+      <Unknown index="77" dependencies="28"/>
+      <Unknown index="78" dependencies="30"/>
+      <Unknown index="79" dependencies="32"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="34" dependencies="25 26"/>
@@ -277,6 +426,10 @@
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
+      <Unknown index="76" dependencies="26"/>
+      <Unknown index="77" dependencies="28"/>
+      <Unknown index="78" dependencies="30"/>
+      <Unknown index="79" dependencies="32"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

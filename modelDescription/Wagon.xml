@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wagon" guid="{15e58446-0cca-8358-9b3f-981f1b4a895b}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) with wheel flats on its own: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Wagon" guid="{8785d406-4819-30fd-d505-836291f68a64}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) with wheel flats on its own: takes contact forces and speed, gives tread displacements and wheel positions (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Wagon" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -449,6 +449,150 @@
     <!-- 99 -->
     <ScalarVariable name="bogie[2].pitch" valueReference="98" description="Pitch angle psi of bogie 2 (positive lowers the front), the trailing bogie" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="wheel[1].polygon[1].order" valueReference="99" description="Order n of polygon 1 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="wheel[1].polygon[1].amplitude" valueReference="100" description="Amplitude a of polygon 1 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="wheel[1].polygon[1].phase" valueReference="101" description="Phase of polygon 1 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="wheel[1].polygon[2].order" valueReference="102" description="Order n of polygon 2 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="wheel[1].polygon[2].amplitude" valueReference="103" description="Amplitude a of polygon 2 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="wheel[1].polygon[2].phase" valueReference="104" description="Phase of polygon 2 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="wheel[1].polygon[3].order" valueReference="105" description="Order n of polygon 3 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="wheel[1].polygon[3].amplitude" valueReference="106" description="Amplitude a of polygon 3 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="wheel[1].polygon[3].phase" valueReference="107" description="Phase of polygon 3 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="wheel[2].polygon[1].order" valueReference="108" description="Order n of polygon 1 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="wheel[2].polygon[1].amplitude" valueReference="109" description="Amplitude a of polygon 1 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="wheel[2].polygon[1].phase" valueReference="110" description="Phase of polygon 1 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="wheel[2].polygon[2].order" valueReference="111" description="Order n of polygon 2 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="wheel[2].polygon[2].amplitude" valueReference="112" description="Amplitude a of polygon 2 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="wheel[2].polygon[2].phase" valueReference="113" description="Phase of polygon 2 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="wheel[2].polygon[3].order" valueReference="114" description="Order n of polygon 3 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="wheel[2].polygon[3].amplitude" valueReference="115" description="Amplitude a of polygon 3 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="wheel[2].polygon[3].phase" valueReference="116" description="Phase of polygon 3 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="wheel[3].polygon[1].order" valueReference="117" description="Order n of polygon 1 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="wheel[3].polygon[1].amplitude" valueReference="118" description="Amplitude a of polygon 1 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="wheel[3].polygon[1].phase" valueReference="119" description="Phase of polygon 1 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="wheel[3].polygon[2].order" valueReference="120" description="Order n of polygon 2 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="wheel[3].polygon[2].amplitude" valueReference="121" description="Amplitude a of polygon 2 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="wheel[3].polygon[2].phase" valueReference="122" description="Phase of polygon 2 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="wheel[3].polygon[3].order" valueReference="123" description="Order n of polygon 3 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="wheel[3].polygon[3].amplitude" valueReference="124" description="Amplitude a of polygon 3 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="wheel[3].polygon[3].phase" valueReference="125" description="Phase of polygon 3 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="wheel[4].polygon[1].order" valueReference="126" description="Order n of polygon 1 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="wheel[4].polygon[1].amplitude" valueReference="127" description="Amplitude a of polygon 1 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="wheel[4].polygon[1].phase" valueReference="128" description="Phase of polygon 1 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="wheel[4].polygon[2].order" valueReference="129" description="Order n of polygon 2 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="wheel[4].polygon[2].amplitude" valueReference="130" description="Amplitude a of polygon 2 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="wheel[4].polygon[2].phase" valueReference="131" description="Phase of polygon 2 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="wheel[4].polygon[3].order" valueReference="132" description="Order n of polygon 3 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="wheel[4].polygon[3].amplitude" valueReference="133" description="Amplitude a of polygon 3 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="wheel[4].polygon[3].phase" valueReference="134" description="Phase of polygon 3 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

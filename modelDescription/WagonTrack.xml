@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WagonTrack" guid="{4710eae6-14cb-5923-0eda-06fbd13a7376}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WagonTrack" guid="{c019809f-7534-fe46-b7d0-5ae2460339d5}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WagonTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -51,6 +51,19 @@
       <Enumeration>
         <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta on the whole state (the paper&apos;s scheme); the stiffest rail mode bounds solver.maxStep"/>
         <Item name="exponential" value="2" description="Fourth-order exponential Runge-Kutta: each linear track block is propagated exactly, so any track.modeCount runs at any solver.maxStep"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ProfileSpectrum" description="Spectral density a rail-top profile is generated from (MODEL.md &quot;Real track&quot;)">
+      <Enumeration>
+        <Item name="none" value="0" description="No generated profile"/>
+        <Item name="fra1" value="1" description="FRA track class 1 (Fryba), band 1.524-304.8 m"/>
+        <Item name="fra2" value="2" description="FRA track class 2"/>
+        <Item name="fra3" value="3" description="FRA track class 3"/>
+        <Item name="fra4" value="4" description="FRA track class 4"/>
+        <Item name="fra5" value="5" description="FRA track class 5"/>
+        <Item name="fra6" value="6" description="FRA track class 6 (the best)"/>
+        <Item name="germanLow" value="7" description="German high-speed spectrum, low disturbance, band 3-150 m"/>
+        <Item name="germanHigh" value="8" description="German high-speed spectrum, high disturbance"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -554,6 +567,282 @@
     <ScalarVariable name="monitor.ballastDisplacement" valueReference="122" description="Displacement of the ballast block under the monitored sleeper" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="track.profile.spectrum" valueReference="123" description="Spectrum the rail-top profile eta(x) is generated from, by seed, for any distance (none = 0, fra1..fra6 = 1..6, germanLow = 7, germanHigh = 8)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ProfileSpectrum" start="0"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="track.profile.seed" valueReference="124" description="Seed of the generated rail-top profile: eta depends on x and the seed alone" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="track.profile.minWavelength" valueReference="125" description="Shortest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="track.profile.maxWavelength" valueReference="126" description="Longest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="track.profile.scale" valueReference="127" description="Factor on the rail-top profile eta (measured and generated alike; 0 = a perfect rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="track.defect[1].sleeper" valueReference="128" description="Sleeper i of the line (at x = i l_s) with support defect 1; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="track.defect[1].gap" valueReference="129" description="Gap under the sleeper of defect 1 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="track.defect[1].padStiffnessFactor" valueReference="130" description="Factor on the rail pad stiffness K_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="track.defect[1].padDampingFactor" valueReference="131" description="Factor on the rail pad damping C_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="track.defect[1].ballastStiffnessFactor" valueReference="132" description="Factor on the ballast stiffness K_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="track.defect[1].ballastDampingFactor" valueReference="133" description="Factor on the ballast damping C_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="track.defect[2].sleeper" valueReference="134" description="Sleeper i of the line (at x = i l_s) with support defect 2; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="track.defect[2].gap" valueReference="135" description="Gap under the sleeper of defect 2 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="track.defect[2].padStiffnessFactor" valueReference="136" description="Factor on the rail pad stiffness K_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="track.defect[2].padDampingFactor" valueReference="137" description="Factor on the rail pad damping C_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="track.defect[2].ballastStiffnessFactor" valueReference="138" description="Factor on the ballast stiffness K_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="track.defect[2].ballastDampingFactor" valueReference="139" description="Factor on the ballast damping C_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="track.defect[3].sleeper" valueReference="140" description="Sleeper i of the line (at x = i l_s) with support defect 3; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="track.defect[3].gap" valueReference="141" description="Gap under the sleeper of defect 3 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="track.defect[3].padStiffnessFactor" valueReference="142" description="Factor on the rail pad stiffness K_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="track.defect[3].padDampingFactor" valueReference="143" description="Factor on the rail pad damping C_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="track.defect[3].ballastStiffnessFactor" valueReference="144" description="Factor on the ballast stiffness K_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="track.defect[3].ballastDampingFactor" valueReference="145" description="Factor on the ballast damping C_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="track.defect[4].sleeper" valueReference="146" description="Sleeper i of the line (at x = i l_s) with support defect 4; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-3"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="track.defect[4].gap" valueReference="147" description="Gap under the sleeper of defect 4 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="track.defect[4].padStiffnessFactor" valueReference="148" description="Factor on the rail pad stiffness K_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="track.defect[4].padDampingFactor" valueReference="149" description="Factor on the rail pad damping C_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="track.defect[4].ballastStiffnessFactor" valueReference="150" description="Factor on the ballast stiffness K_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="track.defect[4].ballastDampingFactor" valueReference="151" description="Factor on the ballast damping C_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="wheel[1].polygon[1].order" valueReference="152" description="Order n of polygon 1 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="wheel[1].polygon[1].amplitude" valueReference="153" description="Amplitude a of polygon 1 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="wheel[1].polygon[1].phase" valueReference="154" description="Phase of polygon 1 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="wheel[1].polygon[2].order" valueReference="155" description="Order n of polygon 2 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="wheel[1].polygon[2].amplitude" valueReference="156" description="Amplitude a of polygon 2 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="wheel[1].polygon[2].phase" valueReference="157" description="Phase of polygon 2 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="wheel[1].polygon[3].order" valueReference="158" description="Order n of polygon 3 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="wheel[1].polygon[3].amplitude" valueReference="159" description="Amplitude a of polygon 3 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="wheel[1].polygon[3].phase" valueReference="160" description="Phase of polygon 3 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="wheel[2].polygon[1].order" valueReference="161" description="Order n of polygon 1 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="wheel[2].polygon[1].amplitude" valueReference="162" description="Amplitude a of polygon 1 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="wheel[2].polygon[1].phase" valueReference="163" description="Phase of polygon 1 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="wheel[2].polygon[2].order" valueReference="164" description="Order n of polygon 2 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="wheel[2].polygon[2].amplitude" valueReference="165" description="Amplitude a of polygon 2 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="wheel[2].polygon[2].phase" valueReference="166" description="Phase of polygon 2 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="wheel[2].polygon[3].order" valueReference="167" description="Order n of polygon 3 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="wheel[2].polygon[3].amplitude" valueReference="168" description="Amplitude a of polygon 3 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="wheel[2].polygon[3].phase" valueReference="169" description="Phase of polygon 3 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="wheel[3].polygon[1].order" valueReference="170" description="Order n of polygon 1 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="wheel[3].polygon[1].amplitude" valueReference="171" description="Amplitude a of polygon 1 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="wheel[3].polygon[1].phase" valueReference="172" description="Phase of polygon 1 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="wheel[3].polygon[2].order" valueReference="173" description="Order n of polygon 2 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="wheel[3].polygon[2].amplitude" valueReference="174" description="Amplitude a of polygon 2 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="wheel[3].polygon[2].phase" valueReference="175" description="Phase of polygon 2 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="wheel[3].polygon[3].order" valueReference="176" description="Order n of polygon 3 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="wheel[3].polygon[3].amplitude" valueReference="177" description="Amplitude a of polygon 3 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="wheel[3].polygon[3].phase" valueReference="178" description="Phase of polygon 3 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="wheel[4].polygon[1].order" valueReference="179" description="Order n of polygon 1 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="wheel[4].polygon[1].amplitude" valueReference="180" description="Amplitude a of polygon 1 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="wheel[4].polygon[1].phase" valueReference="181" description="Phase of polygon 1 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="wheel[4].polygon[2].order" valueReference="182" description="Order n of polygon 2 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="wheel[4].polygon[2].amplitude" valueReference="183" description="Amplitude a of polygon 2 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="wheel[4].polygon[2].phase" valueReference="184" description="Phase of polygon 2 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="wheel[4].polygon[3].order" valueReference="185" description="Order n of polygon 3 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="wheel[4].polygon[3].amplitude" valueReference="186" description="Amplitude a of polygon 3 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="wheel[4].polygon[3].phase" valueReference="187" description="Phase of polygon 3 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="wheel[1].railProfile" valueReference="188" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 1 leading wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="wheel[2].railProfile" valueReference="189" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 1 trailing wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="wheel[3].railProfile" valueReference="190" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 2 leading wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="wheel[4].railProfile" valueReference="191" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 2 trailing wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -596,6 +885,10 @@
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="75" dependencies=""/>
@@ -641,6 +934,10 @@
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

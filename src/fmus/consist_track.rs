@@ -9,6 +9,7 @@ use super::documentation;
 use super::parameters::{
     self, CONTACT, INITIAL_POSITION, SOLVER, TRACK, VEHICLE, WAGON_BODY, WAGON_BODY_MASS,
 };
+use super::real_track;
 use super::vehicle_track::WHEEL_OUTPUTS;
 use super::{input_signal, Monitor, Output, OutputBlock, Place, Table};
 use super::{ACCELERATION, MONITOR, SLIP_VELOCITY, SPEED};
@@ -76,6 +77,7 @@ struct Layout {
     cars: Vec<OutputBlock<CarOutputs>>,
     bogies: Vec<OutputBlock<BogieOutputs>>,
     monitor: OutputBlock<SleeperResponse>,
+    rail_profile: Vec<OutputBlock<WheelOutputs>>,
 }
 
 /// The FMU of one consist on the track.
@@ -240,6 +242,19 @@ impl ConsistTrack {
             .collect();
         let (cars, bogies) = body_outputs(&mut table, &defaults, "");
         let monitor = table.outputs(MONITOR, None);
+        // The real track (MODEL.md "Real track", "Support defects"), after every earlier
+        // variable.
+        table.extend(real_track::profile_variables());
+        table.extend(real_track::defect_variables());
+        table.extend(real_track::polygon_variables(wheel_count, |j| {
+            naming.wheel(j)
+        }));
+        let rail_profile = (1..=wheel_count)
+            .map(|j| {
+                let place = Place::wheel(j, naming.wheel(j));
+                table.outputs_at(real_track::RAIL_PROFILE_OUTPUTS, &place)
+            })
+            .collect();
         let mut fmu = super::fmu_description(
             model_identifier,
             description,
@@ -259,6 +274,7 @@ impl ConsistTrack {
                 cars,
                 bogies,
                 monitor,
+                rail_profile,
             },
             defaults,
         }
@@ -274,6 +290,8 @@ impl ConsistTrack {
         parameters::read_reals(SOLVER, values, &mut globals)?;
         parameters::read_track_integers(values, &mut globals)?;
         parameters::read_solver_method(values, &mut globals)?;
+        real_track::read_profile(values, &mut globals.track.profile)?;
+        globals.track.defects = real_track::read_defects(values)?;
         params.track = globals.track;
         params.contact = globals.contact;
         params.solver = globals.solver;
@@ -348,9 +366,19 @@ pub(super) fn read_cars(
         car.wheel_flats.clear();
     }
     let owners = params.consist.wheel_cars();
-    for ((car, _), flats) in owners.into_iter().zip(flats) {
-        if let Some(car) = params.consist.cars.get_mut(car) {
+    for ((car, _), flats) in owners.iter().zip(flats) {
+        if let Some(car) = params.consist.cars.get_mut(*car) {
             car.wheel_flats.push(flats);
+        }
+    }
+    // The polygons of every wheel (MODEL.md "Real track"), the variables after every earlier.
+    let polygons = real_track::read_polygons(values, defaults.consist.wheel_count())?;
+    for car in &mut params.consist.cars {
+        car.wheel_polygons.clear();
+    }
+    for ((car, _), polygons) in owners.into_iter().zip(polygons) {
+        if let Some(car) = params.consist.cars.get_mut(car) {
+            car.wheel_polygons.push(polygons);
         }
     }
     Ok(())
@@ -508,6 +536,9 @@ impl Simulation for ConsistTrackSimulation {
         let outputs = self.model.consist_outputs();
         let l = &self.layout;
         for (block, wheel) in l.wheels.iter().zip(&outputs.wheels) {
+            block.write(values, wheel);
+        }
+        for (block, wheel) in l.rail_profile.iter().zip(&outputs.wheels) {
             block.write(values, wheel);
         }
         for (block, car) in l.cars.iter().zip(&outputs.cars) {

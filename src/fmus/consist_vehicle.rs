@@ -9,13 +9,14 @@ use std::sync::OnceLock;
 use super::consist_track::{body_outputs, car_variables, flat_variables, read_cars, wheel_words};
 use super::documentation;
 use super::parameters::{self, SOLVER};
+use super::real_track;
 use super::vehicle::{CONTACT_FORCE, WHEEL_OUTPUTS};
 use super::{input_signal, OutputBlock, Place, Table, ACCELERATION, SLIP_VELOCITY, SPEED};
 use crate::fmi::{
     Causality, FmuAdapter, FmuDescription, Inputs, Simulation, Values, Variability, Variable,
 };
 use crate::model::consist::ConsistVehicle as ConsistEquations;
-use crate::model::defects::WheelProfile;
+use crate::model::defects::consist_wheel_profiles;
 use crate::model::split::VehicleSubsystem;
 use crate::model::{
     BogieOutputs, CarOutputs, ConsistMotion, ConsistParameters, VehicleWheelOutputs, WagonScenario,
@@ -90,6 +91,11 @@ impl ConsistVehicle {
             .map(|j| table.outputs_at(WHEEL_OUTPUTS, &place(j)))
             .collect();
         let (cars, bogies) = body_outputs(&mut table, &defaults, ", in the vehicle datum");
+        // Out-of-round wheels (MODEL.md "Real track"), after every earlier variable: a wheel's
+        // polygons are in its tread displacement, as its flats are.
+        table.extend(real_track::polygon_variables(wheel_count, |j| {
+            wheel_words(&defaults, j)
+        }));
         let mut fmu = super::fmu_description(
             model_identifier,
             description,
@@ -138,15 +144,12 @@ impl FmuAdapter for ConsistVehicle {
             &slips,
         );
         // Datum: the static equilibrium with the treads at 0, i.e. the wheel centres at the
-        // defect depth under them at t = 0.
+        // defect depth (flats and polygons) under them at t = 0.
         let consist = &params.consist;
-        let centres: Vec<f64> = consist
-            .wheel_cars()
-            .into_iter()
-            .map(|(car, j)| {
-                let car = &consist.cars[car];
-                WheelProfile::new(car.flats(j), car.vehicle.wheel_radius).depth(0.0)
-            })
+        let centres: Vec<f64> = consist_wheel_profiles(consist)
+            .map_err(|e| e.to_string())?
+            .iter()
+            .map(|profile| profile.depth(0.0))
             .collect();
         let model = VehicleSubsystem::with_consist(
             consist,

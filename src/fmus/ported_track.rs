@@ -8,6 +8,7 @@ use std::sync::OnceLock;
 use super::consist_track::{car_parameters, track_integer_variables};
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
+use super::real_track::{self, PORT_RAIL_PROFILE};
 use super::track::{CONTACT_FORCE, POSITION, RAIL_DISPLACEMENT, TREAD_DISPLACEMENT};
 use super::{Monitor, OutputBlock, Place, Table, MONITOR, SPEED};
 use crate::fmi::{
@@ -28,6 +29,7 @@ struct Layout {
     contact_force: Vec<usize>,
     rail_displacement: Vec<usize>,
     monitor: OutputBlock<SleeperResponse>,
+    rail_profile: Vec<usize>,
 }
 
 /// The track-side FMU with one port per wheel of a consist.
@@ -105,6 +107,13 @@ impl PortedTrack {
             rail_displacement.push(table.output_at(&RAIL_DISPLACEMENT, &place(j)));
         }
         let monitor = table.outputs(MONITOR, None);
+        // The real track (MODEL.md "Real track", "Support defects"), after every earlier
+        // variable; the polygons are the wheels', in the tread displacement inputs.
+        table.extend(real_track::profile_variables());
+        table.extend(real_track::defect_variables());
+        let rail_profile = (1..=ports)
+            .map(|j| table.output_at(&PORT_RAIL_PROFILE, &place(j)))
+            .collect();
         let mut fmu = super::fmu_description(
             model_identifier,
             description,
@@ -123,6 +132,7 @@ impl PortedTrack {
                 contact_force,
                 rail_displacement,
                 monitor,
+                rail_profile,
             },
             defaults,
         }
@@ -142,6 +152,8 @@ impl FmuAdapter for PortedTrack {
         parameters::read_reals(SOLVER, values, &mut params)?;
         parameters::read_track_integers(values, &mut params)?;
         parameters::read_solver_method(values, &mut params)?;
+        real_track::read_profile(values, &mut params.track.profile)?;
+        params.track.defects = real_track::read_defects(values)?;
         let read = |indices: &[usize]| -> Result<Vec<f64>, String> {
             indices.iter().map(|&index| values.real_at(index)).collect()
         };
@@ -275,8 +287,9 @@ impl Simulation for PortedTrackSimulation {
         Ok(())
     }
 
-    /// Exact direct dependences: `∂P_j/∂u_j = k_H`, `∂P_j/∂x_j = −k_H ∂w_r/∂x`,
-    /// `∂w_r(x_j)/∂x_j = ∂w_r/∂x`, at the state and the inputs as they are now.
+    /// Exact direct dependences: `∂P_j/∂u_j = k_H`, `∂P_j/∂x_j = −k_H (∂w_r/∂x + dη/dx)`,
+    /// `∂w_r(x_j)/∂x_j = ∂w_r/∂x`, `∂η(x_j)/∂x_j = dη/dx`, at the state and the inputs as they
+    /// are now.
     fn partial_derivative(
         &self,
         values: &Values,
@@ -284,9 +297,11 @@ impl Simulation for PortedTrackSimulation {
         input: usize,
     ) -> Result<f64, String> {
         let l = &self.layout;
-        let Some(j) = (0..l.tread.len())
-            .find(|&j| output == l.contact_force[j] || output == l.rail_displacement[j])
-        else {
+        let Some(j) = (0..l.tread.len()).find(|&j| {
+            output == l.contact_force[j]
+                || output == l.rail_displacement[j]
+                || output == l.rail_profile[j]
+        }) else {
             return Ok(0.0);
         };
         let (tread, positions) = self.now(values)?;
@@ -295,10 +310,15 @@ impl Simulation for PortedTrackSimulation {
         }
         if input == l.position[j] {
             let slope = self.model.port_rail_slopes_at(&positions)[j];
+            let profile_slope = self.model.rail_profile_slopes_at(&positions)[j];
             if output == l.rail_displacement[j] {
                 return Ok(slope);
             }
-            return Ok(-self.model.port_contact_stiffness_at(&tread, &positions)[j] * slope);
+            if output == l.rail_profile[j] {
+                return Ok(profile_slope);
+            }
+            let stiffness = self.model.port_contact_stiffness_at(&tread, &positions)[j];
+            return Ok(-stiffness * (slope + profile_slope));
         }
         Ok(0.0)
     }
@@ -318,6 +338,7 @@ impl Simulation for PortedTrackSimulation {
             for (output, index) in [
                 (&CONTACT_FORCE, self.layout.contact_force[j]),
                 (&RAIL_DISPLACEMENT, self.layout.rail_displacement[j]),
+                (&PORT_RAIL_PROFILE, self.layout.rail_profile[j]),
             ] {
                 super::publish(values, index, (output.value)(contact));
             }

@@ -26,15 +26,20 @@ fn step(fmu: &Fmu, n: usize, h: f64) {
     assert_eq!(status, fmi2Status::Ok, "step {n}");
 }
 
-/// `wheel[j].railProfile` of VehicleTrack and Track is the library's η at `wheel[j].position`,
-/// bit for bit, and a restored FMU state continues with the same bits.
+/// `wheel[j].railProfile` of every FMU that holds a track is the library's η at
+/// `wheel[j].position`, bit for bit, and a restored FMU state continues with the same bits.
 #[test]
 fn rail_profile_outputs_are_the_librarys_profile() {
     let mut reference =
         RailProfile::from_settings(None, Some(SpectrumSettings::new(Spectrum::Fra3, 4)), 1.5)
             .expect("valid");
-    for model in ["VehicleTrack", "Track"] {
+    for model in ["VehicleTrack", "Track", "WagonTrack", "Track4"] {
         let fmu = Fmu::new(model);
+        let wheels = (1..=4)
+            .filter(|j| fmu.has(&format!("wheel[{j}].railProfile")))
+            .count();
+        assert!(wheels >= 2, "{model}");
+        let ports = fmu.has("wheel[1].treadDisplacement");
         fmu.set_integer("track.profile.spectrum", 3);
         fmu.set_integer("track.profile.seed", 4);
         assert_eq!(fmu.set_real("track.profile.scale", 1.5), fmi2Status::Ok);
@@ -47,9 +52,9 @@ fn rail_profile_outputs_are_the_librarys_profile() {
                 saved = Some(fmu.get_state());
             }
             step(&fmu, n, h);
-            if model == "Track" {
-                // Track's wheels move with the speed input; their positions are its inputs.
-                for j in 1..=2 {
+            if ports {
+                // A track's wheels move with the speed input; their positions are its inputs.
+                for j in 1..=wheels {
                     let x = fmu.get_real(&format!("wheel[{j}].position"));
                     let next = x + 19.444 * h;
                     assert_eq!(
@@ -59,7 +64,7 @@ fn rail_profile_outputs_are_the_librarys_profile() {
                 }
             }
             let mut values = Vec::new();
-            for j in 1..=2 {
+            for j in 1..=wheels {
                 let x = fmu.get_real(&format!("wheel[{j}].position"));
                 let eta = fmu.get_real(&format!("wheel[{j}].railProfile"));
                 reference.prepare(x - 1.0, x + 1.0);
@@ -75,10 +80,10 @@ fn rail_profile_outputs_are_the_librarys_profile() {
         );
         let state = saved.expect("saved");
         assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2Status::Ok);
-        if model == "VehicleTrack" {
+        if !ports {
             for n in 100..200 {
                 step(&fmu, n, h);
-                let again: Vec<u64> = (1..=2)
+                let again: Vec<u64> = (1..=wheels)
                     .flat_map(|j| {
                         [
                             fmu.get_real(&format!("wheel[{j}].railProfile")).to_bits(),
