@@ -17,7 +17,6 @@ use railvti::model::{InputSignal, ModelError, Monolithic, Scenario};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-const KMH: f64 = 1.0 / 3.6;
 const STEP: f64 = 78e-6;
 
 /// R1's dip: `η = 0.25 mm (1 − cos(2π(x − 20)/0.6))` for 20 ≤ x ≤ 20.6 m.

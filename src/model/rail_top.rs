@@ -4,7 +4,7 @@
 //! will cover in the next one, so that the right-hand side only reads it (no allocation).
 
 use super::error::ModelError;
-use super::params::{ParameterError, ProfileSpectrum, TrackProfile};
+use super::params::{ParameterError, TrackProfile};
 use super::rail_profile::{ProfileError, ProfileNotice, RailProfile, Spectrum, SpectrumSettings};
 
 /// The rail-top profile of a runner: `None` for the perfect rail, which then reads exactly 0
@@ -33,7 +33,6 @@ impl RailTop {
                 }))
             }
         };
-        debug_assert_eq!(spectrum.is_none(), params.spectrum == ProfileSpectrum::None);
         let settings = spectrum.map(|spectrum| SpectrumSettings {
             spectrum,
             seed: params.seed,
@@ -59,7 +58,7 @@ impl RailTop {
 
     /// η = 0 everywhere.
     pub(crate) fn is_flat(&self) -> bool {
-        self.profile.as_ref().map_or(true, RailProfile::is_flat)
+        self.profile.as_ref().is_none_or(RailProfile::is_flat)
     }
 
     /// `η(x)` (m, positive down) at the line position `x`.

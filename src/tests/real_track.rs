@@ -81,7 +81,7 @@ fn rail_profile_outputs_are_the_librarys_profile() {
         let state = saved.expect("saved");
         assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2Status::Ok);
         if !ports {
-            for n in 100..200 {
+            for (n, expected) in trace.iter().enumerate().skip(100) {
                 step(&fmu, n, h);
                 let again: Vec<u64> = (1..=wheels)
                     .flat_map(|j| {
@@ -91,7 +91,7 @@ fn rail_profile_outputs_are_the_librarys_profile() {
                         ]
                     })
                     .collect();
-                assert_eq!(again, trace[n], "{model}, restored, step {n}");
+                assert_eq!(&again, expected, "{model}, restored, step {n}");
             }
         }
         fmu.free_state(state);
