@@ -5,6 +5,7 @@
 
 use std::sync::OnceLock;
 
+use super::detector::{self, DetectorOutputs, DetectorSite};
 use super::documentation;
 use super::parameters::{
     self, CONTACT, INITIAL_POSITION, SOLVER, TRACK, VEHICLE, WAGON_BODY, WAGON_BODY_MASS,
@@ -76,6 +77,7 @@ struct Layout {
     cars: Vec<OutputBlock<CarOutputs>>,
     bogies: Vec<OutputBlock<BogieOutputs>>,
     monitor: OutputBlock<SleeperResponse>,
+    detector: DetectorOutputs,
 }
 
 /// The FMU of one consist on the track.
@@ -239,6 +241,7 @@ impl ConsistTrack {
             .collect();
         let (cars, bogies) = body_outputs(&mut table, &defaults, "");
         let monitor = table.outputs(MONITOR, None);
+        let detector = detector::push_variables(&mut table);
         let mut fmu = super::fmu_description(
             model_identifier,
             description,
@@ -258,6 +261,7 @@ impl ConsistTrack {
                 cars,
                 bogies,
                 monitor,
+                detector,
             },
             defaults,
         }
@@ -430,14 +434,19 @@ impl FmuAdapter for ConsistTrack {
 
     fn initialize(&self, values: &Values, start_time: f64) -> Result<Box<dyn Simulation>, String> {
         let params = self.read(values)?;
-        let model = Monolithic::with_consist(&params).map_err(|e| e.to_string())?;
+        let mut model = Monolithic::with_consist(&params).map_err(|e| e.to_string())?;
         let monitor = Monitor::new(values, self.layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;
+        let mut detector = DetectorSite::new(values, self.layout.detector, |site| {
+            model.detector_probe(site)
+        })?;
+        detector.update(|probe| model.detector_readings(probe));
         Ok(Box::new(ConsistTrackSimulation {
             static_loads: model.consist_static_loads(),
             model,
             monitor,
+            detector,
             start_time,
             layout: self.layout.clone(),
             stopped: None,
@@ -449,6 +458,7 @@ impl FmuAdapter for ConsistTrack {
 struct ConsistTrackSimulation {
     model: Monolithic,
     monitor: Monitor,
+    detector: DetectorSite,
     /// Every wheel's load at rest (the calculated parameters).
     static_loads: Vec<f64>,
     /// The model's clock starts at 0 at the FMU's start time.
@@ -476,6 +486,8 @@ impl Simulation for ConsistTrackSimulation {
             .advance_consist(end, &motion)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         self.stopped = advanced.stop_reason().map(|reason| DomainEnd {
             time: self.model.time() + self.start_time,
             reason,
@@ -500,6 +512,8 @@ impl Simulation for ConsistTrackSimulation {
             .restore_dynamic_state(state)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         Ok(())
     }
 
@@ -520,6 +534,7 @@ impl Simulation for ConsistTrackSimulation {
         }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
+        self.detector.write(values);
     }
 }
 

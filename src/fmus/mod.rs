@@ -6,6 +6,7 @@ use crate::fmi::FmuAdapter;
 
 pub mod consist_track;
 pub mod consist_vehicle;
+pub mod detector;
 pub mod documentation;
 pub mod parameters;
 pub mod ported_track;

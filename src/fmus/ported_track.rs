@@ -6,6 +6,7 @@
 use std::sync::OnceLock;
 
 use super::consist_track::{car_parameters, track_integer_variables};
+use super::detector::{self, DetectorOutputs, DetectorSite};
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
 use super::track::{CONTACT_FORCE, POSITION, RAIL_DISPLACEMENT, TREAD_DISPLACEMENT};
@@ -28,6 +29,7 @@ struct Layout {
     contact_force: Vec<usize>,
     rail_displacement: Vec<usize>,
     monitor: OutputBlock<SleeperResponse>,
+    detector: DetectorOutputs,
 }
 
 /// The track-side FMU with one port per wheel of a consist.
@@ -105,6 +107,7 @@ impl PortedTrack {
             rail_displacement.push(table.output_at(&RAIL_DISPLACEMENT, &place(j)));
         }
         let monitor = table.outputs(MONITOR, None);
+        let detector = detector::push_variables(&mut table);
         let mut fmu = super::fmu_description(
             model_identifier,
             description,
@@ -123,6 +126,7 @@ impl PortedTrack {
                 contact_force,
                 rail_displacement,
                 monitor,
+                detector,
             },
             defaults,
         }
@@ -149,7 +153,7 @@ impl FmuAdapter for PortedTrack {
         let positions = read(&layout.position)?;
         let datum = read(&layout.tread)?;
         let speed = values.real_at(layout.speed)?;
-        let model = TrackSubsystem::with_ports(
+        let mut model = TrackSubsystem::with_ports(
             &params.track,
             &params.contact,
             &params.solver,
@@ -162,10 +166,14 @@ impl FmuAdapter for PortedTrack {
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;
+        let mut detector =
+            DetectorSite::new(values, layout.detector, |site| model.detector_probe(site))?;
+        detector.update(|probe| model.detector_readings(probe));
         Ok(Box::new(PortedTrackSimulation {
             tread_rates: vec![0.0; layout.tread.len()],
             model,
             monitor,
+            detector,
             start_time,
             layout: layout.clone(),
             speed_now: speed,
@@ -178,6 +186,7 @@ impl FmuAdapter for PortedTrack {
 struct PortedTrackSimulation {
     model: TrackSubsystem,
     monitor: Monitor,
+    detector: DetectorSite,
     start_time: f64,
     layout: Layout,
     /// Tread rates and speed at the end of the last step (Taylor polynomial of the inputs),
@@ -223,6 +232,8 @@ impl Simulation for PortedTrackSimulation {
             .advance(time + step - self.start_time, &tread, &positions)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         let reached = self.model.time() + self.start_time - time;
         self.tread_rates = tread.iter().map(|u| u.rate_at(reached)).collect();
         self.speed_now = speed.at(reached);
@@ -272,6 +283,8 @@ impl Simulation for PortedTrackSimulation {
         self.tread_rates = adapter[..ports].to_vec();
         self.speed_now = adapter[ports];
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         Ok(())
     }
 
@@ -324,6 +337,7 @@ impl Simulation for PortedTrackSimulation {
         }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
+        self.detector.write(values);
     }
 
     /// Contact-force rate `k_H (u̇ − ẇ_r − v ∂w_r/∂x)` with the inputs' rates at the end of the

@@ -4,6 +4,7 @@
 
 use std::sync::OnceLock;
 
+use super::detector::{self, DetectorOutputs, DetectorSite};
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
 use super::{Input, Monitor, Output, OutputBlock, Table, MONITOR, SPEED};
@@ -69,6 +70,7 @@ struct Layout {
     contact_force: [usize; 2],
     rail_displacement: [usize; 2],
     monitor: OutputBlock<SleeperResponse>,
+    detector: DetectorOutputs,
 }
 
 fn build() -> (FmuDescription, Layout) {
@@ -110,6 +112,7 @@ fn build() -> (FmuDescription, Layout) {
     let monitor = table.outputs(MONITOR, None);
     // Last, so that adding it moved no value reference of the variables before it.
     table.push(parameters::solver_method_variable());
+    let detector = detector::push_variables(&mut table);
     let description = super::fmu_description(
         "Track",
         "Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, \
@@ -127,6 +130,7 @@ fn build() -> (FmuDescription, Layout) {
         contact_force,
         rail_displacement,
         monitor,
+        detector,
     };
     (description, layout)
 }
@@ -157,7 +161,7 @@ impl FmuAdapter for Track {
         let positions = read(layout.position)?;
         let datum = read(layout.tread)?;
         let speed = values.real_at(layout.speed)?;
-        let model = TrackSubsystem::new(
+        let mut model = TrackSubsystem::new(
             &params.track,
             &params.contact,
             &params.solver,
@@ -170,9 +174,13 @@ impl FmuAdapter for Track {
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;
+        let mut detector =
+            DetectorSite::new(values, layout.detector, |site| model.detector_probe(site))?;
+        detector.update(|probe| model.detector_readings(probe));
         Ok(Box::new(TrackSimulation {
             model,
             monitor,
+            detector,
             start_time,
             layout,
             tread_rates: [0.0; 2],
@@ -186,6 +194,7 @@ impl FmuAdapter for Track {
 struct TrackSimulation {
     model: TrackSubsystem,
     monitor: Monitor,
+    detector: DetectorSite,
     start_time: f64,
     layout: Layout,
     /// Tread rates and speed at the end of the last step (Taylor polynomial of the inputs),
@@ -217,6 +226,8 @@ impl Simulation for TrackSimulation {
             .advance(time + step - self.start_time, tread, positions)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         let reached = self.model.time() + self.start_time - time;
         self.tread_rates = [tread[0].rate_at(reached), tread[1].rate_at(reached)];
         self.speed_now = speed.at(reached);
@@ -264,6 +275,8 @@ impl Simulation for TrackSimulation {
         self.tread_rates = [adapter[0], adapter[1]];
         self.speed_now = adapter[2];
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         Ok(())
     }
 
@@ -321,6 +334,7 @@ impl Simulation for TrackSimulation {
         }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
+        self.detector.write(values);
     }
 
     /// Contact-force rate `k_H (u̇ − ẇ_r − v ∂w_r/∂x)` with the inputs' rates at the end of the

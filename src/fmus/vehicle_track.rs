@@ -2,6 +2,7 @@
 
 use std::sync::OnceLock;
 
+use super::detector::{self, DetectorOutputs, DetectorSite};
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
 use super::{Monitor, Output, OutputBlock, Table, ACCELERATION, MONITOR, SLIP_VELOCITY, SPEED};
@@ -91,6 +92,7 @@ struct Layout {
     wheels: [OutputBlock<WheelOutputs>; 2],
     body: OutputBlock<BodyOutputs>,
     monitor: OutputBlock<SleeperResponse>,
+    detector: DetectorOutputs,
 }
 
 fn build() -> (FmuDescription, Layout) {
@@ -125,6 +127,7 @@ fn build() -> (FmuDescription, Layout) {
     let monitor = table.outputs(MONITOR, None);
     // Last, so that adding it moved no value reference of the variables before it.
     table.push(parameters::solver_method_variable());
+    let detector = detector::push_variables(&mut table);
     let description = super::fmu_description(
         "VehicleTrack",
         "Freight car (5-DOF pitch-plane quarter car) on a ballasted track with \
@@ -141,6 +144,7 @@ fn build() -> (FmuDescription, Layout) {
         wheels,
         body,
         monitor,
+        detector,
     };
     (description, layout)
 }
@@ -173,13 +177,17 @@ impl FmuAdapter for VehicleTrack {
             values.real_at(layout.slip[0])?,
             values.real_at(layout.slip[1])?,
         ];
-        let model = Monolithic::new(&params).map_err(|e| e.to_string())?;
+        let mut model = Monolithic::new(&params).map_err(|e| e.to_string())?;
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;
+        let mut detector =
+            DetectorSite::new(values, layout.detector, |site| model.detector_probe(site))?;
+        detector.update(|probe| model.detector_readings(probe));
         Ok(Box::new(VehicleTrackSimulation {
             model,
             monitor,
+            detector,
             start_time,
             layout,
             stopped: None,
@@ -191,6 +199,7 @@ impl FmuAdapter for VehicleTrack {
 struct VehicleTrackSimulation {
     model: Monolithic,
     monitor: Monitor,
+    detector: DetectorSite,
     /// The model's clock starts at 0 at the FMU's start time.
     start_time: f64,
     layout: Layout,
@@ -208,6 +217,8 @@ impl Simulation for VehicleTrackSimulation {
             .advance_with(end, motion)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         self.stopped = advanced.stop_reason().map(|reason| DomainEnd {
             time: self.model.time() + self.start_time,
             reason,
@@ -232,6 +243,8 @@ impl Simulation for VehicleTrackSimulation {
             .restore_dynamic_state(state)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         Ok(())
     }
 
@@ -251,5 +264,6 @@ impl Simulation for VehicleTrackSimulation {
         }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
+        self.detector.write(values);
     }
 }
