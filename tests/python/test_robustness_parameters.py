@@ -167,6 +167,9 @@ def test_every_parameter_with_absurd_values(unzipped, log, model_name):
             elif kind == "Integer" and name == "monitor.sleeper":
                 # Any integer names a sleeper of the line (the window travels): it runs.
                 assert phase == "ran" and status == OK, (what, phase, errors)
+            elif kind == "Integer" and name == "detector.cribCount" and value == 0:
+                # 0 cribs is no detector, the default: it runs.
+                assert phase == "ran" and status == OK, (what, phase, errors)
             elif kind == "Boolean":
                 assert phase == "ran" and status == OK, (what, phase, errors)
             elif kind in (
