@@ -30,6 +30,23 @@ def _sweep(args) -> int:
     return 0
 
 
+def _wild(args) -> int:
+    from .wild import WildSpec, run_wild, table_text
+
+    if args.scheduler and args.workers:
+        raise SpecError("--workers sizes the embedded local cluster; with --scheduler the "
+                        "cluster's own workers run the passes")
+    spec = WildSpec.from_file(args.spec, fmu_override=args.fmu)
+    result = run_wild(spec, args.out, scheduler=args.scheduler, workers=args.workers,
+                      progress=not args.no_progress)
+    print(table_text(result.rows))
+    flagged = sorted({(r["pass"], r["wheel"]) for r in result.rows if r["alarms"]})
+    print(f"{result.passes} passes: {len(flagged)} wheel readings above an alarm level")
+    print(f"results: {result.parquet} and {result.csv}; plot: "
+          f"{', '.join(str(f) for f in result.figures)}")
+    return 0
+
+
 def _units(fmu):
     """The FMU's display units, or None when the FMU is not there (units then go by name)."""
     import fmpy
@@ -138,6 +155,23 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--fmu", help="the FMU (overrides the spec's `fmu`)")
     sweep.add_argument("--no-progress", action="store_true", help="no progress bar")
     sweep.set_defaults(handler=_sweep)
+
+    wild = commands.add_parser(
+        "wild", help="what a wheel impact load detector reads for every wheel of a train",
+        description="Runs a train (any FMU with a track) over a wheel impact load detector at "
+                    "every speed and flat size of a TOML spec (docs/guide/wild.md) on Dask and "
+                    "reports per wheel the peak reading, the mean, the dynamic ratio and the "
+                    "alarm levels crossed: a table on stdout, OUT/wild.csv, OUT/wild.parquet "
+                    "and OUT/wild.png / .svg (the readings along the train).")
+    wild.add_argument("spec", help="the detector site and the train's passes (TOML)")
+    wild.add_argument("--out", required=True, help="output folder")
+    wild.add_argument("--scheduler", help="address of a running Dask scheduler (default: an "
+                      "embedded local cluster)")
+    wild.add_argument("--workers", type=int, help="worker processes of the embedded cluster "
+                      "(default: one per core)")
+    wild.add_argument("--fmu", help="the FMU (overrides the spec's `fmu`)")
+    wild.add_argument("--no-progress", action="store_true", help="no progress bar")
+    wild.set_defaults(handler=_wild)
 
     plot = commands.add_parser(
         "plot", help="plot time histories or a sweep (PNG and SVG)",

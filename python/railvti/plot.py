@@ -198,3 +198,39 @@ def sweep(rows: list, x: str, y: str, by: str | None = None, where: dict | None 
     if title:
         ax.set_title(title, fontsize="medium")
     return figure
+
+
+def wild(rows: list, alarms: dict, train, title: str | None = None) -> Figure:
+    """A detector's readings along the train (`railvti wild`): every wheel's peak reading
+    (and its mean, dashed) against its distance behind the front wheel, one line per pass,
+    with the alarm levels as horizontal lines."""
+    kn = Unit("N", "kN", 1e-3)
+    front = max(train.positions)
+    behind = np.array([front - x for x in train.positions])
+    figure = Figure(figsize=(9, 4.5), layout="constrained")
+    ax = figure.subplots()
+    passes: dict = {}
+    for row in rows:
+        passes.setdefault(row["pass"], []).append(row)
+    for number, wheels in sorted(passes.items()):
+        wheels = sorted(wheels, key=lambda r: r["wheel"])
+        xs = behind[[r["wheel"] - 1 for r in wheels]]
+        label = f"pass {number}: {wheels[0]['speed_kmh']:g} km/h"
+        (line,) = ax.plot(xs, kn.to_display(np.array([r["peak"] for r in wheels])),
+                          marker="o", markersize=4, linewidth=1.0, label=f"{label}, peak")
+        line.set_gid(f"pass {number} peak")
+        (mean,) = ax.plot(xs, kn.to_display(np.array([r["mean"] for r in wheels])),
+                          linestyle="--", linewidth=0.8, color=line.get_color(),
+                          label=f"{label}, mean")
+        mean.set_gid(f"pass {number} mean")
+    for name, level in alarms.items():
+        ax.axhline(level * kn.factor, color="tab:red", linewidth=0.7, linestyle=":")
+        ax.annotate(name, (ax.get_xlim()[1], level * kn.factor), fontsize="x-small",
+                    ha="right", va="bottom", color="tab:red")
+    ax.set_xlabel("distance behind the front wheel (m)")
+    ax.set_ylabel(axis_label("detector reading", kn))
+    ax.grid(True, linewidth=0.4, alpha=0.6)
+    ax.legend(fontsize="small", loc="upper left")
+    ax.set_title(title or "Wheel impact load detector: reading of every wheel",
+                 fontsize="medium")
+    return figure

@@ -195,6 +195,50 @@ def _start_client(scheduler: str | None, workers: int | None):
     return Client(cluster), cluster
 
 
+def run_on_dask(task, fmu_bytes: bytes, sha256: str, calls: list, scheduler: str | None = None,
+                workers: int | None = None, progress: bool = True, log=print,
+                labels: list | None = None, unit: str = "case"):
+    """Runs `task(fmu, sha256, *arguments)` for every tuple of `calls` on Dask (a running
+    scheduler, or an embedded local cluster of `workers` processes) and yields
+    `(index in calls, result)` as each finishes. The FMU's bytes are scattered once to every
+    worker. A task that raised (or whose worker died) gives `{"status": "error", "error": ...}`;
+    a result with a status other than "ok" counts as failed on the progress bar."""
+    from distributed import as_completed
+    from tqdm import tqdm
+
+    labels = list(range(len(calls))) if labels is None else labels
+    client, cluster = _start_client(scheduler, workers)
+    try:
+        log(f"Dask: {len(client.scheduler_info()['workers'])} workers "
+            f"({scheduler or 'embedded local cluster'})")
+        fmu_future = client.scatter(fmu_bytes, broadcast=True, hash=False)
+        run_tag = uuid.uuid4().hex[:8]
+        futures = {
+            client.submit(task, fmu_future, sha256, *arguments, pure=False,
+                          key=f"railvti-{unit}-{label}-{run_tag}"): index
+            for index, (arguments, label) in enumerate(zip(calls, labels))
+        }
+        failed = 0
+        with tqdm(total=len(calls), unit=unit, file=sys.stderr, disable=not progress,
+                  smoothing=0.1) as bar:
+            for future in as_completed(futures):
+                index = futures.pop(future)
+                try:
+                    result = future.result()
+                except Exception as error:  # noqa: BLE001 - e.g. the worker died
+                    result = {"status": "error", "error": f"{type(error).__name__}: {error}"}
+                future.release()
+                if isinstance(result, dict) and result.get("status", "ok") != "ok":
+                    failed += 1
+                    bar.set_postfix(failed=failed)
+                yield index, result
+                bar.update(1)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
 def run_sweep(spec: Spec, out: str | Path, scheduler: str | None = None,
               workers: int | None = None, progress: bool = True,
               log=print) -> SweepSummary:
@@ -226,45 +270,15 @@ def run_sweep(spec: Spec, out: str | Path, scheduler: str | None = None,
     todo = [c for c in cases if c.case_id not in finished]
     log(f"{len(cases)} cases ({len(cases) - len(todo)} already finished in {out}, "
         f"{len(todo)} to run), {stop_time:g} s at a step of {step:g} s")
-    failed = 0
     if todo:
-        from distributed import as_completed
-        from tqdm import tqdm
-
-        client, cluster = _start_client(scheduler, workers)
-        try:
-            log(f"Dask: {len(client.scheduler_info()['workers'])} workers "
-                f"({scheduler or 'embedded local cluster'})")
-            fmu_future = client.scatter(fmu_bytes, broadcast=True, hash=False)
-            run_tag = uuid.uuid4().hex[:8]
-            futures = {
-                client.submit(run_case, fmu_future, sha256, case.start, stop_time, step,
-                              spec.peak, spec.minimum, pure=False,
-                              key=f"railvti-case-{case.index}-{run_tag}"): case
-                for case in todo
-            }
-            with record_file, tqdm(total=len(todo), unit="case", file=sys.stderr,
-                                   disable=not progress, smoothing=0.1) as bar:
-                for future in as_completed(futures):
-                    case = futures.pop(future)
-                    try:
-                        record = future.result()
-                    except Exception as error:  # noqa: BLE001 - e.g. the worker died
-                        record = {"status": "error",
-                                  "error": f"{type(error).__name__}: {error}",
-                                  "elapsed_s": None}
-                    future.release()
-                    record.update(case_id=case.case_id, case=case.index,
-                                  finished_at=time.time())
-                    record_file.append(record)
-                    if record["status"] != "ok":
-                        failed += 1
-                        bar.set_postfix(failed=failed)
-                    bar.update(1)
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+        calls = [(case.start, stop_time, step, spec.peak, spec.minimum) for case in todo]
+        with record_file:
+            for i, record in run_on_dask(run_case, fmu_bytes, sha256, calls, scheduler, workers,
+                                         progress, log, labels=[c.index for c in todo]):
+                case = todo[i]
+                record.setdefault("elapsed_s", None)
+                record.update(case_id=case.case_id, case=case.index, finished_at=time.time())
+                record_file.append(record)
     records = record_file.read()
     table = _table(spec, cases, records)
     _write_atomically(lambda p: pq.write_table(table, p), out / RESULTS_PARQUET)
