@@ -17,7 +17,9 @@ reading is given to a wheel.
     wheel = 3                     # 1-based, front of the train first
     depth = [0.5e-3, 1e-3]        # m: a number, or a list of flat sizes (one pass each)
     length = [0.037, 0.0528]      # m: as many as the depths
-    position = 0.0                # m, the rolled distance s_0 of its leading edge (optional)
+    position = 0.0                # m, the rolled distance s_0 of its leading edge, or
+    # crib = 2                    # its leading edge reaches the rail 5 cm past crib 2's
+                                  # first gauge (one of the two; default position = 0)
 
     [alarms]                      # name = level (N); optional, replaces the defaults
     "US, in service (90 kips)" = 400e3
@@ -60,12 +62,19 @@ DEFAULT_ALARMS = {
 }
 
 
+# Where a flat placed by `crib` first touches the rail: this far past the crib's first gauge,
+# so that its impact (the contact force peaks some 4 cm after the leading edge touches, at
+# 27 to 80 km/h) falls between the gauges (0.3 m apart by default).
+STRIKE_PAST_GAUGE = 0.05  # m
+
+
 @dataclass
 class Flat:
     wheel: int
     depth: float
     length: float
     position: float
+    crib: int | None = None
 
 
 @dataclass
@@ -175,9 +184,10 @@ def _flat_sizes(number, entry) -> list:
     where = f"[[flat]] {number}"
     if not isinstance(entry, dict):
         raise SpecError(f"{where}: must be a table")
-    bad = sorted(set(entry) - {"wheel", "depth", "length", "position"})
+    bad = sorted(set(entry) - {"wheel", "depth", "length", "position", "crib"})
     if bad:
-        raise SpecError(f"{where}: unknown keys {bad} (known: depth, length, position, wheel)")
+        raise SpecError(f"{where}: unknown keys {bad} (known: crib, depth, length, position, "
+                        "wheel)")
     for key in ("wheel", "depth", "length"):
         if key not in entry:
             raise SpecError(f"{where}: give its {key}")
@@ -193,7 +203,40 @@ def _flat_sizes(number, entry) -> list:
     if any(d < 0 for d in depths):
         raise SpecError(f"{where} depth: must be >= 0 m")
     position = _finite(f"{where} position", entry.get("position", 0.0))
-    return [Flat(wheel, d, v, position) for d, v in zip(depths, lengths)]
+    crib = entry.get("crib")
+    if crib is not None:
+        if "position" in entry:
+            raise SpecError(f"{where}: give its position or its crib, not both")
+        if isinstance(crib, bool) or not isinstance(crib, int) or not 1 <= crib <= MAX_CRIBS:
+            raise SpecError(f"{where} crib: a crib number 1 to {MAX_CRIBS}, got {crib!r}")
+    return [Flat(wheel, d, v, position, crib) for d, v in zip(depths, lengths)]
+
+
+def wheel_circumference(loaded: LoadedFmu, start: dict) -> float:
+    """2 pi R of the train's wheels (every car's `vehicle.wheelRadius`, which must agree)."""
+    radii = set()
+    for name, variable in loaded.variables.items():
+        if name.endswith("vehicle.wheelRadius"):
+            radii.add(float(start.get(name, variable.start)))
+    if len(radii) != 1:
+        raise SpecError(f"the cars' wheel radii differ ({sorted(radii)} m): place the flats by "
+                        "their position, not by a crib")
+    return 2.0 * math.pi * radii.pop()
+
+
+def place_flats(spec: WildSpec, train: Train, gauges: list, circumference: float):
+    """Gives every flat placed by `crib` its rolled distance s_0: in pure rolling wheel j has
+    rolled s = x - x_j(0), so its leading edge touches at x_j(0) + s_0 + n 2 pi R; s_0 is
+    chosen in [0, 2 pi R) so that one touch is `STRIKE_PAST_GAUGE` past the crib's first
+    gauge (and, the flat going round, every 2 pi R before and after)."""
+    for sizes in spec.flats:
+        for flat in sizes:
+            if flat.crib is None:
+                continue
+            if flat.crib > spec.cribs:
+                raise SpecError(f"[[flat]] crib {flat.crib}: the detector has {spec.cribs} cribs")
+            touch = gauges[flat.crib - 1][0] + STRIKE_PAST_GAUGE
+            flat.position = (touch - train.positions[flat.wheel - 1]) % circumference
 
 
 # ---------------------------------------------------------------------------------------------
@@ -357,6 +400,8 @@ def run_wild(spec: WildSpec, out, scheduler=None, workers=None, progress=True,
         raise SpecError(f"[detector] position {position} m: the first crib must lie ahead of "
                         f"the front wheel at {front:.3f} m")
     end = first_crib_start(position) + spec.cribs * SLEEPER_SPACING
+    if any(f.crib is not None for sizes in spec.flats for f in sizes):
+        place_flats(spec, train, gauges, wheel_circumference(loaded, spec.start))
     calls, passes = [], spec.passes()
     for speed_kmh, size in passes:
         # The whole train passes: the last wheel runs `margin` past the last crib.
