@@ -13,12 +13,13 @@ use crate::simulate::{run_fmu, Recording};
 
 /// The quantities of the summary table, from VehicleTrack.fmu's description: every force
 /// output (unit N, shown in kN) and every wheel's centre displacement (shown in mm), each
-/// labelled with its name and display unit.
+/// labelled with its name and display unit. The detector's readings are left out: the
+/// scenarios run without a detector (`detector.cribCount` = 0), so they are all 0.
 pub fn table_rows(description: &FmuDescription) -> Vec<(String, String, f64)> {
     let mut forces = Vec::new();
     let mut displacements = Vec::new();
     for variable in &description.variables {
-        if variable.causality != Causality::Output {
+        if variable.causality != Causality::Output || variable.name.starts_with("detector[") {
             continue;
         }
         let VariableKind::Real {

@@ -133,16 +133,20 @@ fn the_shipped_generators_are_those_functions_of_the_shipped_descriptions() {
         )));
     }
     // Every Real output of VehicleTrack.fmu is recorded, in table order (7 per wheel, 3 of the
-    // bodies, 5 of the monitor).
+    // bodies, 5 of the monitor, 16 of the detector's cribs).
     let recorded = recorded_outputs(vehicle_track_description());
-    assert_eq!(recorded.len(), 22);
+    assert_eq!(recorded.len(), 38);
     assert_eq!(
         recorded.first().map(String::as_str),
         Some("wheel[1].contactForce")
     );
     assert_eq!(
-        recorded.last().map(String::as_str),
+        recorded.get(21).map(String::as_str),
         Some("monitor.ballastDisplacement")
+    );
+    assert_eq!(
+        recorded.last().map(String::as_str),
+        Some("detector[16].load")
     );
     // The main job shows every force (kN) and both wheel displacements (mm).
     let rows = table_rows(vehicle_track_description());
