@@ -74,6 +74,9 @@ part "tools and the FMI Compliance Checker" bash tests/setup.sh
 part "the win64 cross toolchain and Wine" bash tests/win64/tools.sh
 # `ssp` packages the three FMUs first, then writes target/fmu/VehicleTrack-split.ssp.
 part "package the FMUs and the SSP" cargo run --release -p fmu-build -- ssp
+# The five-wagon consist of examples/consists/, which examples/wild/five_wagons.toml runs.
+part "package the five-wagon consist" \
+    cargo run --release -p fmu-build -- package --consist examples/consists/five_wagons.toml
 part "Rust tests" cargo test --workspace --release
 part "Rust formatting and lints" rust_style
 part "Python environment" python_environment

@@ -1,5 +1,6 @@
-"""examples/wild/one_wagon.toml through `railvti wild` (docs/guide/wild.md "Example"): one
-wagon at 80 km/h over an eight-crib detector, perfect and with a 1 mm flat on wheel 3."""
+"""examples/wild/ through `railvti wild` (docs/guide/wild.md "Example"): one wagon and five
+wagons at 80 km/h over an eight-crib detector, perfect and with a 1 mm flat on one wheel
+(wheel 3 of the wagon, wheel 11 of the train, each the leading wheel of a second bogie)."""
 
 import subprocess
 import sys
@@ -9,39 +10,62 @@ import pyarrow.parquet as pq
 import pytest
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-SPEC = REPO_ROOT / "examples" / "wild" / "one_wagon.toml"
-STATIC_WHEEL_LOAD = 102514.5  # N, every wheel of the wagon
+EXAMPLES = REPO_ROOT / "examples" / "wild"
+STATIC_WHEEL_LOAD = 102514.5  # N, every wheel of the wagons
+# The example, its FMU, how that is built, the wheels and the flat's wheel.
+CASES = {
+    "one_wagon": ("WagonTrack", "cargo run --release -p fmu-build -- package", 4, 3),
+    "five_wagons": ("FiveWagons", "cargo run --release -p fmu-build -- package --consist "
+                    "examples/consists/five_wagons.toml", 20, 11),
+}
 
 
-@pytest.fixture(scope="module")
-def rows(tmp_path_factory):
-    fmu = REPO_ROOT / "target" / "fmu" / "WagonTrack.fmu"
+def run_example(name, out):
+    fmu_name, build, _, _ = CASES[name]
+    fmu = REPO_ROOT / "target" / "fmu" / f"{fmu_name}.fmu"
     if not fmu.is_file():
-        pytest.fail(f"{fmu} does not exist: run `cargo run --release -p fmu-build -- package`")
-    out = tmp_path_factory.mktemp("wild-example")
-    done = subprocess.run([sys.executable, "-m", "railvti", "wild", str(SPEC), "--out", str(out),
+        pytest.fail(f"{fmu} does not exist: run `{build}` (tests/run_all.sh does)")
+    spec = EXAMPLES / f"{name}.toml"
+    done = subprocess.run([sys.executable, "-m", "railvti", "wild", str(spec), "--out", str(out),
                            "--workers", "2", "--no-progress"], cwd=REPO_ROOT, text=True,
                           capture_output=True, timeout=600)
     assert done.returncode == 0, done.stderr
     return {(r["pass"], r["wheel"]): r for r in pq.read_table(out / "wild.parquet").to_pylist()}
 
 
-def test_perfect_wheels_flag_nothing(rows):
-    for wheel in range(1, 5):
+@pytest.fixture(scope="module", params=list(CASES))
+def example(request, tmp_path_factory):
+    name = request.param
+    return name, run_example(name, tmp_path_factory.mktemp(f"wild-{name}"))
+
+
+def test_perfect_wheels_flag_nothing(example):
+    name, rows = example
+    _, _, wheels, _ = CASES[name]
+    for wheel in range(1, wheels + 1):
         row = rows[(1, wheel)]
         assert row["flat_depth"] == 0.0 and row["alarms"] == "", row
-        assert abs(row["peak"] / STATIC_WHEEL_LOAD - 1) < 0.01, row
+        assert row["samples"] > 100, row  # every wheel crossed the detector
+        assert abs(row["peak"] / STATIC_WHEEL_LOAD - 1) < 0.001, row
 
 
-def test_a_1_mm_flat_at_80_kmh_flags_its_wheel(rows):
+# The peak reading of the flat's wheel: the impact's contact force (some 515 kN) less the
+# inertia of the rail between the gauges, which the short impact accelerates downwards.
+FLAT_READING = {"one_wagon": 392.39e3, "five_wagons": 390.84e3}
+
+
+def test_a_1_mm_flat_at_80_kmh_flags_its_wheel(example):
+    name, rows = example
+    _, _, wheels, flat_wheel = CASES[name]
     flagged = {wheel for (number, wheel), row in rows.items() if number == 2 and row["alarms"]}
-    assert flagged == {3}
-    row = rows[(2, 3)]
-    # The reading: the impact's contact force (some 510 kN) less the inertia of the rail
-    # between the gauges, which the short impact accelerates downwards.
-    assert abs(row["peak"] - 392.39e3) < 2e3, row
+    assert flagged == {flat_wheel}
+    row = rows[(2, flat_wheel)]
+    assert abs(row["peak"] - FLAT_READING[name]) < 2e3, row
     assert row["alarms"] == ("US, in a shop (80 kips); Sweden, stop the train; "
                              "UK, action (NR/SP/TRK/0133)"), row
-    # The wheels ahead of the flat (bogie 1) read their static load.
-    for wheel in (1, 2):
-        assert abs(rows[(2, wheel)]["dynamic_ratio"] - 1) < 0.01, rows[(2, wheel)]
+    # The trailing wheel of the same bogie is shaken, not flagged (below 200 kN).
+    assert 1.5 < rows[(2, flat_wheel + 1)]["dynamic_ratio"] < 1.95, rows[(2, flat_wheel + 1)]
+    # The other wheels read within 7 % of their static load.
+    others = [r["dynamic_ratio"] for (n, j), r in rows.items()
+              if n == 2 and j not in (flat_wheel, flat_wheel + 1)]
+    assert len(others) == wheels - 2 and max(others) < 1.07, others
