@@ -78,6 +78,11 @@ part "package the FMUs and the SSP" cargo run --release -p fmu-build -- ssp
 # pick up every railvti FMU of the folder.
 part "package the 3-wagon consist FMUs" \
     cargo run --release -p fmu-build -- package --consist examples/consists/three_wagons.toml
+# The five-wagon consist of examples/consists/, which examples/wild/five_wagons.toml runs, in a
+# folder of its own: the checks of every FMU in target/fmu run the 3-wagon one.
+part "package the five-wagon consist" \
+    cargo run --release -p fmu-build -- package --consist examples/consists/five_wagons.toml \
+    --out target/fmu/consists
 part "Rust tests" cargo test --workspace --release
 part "Rust formatting and lints" rust_style
 part "Python environment" python_environment

@@ -133,9 +133,9 @@ fn the_shipped_generators_are_those_functions_of_the_shipped_descriptions() {
         )));
     }
     // Every Real output of VehicleTrack.fmu is recorded, in table order (7 per wheel, 3 of the
-    // bodies, 5 of the monitor, then each wheel's rail-top profile).
+    // bodies, 5 of the monitor, each wheel's rail-top profile, 16 of the detector's cribs).
     let recorded = recorded_outputs(vehicle_track_description());
-    assert_eq!(recorded.len(), 24);
+    assert_eq!(recorded.len(), 40);
     assert_eq!(
         recorded.first().map(String::as_str),
         Some("wheel[1].contactForce")
@@ -146,7 +146,7 @@ fn the_shipped_generators_are_those_functions_of_the_shipped_descriptions() {
     );
     assert_eq!(
         recorded.last().map(String::as_str),
-        Some("wheel[2].railProfile")
+        Some("detector[16].load")
     );
     // The main job shows every force (kN) and both wheel displacements (mm).
     let rows = table_rows(vehicle_track_description());

@@ -8,6 +8,7 @@ pub mod consist_file;
 pub mod consist_fmus;
 pub mod consist_track;
 pub mod consist_vehicle;
+pub mod detector;
 pub mod documentation;
 pub mod parameters;
 pub mod ported_track;

@@ -4,6 +4,7 @@
 
 use std::sync::OnceLock;
 
+use super::detector::{self, DetectorOutputs, DetectorSite};
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK};
 use super::real_track::{self, PORT_RAIL_PROFILE};
@@ -71,6 +72,7 @@ struct Layout {
     rail_displacement: [usize; 2],
     monitor: OutputBlock<SleeperResponse>,
     rail_profile: [usize; 2],
+    detector: DetectorOutputs,
 }
 
 fn build() -> (FmuDescription, Layout) {
@@ -117,6 +119,7 @@ fn build() -> (FmuDescription, Layout) {
     table.extend(real_track::profile_variables());
     table.extend(real_track::defect_variables());
     let rail_profile = [1, 2].map(|wheel| table.output(&PORT_RAIL_PROFILE, Some(wheel)));
+    let detector = detector::push_variables(&mut table);
     let description = super::fmu_description(
         "Track",
         "Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, \
@@ -135,6 +138,7 @@ fn build() -> (FmuDescription, Layout) {
         rail_displacement,
         monitor,
         rail_profile,
+        detector,
     };
     (description, layout)
 }
@@ -167,7 +171,7 @@ impl FmuAdapter for Track {
         let positions = read(layout.position)?;
         let datum = read(layout.tread)?;
         let speed = values.real_at(layout.speed)?;
-        let model = TrackSubsystem::new(
+        let mut model = TrackSubsystem::new(
             &params.track,
             &params.contact,
             &params.solver,
@@ -180,9 +184,13 @@ impl FmuAdapter for Track {
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;
+        let mut detector =
+            DetectorSite::new(values, layout.detector, |site| model.detector_probe(site))?;
+        detector.update(|probe| model.detector_readings(probe));
         Ok(Box::new(TrackSimulation {
             model,
             monitor,
+            detector,
             start_time,
             layout,
             tread_rates: [0.0; 2],
@@ -196,6 +204,7 @@ impl FmuAdapter for Track {
 struct TrackSimulation {
     model: TrackSubsystem,
     monitor: Monitor,
+    detector: DetectorSite,
     start_time: f64,
     layout: Layout,
     /// Tread rates and speed at the end of the last step (Taylor polynomial of the inputs),
@@ -227,6 +236,8 @@ impl Simulation for TrackSimulation {
             .advance(time + step - self.start_time, tread, positions)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         let reached = self.model.time() + self.start_time - time;
         self.tread_rates = [tread[0].rate_at(reached), tread[1].rate_at(reached)];
         self.speed_now = speed.at(reached);
@@ -274,6 +285,8 @@ impl Simulation for TrackSimulation {
         self.tread_rates = [adapter[0], adapter[1]];
         self.speed_now = adapter[2];
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         Ok(())
     }
 
@@ -339,6 +352,7 @@ impl Simulation for TrackSimulation {
         }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
+        self.detector.write(values);
     }
 
     /// Contact-force rate `k_H (u̇ − ẇ_r − v ∂w_r/∂x)` with the inputs' rates at the end of the

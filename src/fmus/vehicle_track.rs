@@ -2,6 +2,7 @@
 
 use std::sync::OnceLock;
 
+use super::detector::{self, DetectorOutputs, DetectorSite};
 use super::documentation;
 use super::parameters::{self, CONTACT, SOLVER, TRACK, VEHICLE};
 use super::real_track;
@@ -93,6 +94,7 @@ struct Layout {
     body: OutputBlock<BodyOutputs>,
     monitor: OutputBlock<SleeperResponse>,
     rail_profile: [OutputBlock<WheelOutputs>; 2],
+    detector: DetectorOutputs,
 }
 
 fn build() -> (FmuDescription, Layout) {
@@ -134,6 +136,7 @@ fn build() -> (FmuDescription, Layout) {
         if wheel == 1 { "front" } else { "rear" }.to_owned()
     }));
     let rail_profile = table.wheel_outputs(real_track::RAIL_PROFILE_OUTPUTS);
+    let detector = detector::push_variables(&mut table);
     let description = super::fmu_description(
         "VehicleTrack",
         "Freight car (5-DOF pitch-plane quarter car) on a ballasted track with \
@@ -151,6 +154,7 @@ fn build() -> (FmuDescription, Layout) {
         body,
         monitor,
         rail_profile,
+        detector,
     };
     (description, layout)
 }
@@ -188,13 +192,17 @@ impl FmuAdapter for VehicleTrack {
             values.real_at(layout.slip[0])?,
             values.real_at(layout.slip[1])?,
         ];
-        let model = Monolithic::new(&params).map_err(|e| e.to_string())?;
+        let mut model = Monolithic::new(&params).map_err(|e| e.to_string())?;
         let monitor = Monitor::new(values, layout.monitor, |sleeper| {
             model.sleeper_probe(sleeper)
         })?;
+        let mut detector =
+            DetectorSite::new(values, layout.detector, |site| model.detector_probe(site))?;
+        detector.update(|probe| model.detector_readings(probe));
         Ok(Box::new(VehicleTrackSimulation {
             model,
             monitor,
+            detector,
             start_time,
             layout,
             stopped: None,
@@ -206,6 +214,7 @@ impl FmuAdapter for VehicleTrack {
 struct VehicleTrackSimulation {
     model: Monolithic,
     monitor: Monitor,
+    detector: DetectorSite,
     /// The model's clock starts at 0 at the FMU's start time.
     start_time: f64,
     layout: Layout,
@@ -223,6 +232,8 @@ impl Simulation for VehicleTrackSimulation {
             .advance_with(end, motion)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         self.stopped = advanced.stop_reason().map(|reason| DomainEnd {
             time: self.model.time() + self.start_time,
             reason,
@@ -247,6 +258,8 @@ impl Simulation for VehicleTrackSimulation {
             .restore_dynamic_state(state)
             .map_err(|e| e.to_string())?;
         self.model.refresh_probe(self.monitor.probe_mut());
+        self.detector
+            .update(|probe| self.model.detector_readings(probe));
         Ok(())
     }
 
@@ -269,5 +282,6 @@ impl Simulation for VehicleTrackSimulation {
         }
         let response = self.model.sleeper_response(self.monitor.probe());
         self.monitor.write(values, &response);
+        self.detector.write(values);
     }
 }

@@ -5,8 +5,8 @@ from pathlib import Path
 import fmpy
 import pytest
 
-# The robustness tests' module-scoped fixtures (log, unzipped, vt, track, vehicle).
-from robustness import log, track, unzipped, vehicle, vt  # noqa: F401
+# The robustness tests' module-scoped fixtures (log, unzipped, vt, track, vehicle, consist).
+from robustness import consist, log, track, unzipped, vehicle, vt  # noqa: F401
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 FMU_PATH = REPO_ROOT / "target" / "fmu" / "VehicleTrack.fmu"

@@ -31,6 +31,10 @@ SMALL = {
     "monitor.sleeper": 5,
 }
 SMALL_TRACK = {"track.sleeperCount": 10, "track.modeCount": 10, "monitor.sleeper": 5}
+# The consist FMU of CI and its set-up: its own defaults (MODEL.md W2's three wagons on a fixed
+# rail of 200 sleepers, the smallest that holds them), the monitor at sleeper 5 as SMALL's.
+CONSIST = "ThreeWagons"
+SETUPS = {CONSIST: {"monitor.sleeper": 5}}
 H = 1e-3  # communication step used throughout (13 RK4 steps of 78 us)
 
 # A speed set before the failing step, and that step: 1000 s needs more RK4 steps than one
@@ -65,6 +69,14 @@ def track(unzipped):
 @pytest.fixture(scope="module")
 def vehicle(unzipped):
     return Model(unzipped["Vehicle"])
+
+
+@pytest.fixture(scope="module")
+def consist(tmp_path_factory):
+    """ThreeWagons.fmu, the FMU `fmu-build package --consist examples/consists/three_wagons.toml`
+    writes beside the others: a model the binary builds from its resources at instantiation."""
+    root = tmp_path_factory.mktemp("robustness-consist")
+    return Model(F.extract(CONSIST, root / CONSIST))
 
 
 _names = iter(range(10**9))
@@ -105,17 +117,19 @@ STATE_NAMES = {
 
 
 def reach(model, log, state):
-    """A fresh instance in `state`, reached the way a master would."""
+    """A fresh instance in `state`, reached the way a master would (VehicleTrack.fmu on its
+    small track, a consist FMU with its own set-up of SETUPS)."""
+    setup = SETUPS.get(model.identifier, SMALL)
     inst = Instance(model, log, fresh_name("sm"), logging_on=False)
     if state == ERR_INIT:
         # Fewer rail modes than sleepers: accepted by SetInteger (within its declared range),
         # refused when the model is built (monitor.sleeper 50 marks the instance).
-        assert inst.set({**SMALL, "monitor.sleeper": 50, "track.modeCount": 5}) == OK
+        assert inst.set({**setup, "monitor.sleeper": 50, "track.modeCount": 5}) == OK
         assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK
         assert inst.lib.fmi2ExitInitializationMode(inst.c) == ERROR
         assert error_lines(log, inst.name, "fmi2ExitInitializationMode", "track.modeCount")
         return inst
-    assert inst.set(SMALL) == OK
+    assert inst.set(setup) == OK
     if state == INST:
         return inst
     assert inst.lib.fmi2EnterInitializationMode(inst.c) == OK

@@ -103,8 +103,16 @@ def test_the_state_table_covers_every_function_with_a_component():
     assert len(STATE_CASES) == 31 * 7
 
 
+@pytest.fixture(params=["VehicleTrack", "consist"])
+def state_model(request):
+    """The FMUs the state table is checked on: VehicleTrack.fmu, and a consist FMU (built from
+    its resources at instantiation by the same generic FMI layer)."""
+    return request.getfixturevalue("vt" if request.param == "VehicleTrack" else "consist")
+
+
 @pytest.mark.parametrize("function,state", STATE_CASES, ids=[f"{f}-{s}" for f, s in STATE_CASES])
-def test_every_function_in_every_state(vt, log, function, state):
+def test_every_function_in_every_state(state_model, log, function, state):
+    vt = state_model
     inst = reach(vt, log, state)
     factory, allowed_outcome = call_table(vt)[function]
     ctx = {"states": [], "new": F.fmi2FMUstate()}
