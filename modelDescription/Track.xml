@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{fe4cda3b-8c15-fb43-0943-54623665076c}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{c8438cdf-2965-de3a-adfb-cc3fd8177f9b}" description="Ballasted track (modal rail on pads, sleepers, ballast with shear coupling, subgrade) with Hertz wheel-rail contact: takes tread displacements and wheel positions, gives contact forces (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -51,6 +51,19 @@
       <Enumeration>
         <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta on the whole state (the paper&apos;s scheme); the stiffest rail mode bounds solver.maxStep"/>
         <Item name="exponential" value="2" description="Fourth-order exponential Runge-Kutta: each linear track block is propagated exactly, so any track.modeCount runs at any solver.maxStep"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ProfileSpectrum" description="Spectral density a rail-top profile is generated from (MODEL.md &quot;Real track&quot;)">
+      <Enumeration>
+        <Item name="none" value="0" description="No generated profile"/>
+        <Item name="fra1" value="1" description="FRA track class 1 (Fryba), band 1.524-304.8 m"/>
+        <Item name="fra2" value="2" description="FRA track class 2"/>
+        <Item name="fra3" value="3" description="FRA track class 3"/>
+        <Item name="fra4" value="4" description="FRA track class 4"/>
+        <Item name="fra5" value="5" description="FRA track class 5"/>
+        <Item name="fra6" value="6" description="FRA track class 6 (the best)"/>
+        <Item name="germanLow" value="7" description="German high-speed spectrum, low disturbance, band 3-150 m"/>
+        <Item name="germanHigh" value="8" description="German high-speed spectrum, high disturbance"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -207,79 +220,203 @@
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="detector.position" valueReference="36" description="Where the detector&apos;s first crib starts on the line: at the sleeper nearest this position (i = round(x / l_s)); crib c spans the bay from sleeper i + c - 1 to i + c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="12"/>
+    <ScalarVariable name="track.profile.spectrum" valueReference="36" description="Spectrum the rail-top profile eta(x) is generated from, by seed, for any distance (none = 0, fra1..fra6 = 1..6, germanLow = 7, germanHigh = 8)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ProfileSpectrum" start="0"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="detector.cribCount" valueReference="37" description="Number of consecutive cribs (bays between two sleepers) of the wheel impact load detector; 0 = no detector (all detector[c].load read 0 and nothing is computed)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="16" start="0"/>
+    <ScalarVariable name="track.profile.seed" valueReference="37" description="Seed of the generated rail-top profile: eta depends on x and the seed alone" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="detector.gaugeOffset" valueReference="38" description="Distance of each of a crib&apos;s two shear gauges from its sleeper, as a fraction of the sleeper spacing (strictly between 0 and 0.5)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="0.5" start="0.25"/>
+    <ScalarVariable name="track.profile.minWavelength" valueReference="38" description="Shortest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="detector[1].load" valueReference="39" description="What crib 1&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.profile.maxWavelength" valueReference="39" description="Longest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="detector[2].load" valueReference="40" description="What crib 2&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.profile.scale" valueReference="40" description="Factor on the rail-top profile eta (measured and generated alike; 0 = a perfect rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="detector[3].load" valueReference="41" description="What crib 3&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].sleeper" valueReference="41" description="Sleeper i of the line (at x = i l_s) with support defect 1; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="detector[4].load" valueReference="42" description="What crib 4&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].gap" valueReference="42" description="Gap under the sleeper of defect 1 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="detector[5].load" valueReference="43" description="What crib 5&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].padStiffnessFactor" valueReference="43" description="Factor on the rail pad stiffness K_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="detector[6].load" valueReference="44" description="What crib 6&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].padDampingFactor" valueReference="44" description="Factor on the rail pad damping C_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="detector[7].load" valueReference="45" description="What crib 7&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].ballastStiffnessFactor" valueReference="45" description="Factor on the ballast stiffness K_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="detector[8].load" valueReference="46" description="What crib 8&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 8" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].ballastDampingFactor" valueReference="46" description="Factor on the ballast damping C_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="detector[9].load" valueReference="47" description="What crib 9&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 9" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].sleeper" valueReference="47" description="Sleeper i of the line (at x = i l_s) with support defect 2; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="detector[10].load" valueReference="48" description="What crib 10&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 10" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].gap" valueReference="48" description="Gap under the sleeper of defect 2 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="detector[11].load" valueReference="49" description="What crib 11&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 11" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].padStiffnessFactor" valueReference="49" description="Factor on the rail pad stiffness K_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="detector[12].load" valueReference="50" description="What crib 12&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 12" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].padDampingFactor" valueReference="50" description="Factor on the rail pad damping C_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="detector[13].load" valueReference="51" description="What crib 13&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 13" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].ballastStiffnessFactor" valueReference="51" description="Factor on the ballast stiffness K_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="detector[14].load" valueReference="52" description="What crib 14&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 14" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].ballastDampingFactor" valueReference="52" description="Factor on the ballast damping C_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="detector[15].load" valueReference="53" description="What crib 15&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 15" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[3].sleeper" valueReference="53" description="Sleeper i of the line (at x = i l_s) with support defect 3; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="detector[16].load" valueReference="54" description="What crib 16&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 16" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.defect[3].gap" valueReference="54" description="Gap under the sleeper of defect 3 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="track.defect[3].padStiffnessFactor" valueReference="55" description="Factor on the rail pad stiffness K_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="track.defect[3].padDampingFactor" valueReference="56" description="Factor on the rail pad damping C_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="track.defect[3].ballastStiffnessFactor" valueReference="57" description="Factor on the ballast stiffness K_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="track.defect[3].ballastDampingFactor" valueReference="58" description="Factor on the ballast damping C_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="track.defect[4].sleeper" valueReference="59" description="Sleeper i of the line (at x = i l_s) with support defect 4; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-3"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="track.defect[4].gap" valueReference="60" description="Gap under the sleeper of defect 4 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="track.defect[4].padStiffnessFactor" valueReference="61" description="Factor on the rail pad stiffness K_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="track.defect[4].padDampingFactor" valueReference="62" description="Factor on the rail pad damping C_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="track.defect[4].ballastStiffnessFactor" valueReference="63" description="Factor on the ballast stiffness K_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="track.defect[4].ballastDampingFactor" valueReference="64" description="Factor on the ballast damping C_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="wheel[1].railProfile" valueReference="65" description="Rail-top profile eta(x_j) at wheel 1&apos;s contact point (positive down: a dip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="wheel[2].railProfile" valueReference="66" description="Rail-top profile eta(x_j) at wheel 2&apos;s contact point (positive down: a dip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="detector.position" valueReference="67" description="Where the detector&apos;s first crib starts on the line: at the sleeper nearest this position (i = round(x / l_s)); crib c spans the bay from sleeper i + c - 1 to i + c" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="12"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="detector.cribCount" valueReference="68" description="Number of consecutive cribs (bays between two sleepers) of the wheel impact load detector; 0 = no detector (all detector[c].load read 0 and nothing is computed)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="16" start="0"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="detector.gaugeOffset" valueReference="69" description="Distance of each of a crib&apos;s two shear gauges from its sleeper, as a fraction of the sleeper spacing (strictly between 0 and 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0.25"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="detector[1].load" valueReference="70" description="What crib 1&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="detector[2].load" valueReference="71" description="What crib 2&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="detector[3].load" valueReference="72" description="What crib 3&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="detector[4].load" valueReference="73" description="What crib 4&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="detector[5].load" valueReference="74" description="What crib 5&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="detector[6].load" valueReference="75" description="What crib 6&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="detector[7].load" valueReference="76" description="What crib 7&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="detector[8].load" valueReference="77" description="What crib 8&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="detector[9].load" valueReference="78" description="What crib 9&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="detector[10].load" valueReference="79" description="What crib 10&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 10" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="detector[11].load" valueReference="80" description="What crib 11&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 11" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="detector[12].load" valueReference="81" description="What crib 12&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 12" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="detector[13].load" valueReference="82" description="What crib 13&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 13" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="detector[14].load" valueReference="83" description="What crib 14&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 14" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="detector[15].load" valueReference="84" description="What crib 15&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 15" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="detector[16].load" valueReference="85" description="What crib 16&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 16" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
   </ModelVariables>
@@ -294,22 +431,24 @@
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
+      <Unknown index="66" dependencies="23"/>
+      <Unknown index="67" dependencies="25"/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="27" dependencies="22 23"/>
@@ -321,22 +460,24 @@
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
+      <Unknown index="66" dependencies="23"/>
+      <Unknown index="67" dependencies="25"/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{c0ca0893-2be9-bfba-53c7-d4c946a4c8bb}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="{33af3b13-9f12-2bb6-e7ea-33a1a1633d07}" description="Freight car (5-DOF pitch-plane quarter car) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -51,6 +51,19 @@
       <Enumeration>
         <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta on the whole state (the paper&apos;s scheme); the stiffest rail mode bounds solver.maxStep"/>
         <Item name="exponential" value="2" description="Fourth-order exponential Runge-Kutta: each linear track block is propagated exactly, so any track.modeCount runs at any solver.maxStep"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ProfileSpectrum" description="Spectral density a rail-top profile is generated from (MODEL.md &quot;Real track&quot;)">
+      <Enumeration>
+        <Item name="none" value="0" description="No generated profile"/>
+        <Item name="fra1" value="1" description="FRA track class 1 (Fryba), band 1.524-304.8 m"/>
+        <Item name="fra2" value="2" description="FRA track class 2"/>
+        <Item name="fra3" value="3" description="FRA track class 3"/>
+        <Item name="fra4" value="4" description="FRA track class 4"/>
+        <Item name="fra5" value="5" description="FRA track class 5"/>
+        <Item name="fra6" value="6" description="FRA track class 6 (the best)"/>
+        <Item name="germanLow" value="7" description="German high-speed spectrum, low disturbance, band 3-150 m"/>
+        <Item name="germanHigh" value="8" description="German high-speed spectrum, high disturbance"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -383,79 +396,275 @@
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="detector.position" valueReference="80" description="Where the detector&apos;s first crib starts on the line: at the sleeper nearest this position (i = round(x / l_s)); crib c spans the bay from sleeper i + c - 1 to i + c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="12"/>
+    <ScalarVariable name="track.profile.spectrum" valueReference="80" description="Spectrum the rail-top profile eta(x) is generated from, by seed, for any distance (none = 0, fra1..fra6 = 1..6, germanLow = 7, germanHigh = 8)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ProfileSpectrum" start="0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="detector.cribCount" valueReference="81" description="Number of consecutive cribs (bays between two sleepers) of the wheel impact load detector; 0 = no detector (all detector[c].load read 0 and nothing is computed)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="16" start="0"/>
+    <ScalarVariable name="track.profile.seed" valueReference="81" description="Seed of the generated rail-top profile: eta depends on x and the seed alone" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="detector.gaugeOffset" valueReference="82" description="Distance of each of a crib&apos;s two shear gauges from its sleeper, as a fraction of the sleeper spacing (strictly between 0 and 0.5)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="0.5" start="0.25"/>
+    <ScalarVariable name="track.profile.minWavelength" valueReference="82" description="Shortest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="detector[1].load" valueReference="83" description="What crib 1&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.profile.maxWavelength" valueReference="83" description="Longest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="detector[2].load" valueReference="84" description="What crib 2&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.profile.scale" valueReference="84" description="Factor on the rail-top profile eta (measured and generated alike; 0 = a perfect rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="detector[3].load" valueReference="85" description="What crib 3&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].sleeper" valueReference="85" description="Sleeper i of the line (at x = i l_s) with support defect 1; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="detector[4].load" valueReference="86" description="What crib 4&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].gap" valueReference="86" description="Gap under the sleeper of defect 1 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="detector[5].load" valueReference="87" description="What crib 5&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].padStiffnessFactor" valueReference="87" description="Factor on the rail pad stiffness K_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="detector[6].load" valueReference="88" description="What crib 6&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].padDampingFactor" valueReference="88" description="Factor on the rail pad damping C_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="detector[7].load" valueReference="89" description="What crib 7&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].ballastStiffnessFactor" valueReference="89" description="Factor on the ballast stiffness K_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="detector[8].load" valueReference="90" description="What crib 8&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 8" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].ballastDampingFactor" valueReference="90" description="Factor on the ballast damping C_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="detector[9].load" valueReference="91" description="What crib 9&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 9" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].sleeper" valueReference="91" description="Sleeper i of the line (at x = i l_s) with support defect 2; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="detector[10].load" valueReference="92" description="What crib 10&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 10" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].gap" valueReference="92" description="Gap under the sleeper of defect 2 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="detector[11].load" valueReference="93" description="What crib 11&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 11" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].padStiffnessFactor" valueReference="93" description="Factor on the rail pad stiffness K_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="detector[12].load" valueReference="94" description="What crib 12&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 12" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].padDampingFactor" valueReference="94" description="Factor on the rail pad damping C_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="detector[13].load" valueReference="95" description="What crib 13&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 13" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].ballastStiffnessFactor" valueReference="95" description="Factor on the ballast stiffness K_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="detector[14].load" valueReference="96" description="What crib 14&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 14" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].ballastDampingFactor" valueReference="96" description="Factor on the ballast damping C_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="detector[15].load" valueReference="97" description="What crib 15&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 15" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[3].sleeper" valueReference="97" description="Sleeper i of the line (at x = i l_s) with support defect 3; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="detector[16].load" valueReference="98" description="What crib 16&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 16" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.defect[3].gap" valueReference="98" description="Gap under the sleeper of defect 3 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="track.defect[3].padStiffnessFactor" valueReference="99" description="Factor on the rail pad stiffness K_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="track.defect[3].padDampingFactor" valueReference="100" description="Factor on the rail pad damping C_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="track.defect[3].ballastStiffnessFactor" valueReference="101" description="Factor on the ballast stiffness K_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="track.defect[3].ballastDampingFactor" valueReference="102" description="Factor on the ballast damping C_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="track.defect[4].sleeper" valueReference="103" description="Sleeper i of the line (at x = i l_s) with support defect 4; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-3"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="track.defect[4].gap" valueReference="104" description="Gap under the sleeper of defect 4 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="track.defect[4].padStiffnessFactor" valueReference="105" description="Factor on the rail pad stiffness K_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="track.defect[4].padDampingFactor" valueReference="106" description="Factor on the rail pad damping C_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="track.defect[4].ballastStiffnessFactor" valueReference="107" description="Factor on the ballast stiffness K_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="track.defect[4].ballastDampingFactor" valueReference="108" description="Factor on the ballast damping C_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="wheel[1].polygon[1].order" valueReference="109" description="Order n of polygon 1 on the front wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="wheel[1].polygon[1].amplitude" valueReference="110" description="Amplitude a of polygon 1 on the front wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="wheel[1].polygon[1].phase" valueReference="111" description="Phase of polygon 1 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="wheel[1].polygon[2].order" valueReference="112" description="Order n of polygon 2 on the front wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="wheel[1].polygon[2].amplitude" valueReference="113" description="Amplitude a of polygon 2 on the front wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="wheel[1].polygon[2].phase" valueReference="114" description="Phase of polygon 2 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="wheel[1].polygon[3].order" valueReference="115" description="Order n of polygon 3 on the front wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="wheel[1].polygon[3].amplitude" valueReference="116" description="Amplitude a of polygon 3 on the front wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="wheel[1].polygon[3].phase" valueReference="117" description="Phase of polygon 3 on the front wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="wheel[2].polygon[1].order" valueReference="118" description="Order n of polygon 1 on the rear wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="wheel[2].polygon[1].amplitude" valueReference="119" description="Amplitude a of polygon 1 on the rear wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="wheel[2].polygon[1].phase" valueReference="120" description="Phase of polygon 1 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="wheel[2].polygon[2].order" valueReference="121" description="Order n of polygon 2 on the rear wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="wheel[2].polygon[2].amplitude" valueReference="122" description="Amplitude a of polygon 2 on the rear wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="wheel[2].polygon[2].phase" valueReference="123" description="Phase of polygon 2 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="wheel[2].polygon[3].order" valueReference="124" description="Order n of polygon 3 on the rear wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="wheel[2].polygon[3].amplitude" valueReference="125" description="Amplitude a of polygon 3 on the rear wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="wheel[2].polygon[3].phase" valueReference="126" description="Phase of polygon 3 on the rear wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="wheel[1].railProfile" valueReference="127" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="wheel[2].railProfile" valueReference="128" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="detector.position" valueReference="129" description="Where the detector&apos;s first crib starts on the line: at the sleeper nearest this position (i = round(x / l_s)); crib c spans the bay from sleeper i + c - 1 to i + c" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="12"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="detector.cribCount" valueReference="130" description="Number of consecutive cribs (bays between two sleepers) of the wheel impact load detector; 0 = no detector (all detector[c].load read 0 and nothing is computed)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="16" start="0"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="detector.gaugeOffset" valueReference="131" description="Distance of each of a crib&apos;s two shear gauges from its sleeper, as a fraction of the sleeper spacing (strictly between 0 and 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0.25"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="detector[1].load" valueReference="132" description="What crib 1&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="detector[2].load" valueReference="133" description="What crib 2&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="detector[3].load" valueReference="134" description="What crib 3&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="detector[4].load" valueReference="135" description="What crib 4&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="detector[5].load" valueReference="136" description="What crib 5&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="detector[6].load" valueReference="137" description="What crib 6&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="detector[7].load" valueReference="138" description="What crib 7&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="detector[8].load" valueReference="139" description="What crib 8&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="detector[9].load" valueReference="140" description="What crib 9&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="detector[10].load" valueReference="141" description="What crib 10&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 10" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="detector[11].load" valueReference="142" description="What crib 11&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 11" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="detector[12].load" valueReference="143" description="What crib 12&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 12" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="detector[13].load" valueReference="144" description="What crib 13&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 13" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="detector[14].load" valueReference="145" description="What crib 14&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 14" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="detector[15].load" valueReference="146" description="What crib 15&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 15" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="detector[16].load" valueReference="147" description="What crib 16&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 16" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
   </ModelVariables>
@@ -483,22 +692,24 @@
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="52" dependencies=""/>
@@ -525,22 +736,24 @@
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

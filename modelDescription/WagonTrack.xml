@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WagonTrack" guid="{1e12b3ec-9fb5-8982-eddb-3e500c16a905}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WagonTrack" guid="{9bfd8950-359a-5d34-14b1-c16994c138dd}" description="Freight wagon (10-DOF pitch-plane car body on two bogies, four wheels) on a ballasted track with wheel flats: vehicle, track and Hertz contact in one FMU (after Uzzal, Ahmed &amp; Rakheja, &quot;Dynamic analysis of railway vehicle-track interactions due to wheel flat with a pitch-plane vehicle model&quot;)" author="The railvti authors" version="0.1.0" copyright="Copyright (c) 2026 the railvti authors" license="MIT OR Apache-2.0" generationTool="railvti 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WagonTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -51,6 +51,19 @@
       <Enumeration>
         <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta on the whole state (the paper&apos;s scheme); the stiffest rail mode bounds solver.maxStep"/>
         <Item name="exponential" value="2" description="Fourth-order exponential Runge-Kutta: each linear track block is propagated exactly, so any track.modeCount runs at any solver.maxStep"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ProfileSpectrum" description="Spectral density a rail-top profile is generated from (MODEL.md &quot;Real track&quot;)">
+      <Enumeration>
+        <Item name="none" value="0" description="No generated profile"/>
+        <Item name="fra1" value="1" description="FRA track class 1 (Fryba), band 1.524-304.8 m"/>
+        <Item name="fra2" value="2" description="FRA track class 2"/>
+        <Item name="fra3" value="3" description="FRA track class 3"/>
+        <Item name="fra4" value="4" description="FRA track class 4"/>
+        <Item name="fra5" value="5" description="FRA track class 5"/>
+        <Item name="fra6" value="6" description="FRA track class 6 (the best)"/>
+        <Item name="germanLow" value="7" description="German high-speed spectrum, low disturbance, band 3-150 m"/>
+        <Item name="germanHigh" value="8" description="German high-speed spectrum, high disturbance"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -555,79 +568,355 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="detector.position" valueReference="123" description="Where the detector&apos;s first crib starts on the line: at the sleeper nearest this position (i = round(x / l_s)); crib c spans the bay from sleeper i + c - 1 to i + c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="12"/>
+    <ScalarVariable name="track.profile.spectrum" valueReference="123" description="Spectrum the rail-top profile eta(x) is generated from, by seed, for any distance (none = 0, fra1..fra6 = 1..6, germanLow = 7, germanHigh = 8)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ProfileSpectrum" start="0"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="detector.cribCount" valueReference="124" description="Number of consecutive cribs (bays between two sleepers) of the wheel impact load detector; 0 = no detector (all detector[c].load read 0 and nothing is computed)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="16" start="0"/>
+    <ScalarVariable name="track.profile.seed" valueReference="124" description="Seed of the generated rail-top profile: eta depends on x and the seed alone" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="detector.gaugeOffset" valueReference="125" description="Distance of each of a crib&apos;s two shear gauges from its sleeper, as a fraction of the sleeper spacing (strictly between 0 and 0.5)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="0.5" start="0.25"/>
+    <ScalarVariable name="track.profile.minWavelength" valueReference="125" description="Shortest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="detector[1].load" valueReference="126" description="What crib 1&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.profile.maxWavelength" valueReference="126" description="Longest wavelength of the generated profile (0 = the spectrum&apos;s band)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="detector[2].load" valueReference="127" description="What crib 2&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.profile.scale" valueReference="127" description="Factor on the rail-top profile eta (measured and generated alike; 0 = a perfect rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="detector[3].load" valueReference="128" description="What crib 3&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].sleeper" valueReference="128" description="Sleeper i of the line (at x = i l_s) with support defect 1; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="detector[4].load" valueReference="129" description="What crib 4&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].gap" valueReference="129" description="Gap under the sleeper of defect 1 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="detector[5].load" valueReference="130" description="What crib 5&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].padStiffnessFactor" valueReference="130" description="Factor on the rail pad stiffness K_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="detector[6].load" valueReference="131" description="What crib 6&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].padDampingFactor" valueReference="131" description="Factor on the rail pad damping C_p of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="detector[7].load" valueReference="132" description="What crib 7&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].ballastStiffnessFactor" valueReference="132" description="Factor on the ballast stiffness K_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="detector[8].load" valueReference="133" description="What crib 8&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 8" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[1].ballastDampingFactor" valueReference="133" description="Factor on the ballast damping C_b of defect 1 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="detector[9].load" valueReference="134" description="What crib 9&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 9" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].sleeper" valueReference="134" description="Sleeper i of the line (at x = i l_s) with support defect 2; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="detector[10].load" valueReference="135" description="What crib 10&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 10" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].gap" valueReference="135" description="Gap under the sleeper of defect 2 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="detector[11].load" valueReference="136" description="What crib 11&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 11" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].padStiffnessFactor" valueReference="136" description="Factor on the rail pad stiffness K_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="detector[12].load" valueReference="137" description="What crib 12&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 12" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].padDampingFactor" valueReference="137" description="Factor on the rail pad damping C_p of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="detector[13].load" valueReference="138" description="What crib 13&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 13" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].ballastStiffnessFactor" valueReference="138" description="Factor on the ballast stiffness K_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="detector[14].load" valueReference="139" description="What crib 14&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 14" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[2].ballastDampingFactor" valueReference="139" description="Factor on the ballast damping C_b of defect 2 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="detector[15].load" valueReference="140" description="What crib 15&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 15" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="track.defect[3].sleeper" valueReference="140" description="Sleeper i of the line (at x = i l_s) with support defect 3; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="detector[16].load" valueReference="141" description="What crib 16&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 16" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.defect[3].gap" valueReference="141" description="Gap under the sleeper of defect 3 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="track.defect[3].padStiffnessFactor" valueReference="142" description="Factor on the rail pad stiffness K_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="track.defect[3].padDampingFactor" valueReference="143" description="Factor on the rail pad damping C_p of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="track.defect[3].ballastStiffnessFactor" valueReference="144" description="Factor on the ballast stiffness K_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="track.defect[3].ballastDampingFactor" valueReference="145" description="Factor on the ballast damping C_b of defect 3 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="track.defect[4].sleeper" valueReference="146" description="Sleeper i of the line (at x = i l_s) with support defect 4; 0 = unused, and a slot with nominal values has no effect" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-3"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="track.defect[4].gap" valueReference="147" description="Gap under the sleeper of defect 4 (&gt;= 0; a hanging sleeper: its ballast acts only once the gap is closed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="track.defect[4].padStiffnessFactor" valueReference="148" description="Factor on the rail pad stiffness K_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="track.defect[4].padDampingFactor" valueReference="149" description="Factor on the rail pad damping C_p of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="track.defect[4].ballastStiffnessFactor" valueReference="150" description="Factor on the ballast stiffness K_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="track.defect[4].ballastDampingFactor" valueReference="151" description="Factor on the ballast damping C_b of defect 4 (1 = nominal)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="wheel[1].polygon[1].order" valueReference="152" description="Order n of polygon 1 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="wheel[1].polygon[1].amplitude" valueReference="153" description="Amplitude a of polygon 1 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="wheel[1].polygon[1].phase" valueReference="154" description="Phase of polygon 1 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="wheel[1].polygon[2].order" valueReference="155" description="Order n of polygon 2 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="wheel[1].polygon[2].amplitude" valueReference="156" description="Amplitude a of polygon 2 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="wheel[1].polygon[2].phase" valueReference="157" description="Phase of polygon 2 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="wheel[1].polygon[3].order" valueReference="158" description="Order n of polygon 3 on the bogie 1 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="wheel[1].polygon[3].amplitude" valueReference="159" description="Amplitude a of polygon 3 on the bogie 1 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="wheel[1].polygon[3].phase" valueReference="160" description="Phase of polygon 3 on the bogie 1 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="wheel[2].polygon[1].order" valueReference="161" description="Order n of polygon 1 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="wheel[2].polygon[1].amplitude" valueReference="162" description="Amplitude a of polygon 1 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="wheel[2].polygon[1].phase" valueReference="163" description="Phase of polygon 1 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="wheel[2].polygon[2].order" valueReference="164" description="Order n of polygon 2 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="wheel[2].polygon[2].amplitude" valueReference="165" description="Amplitude a of polygon 2 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="wheel[2].polygon[2].phase" valueReference="166" description="Phase of polygon 2 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="wheel[2].polygon[3].order" valueReference="167" description="Order n of polygon 3 on the bogie 1 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="wheel[2].polygon[3].amplitude" valueReference="168" description="Amplitude a of polygon 3 on the bogie 1 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="wheel[2].polygon[3].phase" valueReference="169" description="Phase of polygon 3 on the bogie 1 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="wheel[3].polygon[1].order" valueReference="170" description="Order n of polygon 1 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="wheel[3].polygon[1].amplitude" valueReference="171" description="Amplitude a of polygon 1 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="wheel[3].polygon[1].phase" valueReference="172" description="Phase of polygon 1 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="wheel[3].polygon[2].order" valueReference="173" description="Order n of polygon 2 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="wheel[3].polygon[2].amplitude" valueReference="174" description="Amplitude a of polygon 2 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="wheel[3].polygon[2].phase" valueReference="175" description="Phase of polygon 2 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="wheel[3].polygon[3].order" valueReference="176" description="Order n of polygon 3 on the bogie 2 leading wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="wheel[3].polygon[3].amplitude" valueReference="177" description="Amplitude a of polygon 3 on the bogie 2 leading wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="wheel[3].polygon[3].phase" valueReference="178" description="Phase of polygon 3 on the bogie 2 leading wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="wheel[4].polygon[1].order" valueReference="179" description="Order n of polygon 1 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="wheel[4].polygon[1].amplitude" valueReference="180" description="Amplitude a of polygon 1 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="wheel[4].polygon[1].phase" valueReference="181" description="Phase of polygon 1 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="wheel[4].polygon[2].order" valueReference="182" description="Order n of polygon 2 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="wheel[4].polygon[2].amplitude" valueReference="183" description="Amplitude a of polygon 2 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="wheel[4].polygon[2].phase" valueReference="184" description="Phase of polygon 2 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="wheel[4].polygon[3].order" valueReference="185" description="Order n of polygon 3 on the bogie 2 trailing wheel (&gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="wheel[4].polygon[3].amplitude" valueReference="186" description="Amplitude a of polygon 3 on the bogie 2 trailing wheel: r_j += a sin(n s_j / R + phase) (0 = unused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="wheel[4].polygon[3].phase" valueReference="187" description="Phase of polygon 3 on the bogie 2 trailing wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="wheel[1].railProfile" valueReference="188" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 1 leading wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="wheel[2].railProfile" valueReference="189" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 1 trailing wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="wheel[3].railProfile" valueReference="190" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 2 leading wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="wheel[4].railProfile" valueReference="191" description="Rail-top profile eta(x_j) at the contact point (positive down: a dip), bogie 2 trailing wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- 193 -->
+    <ScalarVariable name="detector.position" valueReference="192" description="Where the detector&apos;s first crib starts on the line: at the sleeper nearest this position (i = round(x / l_s)); crib c spans the bay from sleeper i + c - 1 to i + c" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="12"/>
+    </ScalarVariable>
+    <!-- 194 -->
+    <ScalarVariable name="detector.cribCount" valueReference="193" description="Number of consecutive cribs (bays between two sleepers) of the wheel impact load detector; 0 = no detector (all detector[c].load read 0 and nothing is computed)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="16" start="0"/>
+    </ScalarVariable>
+    <!-- 195 -->
+    <ScalarVariable name="detector.gaugeOffset" valueReference="194" description="Distance of each of a crib&apos;s two shear gauges from its sleeper, as a fraction of the sleeper spacing (strictly between 0 and 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.5" start="0.25"/>
+    </ScalarVariable>
+    <!-- 196 -->
+    <ScalarVariable name="detector[1].load" valueReference="195" description="What crib 1&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 197 -->
+    <ScalarVariable name="detector[2].load" valueReference="196" description="What crib 2&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 198 -->
+    <ScalarVariable name="detector[3].load" valueReference="197" description="What crib 3&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 199 -->
+    <ScalarVariable name="detector[4].load" valueReference="198" description="What crib 4&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 200 -->
+    <ScalarVariable name="detector[5].load" valueReference="199" description="What crib 5&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 201 -->
+    <ScalarVariable name="detector[6].load" valueReference="200" description="What crib 6&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 202 -->
+    <ScalarVariable name="detector[7].load" valueReference="201" description="What crib 7&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 203 -->
+    <ScalarVariable name="detector[8].load" valueReference="202" description="What crib 8&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 204 -->
+    <ScalarVariable name="detector[9].load" valueReference="203" description="What crib 9&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 205 -->
+    <ScalarVariable name="detector[10].load" valueReference="204" description="What crib 10&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 10" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 206 -->
+    <ScalarVariable name="detector[11].load" valueReference="205" description="What crib 11&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 11" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 207 -->
+    <ScalarVariable name="detector[12].load" valueReference="206" description="What crib 12&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 12" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 208 -->
+    <ScalarVariable name="detector[13].load" valueReference="207" description="What crib 13&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 13" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 209 -->
+    <ScalarVariable name="detector[14].load" valueReference="208" description="What crib 14&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 14" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 210 -->
+    <ScalarVariable name="detector[15].load" valueReference="209" description="What crib 15&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 15" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 211 -->
+    <ScalarVariable name="detector[16].load" valueReference="210" description="What crib 16&apos;s shear-bridge circuit reads, R = V(a) - V(b) between its gauges: the wheel loads between them less the inertia of the rail there; 0 while the track window does not hold the crib or when detector.cribCount &lt; 16" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
   </ModelVariables>
@@ -672,22 +961,26 @@
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="75" dependencies=""/>
@@ -733,22 +1026,26 @@
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
