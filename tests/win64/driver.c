@@ -91,7 +91,11 @@ static int read_plan(const char *path) {
             fmu->from_resources = n == 6 && !strcmp(f[5], "resources");
         } else if (!strcmp(f[0], "var") && n == 5 && nfmus > 0) {
             Fmu *fmu = &fmus[nfmus - 1];
-            if (fmu->nvars == MAX_VARS) continue;
+            if (fmu->nvars == MAX_VARS) {
+                /* A plan the driver cannot hold is a failure, never a silent partial check. */
+                fprintf(stderr, "FAILED: %s declares more than %d variables\n", fmu->id, MAX_VARS);
+                exit(1);
+            }
             Var *var = &fmu->vars[fmu->nvars];
             var->vr = (fmi2ValueReference)strtoul(f[1], NULL, 10);
             var->type = f[2][0];

@@ -101,7 +101,8 @@ typedef struct {
 
 /* ---- the plan ---------------------------------------------------------------------------- */
 #define MAX_FMUS 16
-#define MAX_VARS 512
+/* Variables of one FMU: a consist FMU declares some 40 per wheel (ThreeWagons: 12 wheels). */
+#define MAX_VARS 2048
 #define MAX_SCENARIOS 4
 #define MAX_SETS 32
 #define PATH_TEXT 1024
