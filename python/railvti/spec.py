@@ -15,6 +15,7 @@
     [outputs]
     peak = ["wheel[2].contactForce"]       # columns peak:NAME and time_of_peak:NAME
     min = ["wheel[2].contactForce"]        # columns min:NAME and time_of_min:NAME
+    rms = ["wheel[2].contactForce"]        # column rms:NAME, the RMS of NAME - NAME(t = 0)
 
 Unquoted dotted keys (`solver.maxStep = 1e-5`) are TOML tables; they are joined back into the
 FMU's dotted names. All values are SI, like the FMU's variables.
@@ -76,6 +77,9 @@ class Spec:
     peak: list = field(default_factory=list)
     minimum: list = field(default_factory=list)
     source: str = ""
+    # RMS of the departure from the value at t = 0 (the static equilibrium the runs start in):
+    # the dynamic part of a contact force over irregular track.
+    rms: list = field(default_factory=list)
 
     @classmethod
     def from_toml(cls, text: str, fmu_override: str | Path | None = None) -> Spec:
@@ -116,17 +120,18 @@ class Spec:
         if WHEEL_LOAD in start:
             raise SpecError("wheelLoad belongs in [grid] (or set vehicle.carBodyMass in [start])")
         outputs = data.get("outputs", {})
-        bad = sorted(set(outputs) - {"peak", "min"})
+        bad = sorted(set(outputs) - {"peak", "min", "rms"})
         if bad:
-            raise SpecError(f"[outputs]: unknown keys {bad} (known: peak, min)")
+            raise SpecError(f"[outputs]: unknown keys {bad} (known: peak, min, rms)")
         peak = list(outputs.get("peak", []))
         minimum = list(outputs.get("min", []))
-        if not peak and not minimum:
-            raise SpecError("[outputs]: give at least one output in peak or min")
-        for name in peak + minimum:
+        rms = list(outputs.get("rms", []))
+        if not peak and not minimum and not rms:
+            raise SpecError("[outputs]: give at least one output in peak, min or rms")
+        for name in peak + minimum + rms:
             if not isinstance(name, str):
                 raise SpecError(f"[outputs]: output names are strings, got {name!r}")
-        return cls(Path(fmu), stop_time, step, start, grid, peak, minimum, text)
+        return cls(Path(fmu), stop_time, step, start, grid, peak, minimum, text, rms)
 
     @classmethod
     def from_file(cls, path: str | Path, fmu_override=None) -> Spec:
@@ -143,7 +148,7 @@ class Spec:
     @property
     def outputs(self) -> list:
         """Every output read during a run, each once."""
-        return list(dict.fromkeys(self.peak + self.minimum))
+        return list(dict.fromkeys(self.peak + self.minimum + self.rms))
 
     @property
     def result_columns(self) -> list:
@@ -152,6 +157,7 @@ class Spec:
             columns += [f"peak:{name}", f"time_of_peak:{name}"]
         for name in self.minimum:
             columns += [f"min:{name}", f"time_of_min:{name}"]
+        columns += [f"rms:{name}" for name in self.rms]
         return columns
 
     def start_names(self) -> list:

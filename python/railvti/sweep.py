@@ -38,9 +38,10 @@ RESULTS_PARQUET = "results.parquet"
 RESULTS_CSV = "results.csv"
 
 
-def summarize(run: Run, peak: list, minimum: list) -> dict:
+def summarize(run: Run, peak: list, minimum: list, rms: list = ()) -> dict:
     """peak:NAME / time_of_peak:NAME and min:NAME / time_of_min:NAME of a run (the first
-    sample where the extreme is reached)."""
+    sample where the extreme is reached), and rms:NAME, the root mean square of NAME's
+    departure from its value at t = 0 over every sample."""
     results = {}
     for name in peak:
         column = run.column(name)
@@ -52,6 +53,9 @@ def summarize(run: Run, peak: list, minimum: list) -> dict:
         i = int(np.argmin(column))
         results[f"min:{name}"] = float(column[i])
         results[f"time_of_min:{name}"] = float(run.times[i])
+    for name in rms:
+        column = run.column(name)
+        results[f"rms:{name}"] = float(np.sqrt(np.mean((column - column[0]) ** 2)))
     return results
 
 
@@ -74,14 +78,14 @@ def run_history(fmu_bytes: bytes, sha256: str, start: dict, stop_time: float, st
 
 
 def run_case(fmu_bytes: bytes, sha256: str, start: dict, stop_time: float, step: float,
-             peak: list, minimum: list) -> dict:
+             peak: list, minimum: list, rms: list = ()) -> dict:
     """The Dask task of one case. Never raises: a failure is returned as the case's error."""
     began = time.perf_counter()
     capture_fmu_log(True)  # a Dask worker process runs railvti's tasks only
     try:
         run = run_history(fmu_bytes, sha256, start, stop_time, step,
-                          list(dict.fromkeys(peak + minimum)))
-        record = {"status": "ok", "error": None, **summarize(run, peak, minimum)}
+                          list(dict.fromkeys([*peak, *minimum, *rms])))
+        record = {"status": "ok", "error": None, **summarize(run, peak, minimum, rms)}
     except CaseError as error:
         record = {"status": "error", "error": str(error)}
     except Exception as error:  # noqa: BLE001 - a case's failure is its result
@@ -271,7 +275,8 @@ def run_sweep(spec: Spec, out: str | Path, scheduler: str | None = None,
     log(f"{len(cases)} cases ({len(cases) - len(todo)} already finished in {out}, "
         f"{len(todo)} to run), {stop_time:g} s at a step of {step:g} s")
     if todo:
-        calls = [(case.start, stop_time, step, spec.peak, spec.minimum) for case in todo]
+        calls = [(case.start, stop_time, step, spec.peak, spec.minimum, spec.rms)
+                 for case in todo]
         with record_file:
             for i, record in run_on_dask(run_case, fmu_bytes, sha256, calls, scheduler, workers,
                                          progress, log, labels=[c.index for c in todo]):
