@@ -312,11 +312,17 @@ fn model_structure_dependencies_match_a_probe_through_fmi() {
         })
         .collect();
     assert_eq!(track, expected, "Track's direct feedthrough");
-    assert_eq!(
-        track,
-        declared_dependencies(&pair.track),
-        "Track's ModelStructure"
-    );
+    // The rail-top profile under a wheel, η(x_j), follows its position as declared, but the
+    // probe runs on a perfect rail (η ≡ 0), where it cannot see that dependency.
+    let mut declared = declared_dependencies(&pair.track);
+    for j in 1..=2 {
+        let profile = (
+            format!("wheel[{j}].railProfile"),
+            format!("wheel[{j}].position"),
+        );
+        assert!(declared.remove(&profile), "Track declares {profile:?}");
+    }
+    assert_eq!(track, declared, "Track's ModelStructure");
     // The start values cover every parameter both FMUs need.
     assert!(start_values(&params).iter().any(|(n, _)| n == "speed"));
 }
