@@ -52,6 +52,17 @@ impl WheelProfile {
         polygons: &[Polygon],
         wheel_radius: f64,
     ) -> Result<Self, ModelError> {
+        // The radius is the vehicle's parameter: a bad one is named so, not as a polygon's
+        // (the polygons turn with it, so they are checked against it below).
+        if !(wheel_radius.is_finite() && wheel_radius > 0.0) {
+            return Err(ModelError::Parameter(ParameterError {
+                parameter: "vehicle.wheelRadius".into(),
+                message: format!("must be finite and positive, got {wheel_radius}"),
+            }));
+        }
+        // Each polygon's own field named (order, amplitude, phase), before they are built.
+        crate::model::params::validate_polygons(wheel, polygons, wheel_radius)
+            .map_err(ModelError::Parameter)?;
         let mut profile = WheelProfile::new(flats, wheel_radius);
         let reject = |m: usize, error: &dyn std::fmt::Display| {
             ModelError::Parameter(ParameterError {

@@ -170,6 +170,21 @@ def test_every_parameter_with_absurd_values(unzipped, log, model_name):
             elif kind == "Integer" and name == "detector.cribCount" and value == 0:
                 # 0 cribs is no detector, the default: it runs.
                 assert phase == "ran" and status == OK, (what, phase, errors)
+            elif name.startswith("track.defect[") and name.endswith("].sleeper"):
+                # 0 leaves the slot unused and any sleeper of the line may be defective: it
+                # runs, or is refused (beyond the line's bound) with its name, as below.
+                assert phase in ("ran", "set", "exit"), (what, phase, errors)
+            elif name.startswith("track.defect["):
+                # The slot's sleeper is 0 (unused) in this sweep, and an unused slot's values
+                # are not read: it runs, or is refused with its name (non-finite values at
+                # the Set call).
+                assert phase in ("ran", "set", "exit"), (what, phase, errors)
+            elif name == "track.profile.seed" and value >= 0:
+                # Any seed from 0 up draws a profile: it runs.
+                assert phase == "ran" and status == OK, (what, phase, errors)
+            elif name == "track.profile.spectrum" and value == 0:
+                # 0 is the enumeration's `none`, the default (a perfect rail): it runs.
+                assert phase == "ran" and status == OK, (what, phase, errors)
             elif kind == "Boolean":
                 assert phase == "ran" and status == OK, (what, phase, errors)
             elif kind in (
@@ -186,10 +201,16 @@ def test_every_parameter_with_absurd_values(unzipped, log, model_name):
                 assert phase == "set" or errors[0].startswith("fmi2ExitInitializationMode"), errors
                 # The refusal names the variable, or for a geometry that does not fit, the
                 # quantity that is out of bounds because of it.
+                # (A wheel's polygon slots and the track's defect slots are passed without the
+                # unused ones, so a refusal names the slot by its place among those in use.)
+                polygon = name.split(".polygon[")[0] + ".polygon[" if ".polygon[" in name else None
+                if name.startswith("track.defect["):
+                    polygon = "track.defect["
                 assert (
                     name in errors[0]
                     or "vehicle.initialPosition" in errors[0]
                     or "track.modeCount" in errors[0]
+                    or (polygon is not None and polygon in errors[0])
                 ), (what, errors)
             elif phase == "step":
                 assert status == ERROR and len(errors) == 1 and "diverged" in errors[0], (
